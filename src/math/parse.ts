@@ -1,0 +1,604 @@
+/**
+ * Reading what a student types: numbers, vectors and quaternions (w first).
+ *
+ * Accepted, for example:
+ *   (√2/2, 0, 0, √2/2)      sqrt(2)/2 0 0 sqrt(2)/2      1/2, 1/2, 1/2, 1/2
+ *   0.5 + 0.5i - 0.5j + 0.5k      cos(45°) + sin(45°)k      (1 + i)(1 + j)/2
+ * Numbers may use − (U+2212), ·, ×, ÷, π or pi, °, ², √, sqrt, sin, cos and tan.
+ *
+ * Text is parsed into a small syntax tree first and evaluated second, so that the same
+ * tree can also be evaluated exactly (lesson 2's calculator). Every failure is a
+ * SyntaxError or a RangeError subclass that carries the position of the fault
+ * (`start`, `end`: offsets into the text) and says in words what is wrong and where;
+ * no function here returns a non-finite number.
+ */
+import type { Quat } from "./quat";
+import { mul as qmul, quat } from "./quat";
+import type { Vec3 } from "./vec3";
+import { vec3 } from "./vec3";
+
+/** Input longer than this is refused before parsing: nobody types it, and a hostile URL could. */
+export const MAX_INPUT_LENGTH = 500;
+// Deeper nesting than this is refused rather than risking the call stack on hostile input.
+const MAX_DEPTH = 64;
+
+interface Located {
+  readonly start: number;
+  readonly end: number;
+}
+
+export class InputSyntaxError extends SyntaxError implements Located {
+  constructor(
+    message: string,
+    readonly start: number,
+    readonly end: number,
+  ) {
+    super(message);
+    this.name = "SyntaxError";
+  }
+}
+
+export class InputRangeError extends RangeError implements Located {
+  constructor(
+    message: string,
+    readonly start: number,
+    readonly end: number,
+  ) {
+    super(message);
+    this.name = "RangeError";
+  }
+}
+
+/* ---------------------------------------------------------------- tokens */
+
+type TokenKind = "num" | "name" | "op" | "open" | "close" | "comma" | "end";
+
+interface Token extends Located {
+  readonly kind: TokenKind;
+  readonly text: string;
+  /** Whitespace stands right before / right after it: lists are split on that. */
+  readonly spaceBefore: boolean;
+  readonly spaceAfter: boolean;
+}
+
+const OPERATORS: Readonly<Record<string, string>> = {
+  "+": "+",
+  "-": "-",
+  "\u2212": "-", // − minus sign
+  "\u2013": "-", // – en dash, which word processors put in for a minus
+  "*": "*",
+  "\u00b7": "*", // ·
+  "\u22c5": "*", // ⋅
+  "\u00d7": "*", // ×
+  "/": "/",
+  "\u00f7": "/", // ÷
+  "^": "^",
+  "\u221a": "√",
+  "\u00b0": "°",
+  "\u00b2": "²",
+  "\u00b3": "³",
+};
+
+const FUNCTIONS = new Set(["sqrt", "sin", "cos", "tan"]);
+
+function isSpace(c: string): boolean {
+  return /\s/u.test(c);
+}
+
+function tokenize(text: string): Token[] {
+  const raw: { kind: TokenKind; text: string; start: number; end: number }[] = [];
+  let i = 0;
+  while (i < text.length) {
+    const c = text[i]!;
+    if (isSpace(c)) {
+      i++;
+      continue;
+    }
+    const start = i;
+    const number = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+\-\u2212]?\d+)?/u.exec(text.slice(i));
+    if (number) {
+      i += number[0].length;
+      raw.push({ kind: "num", text: number[0].replace("\u2212", "-"), start, end: i });
+      continue;
+    }
+    if (c === "π") {
+      i++;
+      raw.push({ kind: "name", text: "π", start, end: i });
+      continue;
+    }
+    const word = /^[A-Za-z]+/u.exec(text.slice(i));
+    if (word) {
+      // "sqrt2", "2pi", "ij": split a run of letters into the known names it is made of.
+      let w = word[0].toLowerCase();
+      let at = i;
+      while (w.length > 0) {
+        const name = ["sqrt", "sin", "cos", "tan", "deg", "pi", "i", "j", "k"].find((n) => w.startsWith(n));
+        if (!name) {
+          throw new InputSyntaxError(
+            `"${word[0]}" at character ${start + 1} is not something I can read: use numbers, π or pi, √ or sqrt, sin, cos, tan, and i, j, k`,
+            start,
+            start + word[0].length,
+          );
+        }
+        raw.push({ kind: "name", text: name, start: at, end: at + name.length });
+        at += name.length;
+        w = w.slice(name.length);
+      }
+      i += word[0].length;
+      continue;
+    }
+    if (c === "(" || c === "[") {
+      raw.push({ kind: "open", text: c, start, end: ++i });
+      continue;
+    }
+    if (c === ")" || c === "]") {
+      raw.push({ kind: "close", text: c, start, end: ++i });
+      continue;
+    }
+    if (c === "," || c === ";") {
+      raw.push({ kind: "comma", text: ",", start, end: ++i });
+      continue;
+    }
+    const op = OPERATORS[c];
+    if (op !== undefined) {
+      raw.push({ kind: "op", text: op, start, end: ++i });
+      continue;
+    }
+    throw new InputSyntaxError(`the character "${c}" at character ${start + 1} has no meaning here`, start, start + 1);
+  }
+  const tokens: Token[] = raw.map((t, n) => ({
+    ...t,
+    spaceBefore: n > 0 && t.start > raw[n - 1]!.end,
+    spaceAfter: n + 1 < raw.length && raw[n + 1]!.start > t.end,
+  }));
+  tokens.push({ kind: "end", text: "", start: text.length, end: text.length, spaceBefore: false, spaceAfter: false });
+  return tokens;
+}
+
+/* ---------------------------------------------------------------- syntax tree */
+
+export type Expr =
+  | (Located & { readonly type: "num"; readonly value: number; readonly text: string })
+  | (Located & { readonly type: "pi" })
+  | (Located & { readonly type: "unit"; readonly name: "i" | "j" | "k" })
+  | (Located & { readonly type: "neg"; readonly arg: Expr })
+  | (Located & { readonly type: "deg"; readonly arg: Expr })
+  | (Located & { readonly type: "call"; readonly name: "sqrt" | "sin" | "cos" | "tan"; readonly arg: Expr })
+  | (Located & { readonly type: "pow"; readonly base: Expr; readonly exponent: Expr })
+  | (Located & {
+      readonly type: "binary";
+      readonly op: "+" | "-" | "*" | "/";
+      readonly left: Expr;
+      readonly right: Expr;
+      /** The operator's own position, for messages such as "division by zero". */
+      readonly opStart: number;
+    });
+
+/** How the parts of a list are separated, which decides where whitespace ends a part. */
+type Mode = "single" | "spaces";
+
+class Parser {
+  private pos = 0;
+  private depth = 0;
+
+  constructor(
+    private readonly tokens: Token[],
+    private mode: Mode,
+  ) {}
+
+  peek(): Token {
+    return this.tokens[this.pos]!;
+  }
+
+  next(): Token {
+    return this.tokens[this.pos++]!;
+  }
+
+  atEnd(): boolean {
+    return this.peek().kind === "end";
+  }
+
+  /** Whitespace before a new operand ends a list item: "1 -2 3 4" is four numbers. */
+  private endsItem(t: Token): boolean {
+    return this.mode === "spaces" && t.spaceBefore;
+  }
+
+  expr(): Expr {
+    if (++this.depth > MAX_DEPTH) {
+      const t = this.peek();
+      throw new InputRangeError(`the input nests too deeply (more than ${MAX_DEPTH} levels)`, t.start, t.end);
+    }
+    let left = this.term();
+    for (;;) {
+      const t = this.peek();
+      if (t.kind !== "op" || (t.text !== "+" && t.text !== "-")) break;
+      // In a space-separated list, " -2" (space before, none after) starts the next item.
+      if (this.endsItem(t) && !t.spaceAfter) break;
+      this.next();
+      const right = this.term();
+      left = { type: "binary", op: t.text, left, right, opStart: t.start, start: left.start, end: right.end };
+    }
+    this.depth--;
+    return left;
+  }
+
+  private startsOperand(t: Token): boolean {
+    return t.kind === "num" || t.kind === "name" || t.kind === "open" || (t.kind === "op" && t.text === "√");
+  }
+
+  private term(): Expr {
+    let left = this.unary();
+    for (;;) {
+      const t = this.peek();
+      if (t.kind === "op" && (t.text === "*" || t.text === "/")) {
+        this.next();
+        const right = this.unary();
+        left = { type: "binary", op: t.text, left, right, opStart: t.start, start: left.start, end: right.end };
+        continue;
+      }
+      // Implicit multiplication: 2π, 3i, √2 k, (1 + i)(1 + j). Not "1 2", which is a typo
+      // or a list, and not across a space in a space-separated list.
+      if (this.startsOperand(t) && t.kind !== "num" && !this.endsItem(t)) {
+        const right = this.unary();
+        left = { type: "binary", op: "*", left, right, opStart: t.start, start: left.start, end: right.end };
+        continue;
+      }
+      break;
+    }
+    return left;
+  }
+
+  private unary(): Expr {
+    const t = this.peek();
+    if (t.kind === "op" && (t.text === "-" || t.text === "+")) {
+      this.next();
+      if (++this.depth > MAX_DEPTH) {
+        throw new InputRangeError(`the input nests too deeply (more than ${MAX_DEPTH} levels)`, t.start, t.end);
+      }
+      const arg = this.unary();
+      this.depth--;
+      return t.text === "-" ? { type: "neg", arg, start: t.start, end: arg.end } : arg;
+    }
+    return this.power();
+  }
+
+  private power(): Expr {
+    const base = this.postfix();
+    const t = this.peek();
+    if (t.kind === "op" && t.text === "^") {
+      this.next();
+      const exponent = this.unary();
+      return { type: "pow", base, exponent, start: base.start, end: exponent.end };
+    }
+    return base;
+  }
+
+  private postfix(): Expr {
+    let e = this.primary();
+    for (;;) {
+      const t = this.peek();
+      if (t.kind === "op" && t.text === "°") {
+        this.next();
+        e = { type: "deg", arg: e, start: e.start, end: t.end };
+      } else if (t.kind === "name" && t.text === "deg") {
+        this.next();
+        e = { type: "deg", arg: e, start: e.start, end: t.end };
+      } else if (t.kind === "op" && (t.text === "²" || t.text === "³")) {
+        this.next();
+        const value = t.text === "²" ? 2 : 3;
+        const exponent: Expr = { type: "num", value, text: String(value), start: t.start, end: t.end };
+        e = { type: "pow", base: e, exponent, start: e.start, end: t.end };
+      } else {
+        return e;
+      }
+    }
+  }
+
+  private primary(): Expr {
+    const t = this.next();
+    switch (t.kind) {
+      case "num": {
+        const value = Number(t.text);
+        if (!Number.isFinite(value)) {
+          throw new InputRangeError(`the number at character ${t.start + 1} is too large`, t.start, t.end);
+        }
+        return { type: "num", value, text: t.text, start: t.start, end: t.end };
+      }
+      case "name": {
+        if (t.text === "pi" || t.text === "π") return { type: "pi", start: t.start, end: t.end };
+        if (t.text === "i" || t.text === "j" || t.text === "k") {
+          return { type: "unit", name: t.text, start: t.start, end: t.end };
+        }
+        if (FUNCTIONS.has(t.text)) {
+          const name = t.text as "sqrt" | "sin" | "cos" | "tan";
+          const open = this.peek();
+          if (open.kind !== "open") {
+            if (name === "sqrt") {
+              const arg = this.postfix();
+              return { type: "call", name, arg, start: t.start, end: arg.end };
+            }
+            throw new InputSyntaxError(
+              `${name} at character ${t.start + 1} needs its argument in brackets, as in ${name}(45°)`,
+              t.start,
+              t.end,
+            );
+          }
+          const arg = this.bracketed();
+          return { type: "call", name, arg, start: t.start, end: arg.end };
+        }
+        throw new InputSyntaxError(`"${t.text}" at character ${t.start + 1} must follow a number`, t.start, t.end);
+      }
+      case "op":
+        if (t.text === "√") {
+          const arg = this.postfix();
+          return { type: "call", name: "sqrt", arg, start: t.start, end: arg.end };
+        }
+        throw new InputSyntaxError(
+          this.pos === 1
+            ? `the input cannot start with "${t.text}"`
+            : `a number is missing before "${t.text}" at character ${t.start + 1}`,
+          t.start,
+          t.end,
+        );
+      case "open":
+        this.pos--;
+        return this.bracketed();
+      case "close":
+        throw new InputSyntaxError(`"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`, t.start, t.end);
+      case "comma":
+        throw new InputSyntaxError(`a number is missing before the "," at character ${t.start + 1}`, t.start, t.end);
+      case "end":
+        throw new InputSyntaxError(
+          t.start === 0 ? "nothing was typed" : `the input ends too early: a number is missing at the end`,
+          t.start,
+          t.end,
+        );
+    }
+  }
+
+  private bracketed(): Expr {
+    const open = this.next();
+    const inner = this.withSingleMode(() => this.expr());
+    const close = this.next();
+    if (close.kind !== "close") {
+      throw new InputSyntaxError(
+        close.kind === "end"
+          ? `the "${open.text}" at character ${open.start + 1} is never closed`
+          : `expected ")" at character ${close.start + 1}, to close the "${open.text}" at character ${open.start + 1}`,
+        close.kind === "end" ? open.start : close.start,
+        close.kind === "end" ? open.end : close.end,
+      );
+    }
+    return { ...inner, start: open.start, end: close.end };
+  }
+
+  /** Inside brackets, spaces separate nothing: "(1 + 2)" in a list is one item. */
+  private withSingleMode<T>(f: () => T): T {
+    const saved = this.mode;
+    this.mode = "single";
+    try {
+      return f();
+    } finally {
+      this.mode = saved;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------- evaluation */
+
+function fail(message: string, at: Located): never {
+  throw new InputRangeError(message, at.start, at.end);
+}
+
+function finite(q: Quat, at: Located): Quat {
+  if (Number.isFinite(q.w) && Number.isFinite(q.x) && Number.isFinite(q.y) && Number.isFinite(q.z)) return q;
+  fail(`the value at characters ${at.start + 1}–${at.end} is too large to compute`, at);
+}
+
+function isReal(q: Quat): boolean {
+  return q.x === 0 && q.y === 0 && q.z === 0;
+}
+
+function real(e: Expr, what: string): number {
+  const q = evaluate(e);
+  if (!isReal(q)) fail(`${what} at character ${e.start + 1} must be a real number, without i, j or k`, e);
+  return q.w;
+}
+
+const UNITS = { i: quat(0, 1, 0, 0), j: quat(0, 0, 1, 0), k: quat(0, 0, 0, 1) } as const;
+
+/** Evaluates a syntax tree in floating point, with i, j, k multiplied by Hamilton's rules. */
+export function evaluate(e: Expr): Quat {
+  switch (e.type) {
+    case "num":
+      return quat(e.value, 0, 0, 0);
+    case "pi":
+      return quat(Math.PI, 0, 0, 0);
+    case "unit":
+      return UNITS[e.name];
+    case "neg": {
+      const a = evaluate(e.arg);
+      return quat(-a.w, -a.x, -a.y, -a.z);
+    }
+    case "deg":
+      return quat((real(e.arg, "an angle in degrees") * Math.PI) / 180, 0, 0, 0);
+    case "call": {
+      const x = real(e.arg, `the argument of ${e.name}`);
+      if (e.name === "sqrt") {
+        if (x < 0) fail(`the square root at character ${e.start + 1} is of a negative number (${x})`, e);
+        return quat(Math.sqrt(x), 0, 0, 0);
+      }
+      const v = e.name === "sin" ? Math.sin(x) : e.name === "cos" ? Math.cos(x) : Math.tan(x);
+      return finite(quat(v, 0, 0, 0), e);
+    }
+    case "pow": {
+      const n = real(e.exponent, "an exponent");
+      const b = evaluate(e.base);
+      if (isReal(b)) {
+        const v = Math.pow(b.w, n);
+        if (Number.isNaN(v)) fail(`the power at character ${e.start + 1} has no real value`, e);
+        return finite(quat(v, 0, 0, 0), e);
+      }
+      if (!Number.isInteger(n) || n < 0 || n > 64) {
+        fail(`a quaternion can be raised only to a whole power from 0 to 64 (at character ${e.exponent.start + 1})`, e.exponent);
+      }
+      let r = quat(1, 0, 0, 0);
+      for (let m = 0; m < n; m++) r = qmul(r, b);
+      return finite(r, e);
+    }
+    case "binary": {
+      const a = evaluate(e.left);
+      const b = evaluate(e.right);
+      switch (e.op) {
+        case "+":
+          return finite(quat(a.w + b.w, a.x + b.x, a.y + b.y, a.z + b.z), e);
+        case "-":
+          return finite(quat(a.w - b.w, a.x - b.x, a.y - b.y, a.z - b.z), e);
+        case "*":
+          return finite(qmul(a, b), e);
+        case "/": {
+          const at = { start: e.opStart, end: e.opStart + 1 };
+          // p/q could mean p q⁻¹ or q⁻¹ p, which differ: only real divisors are allowed.
+          if (!isReal(b)) fail(`division by a quaternion at character ${e.opStart + 1} is ambiguous: multiply by its inverse instead`, at);
+          if (b.w === 0) fail(`division by zero at character ${e.opStart + 1}`, at);
+          return finite(quat(a.w / b.w, a.x / b.w, a.y / b.w, a.z / b.w), e);
+        }
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------- entry points */
+
+function prepare(text: string): Token[] {
+  if (typeof text !== "string") throw new InputSyntaxError("expected text", 0, 0);
+  if (text.length > MAX_INPUT_LENGTH) {
+    throw new InputRangeError(`the input is too long (${text.length} characters; at most ${MAX_INPUT_LENGTH})`, 0, text.length);
+  }
+  return tokenize(text);
+}
+
+function hasTopLevel(tokens: Token[], pred: (t: Token) => boolean): boolean {
+  let depth = 0;
+  for (const t of tokens) {
+    if (t.kind === "open") depth++;
+    else if (t.kind === "close") depth--;
+    else if (depth <= 0 && pred(t)) return true;
+  }
+  return false;
+}
+
+/** Strips one pair of brackets around the whole input: "(a, b, c, d)" and "[a b c d]". */
+function unwrap(tokens: Token[]): Token[] {
+  if (tokens.length < 3 || tokens[0]!.kind !== "open") return tokens;
+  let depth = 0;
+  for (let n = 0; n < tokens.length - 1; n++) {
+    const t = tokens[n]!;
+    if (t.kind === "open") depth++;
+    else if (t.kind === "close" && --depth === 0) {
+      if (n !== tokens.length - 2) return tokens; // "(1+i)(1+j)": the bracket closes early
+      const close = tokens[n]!;
+      return [...tokens.slice(1, n), { ...close, kind: "end", text: "" }];
+    }
+  }
+  return tokens;
+}
+
+/** The parsed items of a list of expressions, separated by commas or by whitespace. */
+export function parseList(text: string): Expr[] {
+  const all = prepare(text);
+  const inner = unwrap(all);
+  const commas = hasTopLevel(inner, (t) => t.kind === "comma");
+  const algebraic = inner.some((t) => t.kind === "name" && (t.text === "i" || t.text === "j" || t.text === "k"));
+  const mode: Mode = commas || algebraic ? "single" : "spaces";
+  const parser = new Parser(inner, mode);
+  const items: Expr[] = [];
+  for (;;) {
+    items.push(parser.expr());
+    const t = parser.peek();
+    if (t.kind === "end") break;
+    if (t.kind === "comma") {
+      parser.next();
+      continue;
+    }
+    if (mode === "spaces" && t.spaceBefore) continue;
+    if (t.kind === "close") {
+      throw new InputSyntaxError(`"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`, t.start, t.end);
+    }
+    throw new InputSyntaxError(
+      t.kind === "num"
+        ? `an operator (such as + or *) or a "," is missing before the number at character ${t.start + 1}`
+        : `unexpected "${t.text}" at character ${t.start + 1}`,
+      t.start,
+      t.end,
+    );
+  }
+  return items;
+}
+
+/**
+ * A real number: "0.5", "−1/2", "√2/2", "sqrt(3)/2", "π/2", "pi/2", "90°" (= π/2: degrees
+ * become radians), "cos(45°)", "1e-3".
+ */
+export function parseNumber(text: string): number {
+  const items = parseList(text);
+  if (items.length !== 1) {
+    const second = items[1]!;
+    throw new InputSyntaxError(`expected one number, but found ${items.length}`, second.start, second.end);
+  }
+  return real(items[0]!, "the value");
+}
+
+/** A vector: "x,y,z", "(1, 2, 3)", "1 0 -1", "√2/2, √2/2, 0". */
+export function parseVec3(text: string): Vec3 {
+  const items = parseList(text);
+  if (items.length !== 3) {
+    const last = items[items.length - 1]!;
+    throw new InputSyntaxError(`a vector needs 3 components (x, y, z), but ${items.length} were given`, last.start, last.end);
+  }
+  const [x, y, z] = items.map((e, n) => real(e, `component ${"xyz"[n]}`)) as [number, number, number];
+  return vec3(x, y, z);
+}
+
+/**
+ * A quaternion, w first: four components "(w, x, y, z)" or "w x y z", or one expression in
+ * i, j, k such as "0.5 + 0.5i − 0.5j + 0.5k". A single real number r is (r, 0, 0, 0).
+ */
+export function parseQuat(text: string): Quat {
+  return evaluateQuatItems(parseQuatSyntax(text));
+}
+
+/** The syntax of a quaternion: one expression in i, j, k, or its four components. */
+export function parseQuatSyntax(text: string): Expr[] {
+  const items = parseList(text);
+  if (items.length === 1) return items;
+  if (items.length !== 4) {
+    const last = items[items.length - 1]!;
+    throw new InputSyntaxError(
+      `a quaternion needs 4 components (w, x, y, z), but ${items.length} were given`,
+      last.start,
+      last.end,
+    );
+  }
+  return items;
+}
+
+function evaluateQuatItems(items: Expr[]): Quat {
+  if (items.length === 1) return evaluate(items[0]!);
+  const [w, x, y, z] = items.map((e, n) => {
+    const q = evaluate(e);
+    if (!isReal(q)) {
+      fail(
+        `component ${"wxyz"[n]} contains i, j or k: write either (w, x, y, z) or w + xi + yj + zk, not both`,
+        e,
+      );
+    }
+    return q.w;
+  }) as [number, number, number, number];
+  return quat(w, x, y, z);
+}
+
+/** The position of a parse error, for underlining it in the input; undefined for others. */
+export function errorSpan(e: unknown): Located | undefined {
+  return e instanceof InputSyntaxError || e instanceof InputRangeError ? { start: e.start, end: e.end } : undefined;
+}
