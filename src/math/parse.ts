@@ -19,8 +19,8 @@ import { vec3 } from "./vec3";
 
 /** Input longer than this is refused before parsing: nobody types it, and a hostile URL could. */
 export const MAX_INPUT_LENGTH = 500;
-// Deeper nesting than this is refused rather than risking the call stack on hostile input.
-const MAX_DEPTH = 64;
+/** Deeper nesting than this is refused rather than risking the call stack on hostile input. */
+export const MAX_DEPTH = 64;
 
 interface Located {
   readonly start: number;
@@ -56,6 +56,8 @@ type TokenKind = "num" | "name" | "op" | "open" | "close" | "comma" | "end";
 interface Token extends Located {
   readonly kind: TokenKind;
   readonly text: string;
+  /** The characters as typed, for messages: "×" where `text` is "*", "PI" where it is "pi". */
+  readonly source: string;
   /** Whitespace stands right before / right after it: lists are split on that. */
   readonly spaceBefore: boolean;
   readonly spaceAfter: boolean;
@@ -85,6 +87,43 @@ function isSpace(c: string): boolean {
   return /\s/u.test(c);
 }
 
+const CLOSING: Readonly<Record<string, string>> = { "(": ")", "[": "]" };
+
+/** Every bracket must be closed, by its own kind: "(1, 2" and "(1, 2]" are refused here. */
+function checkBrackets(
+  tokens: readonly { kind: TokenKind; text: string; start: number; end: number }[],
+): void {
+  const open: { text: string; start: number; end: number }[] = [];
+  for (const t of tokens) {
+    if (t.kind === "open") open.push(t);
+    else if (t.kind === "close") {
+      const o = open.pop();
+      if (!o) {
+        throw new InputSyntaxError(
+          `"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`,
+          t.start,
+          t.end,
+        );
+      }
+      if (CLOSING[o.text] !== t.text) {
+        throw new InputSyntaxError(
+          `"${t.text}" at character ${t.start + 1} does not match the "${o.text}" at character ${o.start + 1}: close it with "${CLOSING[o.text] ?? ""}"`,
+          t.start,
+          t.end,
+        );
+      }
+    }
+  }
+  const unclosed = open.pop();
+  if (unclosed) {
+    throw new InputSyntaxError(
+      `the "${unclosed.text}" at character ${unclosed.start + 1} is never closed`,
+      unclosed.start,
+      unclosed.end,
+    );
+  }
+}
+
 function tokenize(text: string): Token[] {
   const raw: { kind: TokenKind; text: string; start: number; end: number }[] = [];
   let i = 0;
@@ -95,10 +134,10 @@ function tokenize(text: string): Token[] {
       continue;
     }
     const start = i;
-    const number = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+\-\u2212]?\d+)?/u.exec(text.slice(i));
+    const number = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+\-\u2212\u2013]?\d+)?/u.exec(text.slice(i));
     if (number) {
       i += number[0].length;
-      raw.push({ kind: "num", text: number[0].replace("\u2212", "-"), start, end: i });
+      raw.push({ kind: "num", text: number[0].replace(/[\u2212\u2013]/u, "-"), start, end: i });
       continue;
     }
     if (c === "π") {
@@ -144,14 +183,31 @@ function tokenize(text: string): Token[] {
       raw.push({ kind: "op", text: op, start, end: ++i });
       continue;
     }
-    throw new InputSyntaxError(`the character "${c}" at character ${start + 1} has no meaning here`, start, start + 1);
+    // A whole code point, so that an emoji is not cut in half; its code, in case it is invisible.
+    const ch = String.fromCodePoint(text.codePointAt(i)!);
+    const code = ch.codePointAt(0)!.toString(16).toUpperCase().padStart(4, "0");
+    throw new InputSyntaxError(
+      `the character "${ch}" (U+${code}) at character ${start + 1} has no meaning here`,
+      start,
+      start + ch.length,
+    );
   }
+  checkBrackets(raw);
   const tokens: Token[] = raw.map((t, n) => ({
     ...t,
+    source: text.slice(t.start, t.end),
     spaceBefore: n > 0 && t.start > raw[n - 1]!.end,
     spaceAfter: n + 1 < raw.length && raw[n + 1]!.start > t.end,
   }));
-  tokens.push({ kind: "end", text: "", start: text.length, end: text.length, spaceBefore: false, spaceAfter: false });
+  tokens.push({
+    kind: "end",
+    text: "",
+    source: "",
+    start: text.length,
+    end: text.length,
+    spaceBefore: false,
+    spaceAfter: false,
+  });
   return tokens;
 }
 
@@ -203,11 +259,23 @@ class Parser {
     return this.mode === "spaces" && t.spaceBefore;
   }
 
-  expr(): Expr {
+  /** Counts one level of recursion, refusing more than MAX_DEPTH; `leave` undoes it. */
+  private enter(t: Located): void {
     if (++this.depth > MAX_DEPTH) {
-      const t = this.peek();
-      throw new InputRangeError(`the input nests too deeply (more than ${MAX_DEPTH} levels)`, t.start, t.end);
+      throw new InputRangeError(
+        `the input nests too deeply at character ${t.start + 1} (more than ${MAX_DEPTH} levels)`,
+        t.start,
+        t.end,
+      );
     }
+  }
+
+  private leave(): void {
+    this.depth--;
+  }
+
+  expr(): Expr {
+    this.enter(this.peek());
     let left = this.term();
     for (;;) {
       const t = this.peek();
@@ -218,7 +286,7 @@ class Parser {
       const right = this.term();
       left = { type: "binary", op: t.text, left, right, opStart: t.start, start: left.start, end: right.end };
     }
-    this.depth--;
+    this.leave();
     return left;
   }
 
@@ -233,7 +301,15 @@ class Parser {
       if (t.kind === "op" && (t.text === "*" || t.text === "/")) {
         this.next();
         const right = this.unary();
-        left = { type: "binary", op: t.text, left, right, opStart: t.start, start: left.start, end: right.end };
+        left = {
+          type: "binary",
+          op: t.text,
+          left,
+          right,
+          opStart: t.start,
+          start: left.start,
+          end: right.end,
+        };
         continue;
       }
       // Implicit multiplication: 2π, 3i, √2 k, (1 + i)(1 + j). Not "1 2", which is a typo
@@ -252,11 +328,9 @@ class Parser {
     const t = this.peek();
     if (t.kind === "op" && (t.text === "-" || t.text === "+")) {
       this.next();
-      if (++this.depth > MAX_DEPTH) {
-        throw new InputRangeError(`the input nests too deeply (more than ${MAX_DEPTH} levels)`, t.start, t.end);
-      }
+      this.enter(t);
       const arg = this.unary();
-      this.depth--;
+      this.leave();
       return t.text === "-" ? { type: "neg", arg, start: t.start, end: arg.end } : arg;
     }
     return this.power();
@@ -267,7 +341,9 @@ class Parser {
     const t = this.peek();
     if (t.kind === "op" && t.text === "^") {
       this.next();
+      this.enter(t);
       const exponent = this.unary();
+      this.leave();
       return { type: "pow", base, exponent, start: base.start, end: exponent.end };
     }
     return base;
@@ -277,10 +353,14 @@ class Parser {
     let e = this.primary();
     for (;;) {
       const t = this.peek();
-      if (t.kind === "op" && t.text === "°") {
-        this.next();
-        e = { type: "deg", arg: e, start: e.start, end: t.end };
-      } else if (t.kind === "name" && t.text === "deg") {
+      if ((t.kind === "op" && t.text === "°") || (t.kind === "name" && t.text === "deg")) {
+        if (e.type === "deg") {
+          throw new InputSyntaxError(
+            `"${t.source}" at character ${t.start + 1} comes after an angle that is already in degrees`,
+            t.start,
+            t.end,
+          );
+        }
         this.next();
         e = { type: "deg", arg: e, start: e.start, end: t.end };
       } else if (t.kind === "op" && (t.text === "²" || t.text === "³")) {
@@ -314,7 +394,9 @@ class Parser {
           const open = this.peek();
           if (open.kind !== "open") {
             if (name === "sqrt") {
+              this.enter(t);
               const arg = this.postfix();
+              this.leave();
               return { type: "call", name, arg, start: t.start, end: arg.end };
             }
             throw new InputSyntaxError(
@@ -326,17 +408,21 @@ class Parser {
           const arg = this.bracketed();
           return { type: "call", name, arg, start: t.start, end: arg.end };
         }
-        throw new InputSyntaxError(`"${t.text}" at character ${t.start + 1} must follow a number`, t.start, t.end);
+        throw new InputSyntaxError(
+          `"${t.source}" at character ${t.start + 1} must follow a number`,
+          t.start,
+          t.end,
+        );
       }
       case "op":
         if (t.text === "√") {
+          this.enter(t);
           const arg = this.postfix();
+          this.leave();
           return { type: "call", name: "sqrt", arg, start: t.start, end: arg.end };
         }
         throw new InputSyntaxError(
-          this.pos === 1
-            ? `the input cannot start with "${t.text}"`
-            : `a number is missing before "${t.text}" at character ${t.start + 1}`,
+          `a number is missing before "${t.source}" at character ${t.start + 1}`,
           t.start,
           t.end,
         );
@@ -344,15 +430,34 @@ class Parser {
         this.pos--;
         return this.bracketed();
       case "close":
-        throw new InputSyntaxError(`"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`, t.start, t.end);
-      case "comma":
-        throw new InputSyntaxError(`a number is missing before the "," at character ${t.start + 1}`, t.start, t.end);
-      case "end":
         throw new InputSyntaxError(
-          t.start === 0 ? "nothing was typed" : `the input ends too early: a number is missing at the end`,
+          `"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`,
           t.start,
           t.end,
         );
+      case "comma":
+        throw new InputSyntaxError(
+          `a number is missing before the "," at character ${t.start + 1}`,
+          t.start,
+          t.end,
+        );
+      case "end": {
+        // unwrap() turns the bracket closing the whole input into the end: "(1, )".
+        if (t.text !== "") {
+          throw new InputSyntaxError(
+            `a number is missing before the "${t.text}" at character ${t.start + 1}`,
+            t.start,
+            t.end,
+          );
+        }
+        const before = this.tokens[this.pos - 2];
+        if (!before) throw new InputSyntaxError("nothing was typed", 0, t.start);
+        throw new InputSyntaxError(
+          `the input ends too early: a number is missing after the "${before.source}" at character ${before.start + 1}`,
+          before.start,
+          before.end,
+        );
+      }
     }
   }
 
@@ -364,7 +469,7 @@ class Parser {
       throw new InputSyntaxError(
         close.kind === "end"
           ? `the "${open.text}" at character ${open.start + 1} is never closed`
-          : `expected ")" at character ${close.start + 1}, to close the "${open.text}" at character ${open.start + 1}`,
+          : `expected "${CLOSING[open.text] ?? ")"}" at character ${close.start + 1}, to close the "${open.text}" at character ${open.start + 1}`,
         close.kind === "end" ? open.start : close.start,
         close.kind === "end" ? open.end : close.end,
       );
@@ -421,7 +526,9 @@ export function evaluate(e: Expr): Quat {
       return quat(-a.w, -a.x, -a.y, -a.z);
     }
     case "deg":
-      return quat((real(e.arg, "an angle in degrees") * Math.PI) / 180, 0, 0, 0);
+      // x/180·π, not x·π/180: the product overflows for x near 1e308. Both give the same
+      // doubles for 30°, 45°, 60°, 90°, 180° and the like.
+      return finite(quat((real(e.arg, "an angle in degrees") / 180) * Math.PI, 0, 0, 0), e);
     case "call": {
       const x = real(e.arg, `the argument of ${e.name}`);
       if (e.name === "sqrt") {
@@ -435,12 +542,16 @@ export function evaluate(e: Expr): Quat {
       const n = real(e.exponent, "an exponent");
       const b = evaluate(e.base);
       if (isReal(b)) {
+        if (b.w === 0 && n < 0) fail(`the power at character ${e.start + 1} divides by zero`, e);
         const v = Math.pow(b.w, n);
         if (Number.isNaN(v)) fail(`the power at character ${e.start + 1} has no real value`, e);
         return finite(quat(v, 0, 0, 0), e);
       }
       if (!Number.isInteger(n) || n < 0 || n > 64) {
-        fail(`a quaternion can be raised only to a whole power from 0 to 64 (at character ${e.exponent.start + 1})`, e.exponent);
+        fail(
+          `a quaternion can be raised only to a whole power from 0 to 64 (at character ${e.exponent.start + 1})`,
+          e.exponent,
+        );
       }
       let r = quat(1, 0, 0, 0);
       for (let m = 0; m < n; m++) r = qmul(r, b);
@@ -459,7 +570,11 @@ export function evaluate(e: Expr): Quat {
         case "/": {
           const at = { start: e.opStart, end: e.opStart + 1 };
           // p/q could mean p q⁻¹ or q⁻¹ p, which differ: only real divisors are allowed.
-          if (!isReal(b)) fail(`division by a quaternion at character ${e.opStart + 1} is ambiguous: multiply by its inverse instead`, at);
+          if (!isReal(b))
+            fail(
+              `division by a quaternion at character ${e.opStart + 1} is ambiguous: multiply by its inverse instead`,
+              at,
+            );
           if (b.w === 0) fail(`division by zero at character ${e.opStart + 1}`, at);
           return finite(quat(a.w / b.w, a.x / b.w, a.y / b.w, a.z / b.w), e);
         }
@@ -473,7 +588,11 @@ export function evaluate(e: Expr): Quat {
 function prepare(text: string): Token[] {
   if (typeof text !== "string") throw new InputSyntaxError("expected text", 0, 0);
   if (text.length > MAX_INPUT_LENGTH) {
-    throw new InputRangeError(`the input is too long (${text.length} characters; at most ${MAX_INPUT_LENGTH})`, 0, text.length);
+    throw new InputRangeError(
+      `the input is too long: ${text.length} characters, at most ${MAX_INPUT_LENGTH} (the excess starts at character ${MAX_INPUT_LENGTH + 1})`,
+      MAX_INPUT_LENGTH,
+      text.length,
+    );
   }
   return tokenize(text);
 }
@@ -498,7 +617,8 @@ function unwrap(tokens: Token[]): Token[] {
     else if (t.kind === "close" && --depth === 0) {
       if (n !== tokens.length - 2) return tokens; // "(1+i)(1+j)": the bracket closes early
       const close = tokens[n]!;
-      return [...tokens.slice(1, n), { ...close, kind: "end", text: "" }];
+      // The closing bracket becomes the end, keeping its text for messages such as "(1, )".
+      return [...tokens.slice(1, n), { ...close, kind: "end" }];
     }
   }
   return tokens;
@@ -509,7 +629,9 @@ export function parseList(text: string): Expr[] {
   const all = prepare(text);
   const inner = unwrap(all);
   const commas = hasTopLevel(inner, (t) => t.kind === "comma");
-  const algebraic = inner.some((t) => t.kind === "name" && (t.text === "i" || t.text === "j" || t.text === "k"));
+  const algebraic = inner.some(
+    (t) => t.kind === "name" && (t.text === "i" || t.text === "j" || t.text === "k"),
+  );
   const mode: Mode = commas || algebraic ? "single" : "spaces";
   const parser = new Parser(inner, mode);
   const items: Expr[] = [];
@@ -523,17 +645,65 @@ export function parseList(text: string): Expr[] {
     }
     if (mode === "spaces" && t.spaceBefore) continue;
     if (t.kind === "close") {
-      throw new InputSyntaxError(`"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`, t.start, t.end);
+      throw new InputSyntaxError(
+        `"${t.text}" at character ${t.start + 1} closes a bracket that was never opened`,
+        t.start,
+        t.end,
+      );
     }
     throw new InputSyntaxError(
       t.kind === "num"
         ? `an operator (such as + or *) or a "," is missing before the number at character ${t.start + 1}`
-        : `unexpected "${t.text}" at character ${t.start + 1}`,
+        : `unexpected "${t.source}" at character ${t.start + 1}`,
       t.start,
       t.end,
     );
   }
   return items;
+}
+
+/** Refuses a list of the wrong length, pointing at the extra items or after the last one. */
+function checkCount(items: readonly Expr[], wanted: number, needs: string): void {
+  if (items.length === wanted) return;
+  const last = items[items.length - 1]!;
+  if (items.length > wanted) {
+    const extra = items[wanted]!;
+    const which = items.length - wanted === 1 ? "the extra one starts" : "the extra ones start";
+    throw new InputSyntaxError(
+      `${needs}, but ${items.length} were given: ${which} at character ${extra.start + 1}`,
+      extra.start,
+      last.end,
+    );
+  }
+  throw new InputSyntaxError(
+    `${needs}, but only ${items.length} ${items.length === 1 ? "was" : "were"} given: another is needed after character ${last.end}`,
+    last.start,
+    last.end,
+  );
+}
+
+/** −0 as 0: "−i" is (0, −1, 0, 0), not (−0, −1, −0, −0), which would display as "−0". */
+function plain(v: number): number {
+  return v === 0 ? 0 : v;
+}
+
+/** Whether i, j or k appears in the expression (whatever its value: "0i" and "i·i" count). */
+function mentionsUnit(e: Expr): boolean {
+  switch (e.type) {
+    case "num":
+    case "pi":
+      return false;
+    case "unit":
+      return true;
+    case "neg":
+    case "deg":
+    case "call":
+      return mentionsUnit(e.arg);
+    case "pow":
+      return mentionsUnit(e.base) || mentionsUnit(e.exponent);
+    case "binary":
+      return mentionsUnit(e.left) || mentionsUnit(e.right);
+  }
 }
 
 /**
@@ -542,21 +712,15 @@ export function parseList(text: string): Expr[] {
  */
 export function parseNumber(text: string): number {
   const items = parseList(text);
-  if (items.length !== 1) {
-    const second = items[1]!;
-    throw new InputSyntaxError(`expected one number, but found ${items.length}`, second.start, second.end);
-  }
-  return real(items[0]!, "the value");
+  checkCount(items, 1, "expected one number");
+  return plain(real(items[0]!, "the value"));
 }
 
 /** A vector: "x,y,z", "(1, 2, 3)", "1 0 -1", "√2/2, √2/2, 0". */
 export function parseVec3(text: string): Vec3 {
   const items = parseList(text);
-  if (items.length !== 3) {
-    const last = items[items.length - 1]!;
-    throw new InputSyntaxError(`a vector needs 3 components (x, y, z), but ${items.length} were given`, last.start, last.end);
-  }
-  const [x, y, z] = items.map((e, n) => real(e, `component ${"xyz"[n]}`)) as [number, number, number];
+  checkCount(items, 3, "a vector needs 3 components (x, y, z)");
+  const [x, y, z] = items.map((e, n) => plain(real(e, `component ${"xyz"[n]}`))) as [number, number, number];
   return vec3(x, y, z);
 }
 
@@ -565,40 +729,39 @@ export function parseVec3(text: string): Vec3 {
  * i, j, k such as "0.5 + 0.5i − 0.5j + 0.5k". A single real number r is (r, 0, 0, 0).
  */
 export function parseQuat(text: string): Quat {
-  return evaluateQuatItems(parseQuatSyntax(text));
+  const q = evaluateQuatItems(parseQuatSyntax(text));
+  return quat(plain(q.w), plain(q.x), plain(q.y), plain(q.z));
 }
 
-/** The syntax of a quaternion: one expression in i, j, k, or its four components. */
+/**
+ * The syntax of a quaternion: one expression in i, j, k, or its four components. The two
+ * forms are not mixed: a component that mentions i, j or k is refused, even "0i".
+ */
 export function parseQuatSyntax(text: string): Expr[] {
   const items = parseList(text);
   if (items.length === 1) return items;
-  if (items.length !== 4) {
-    const last = items[items.length - 1]!;
-    throw new InputSyntaxError(
-      `a quaternion needs 4 components (w, x, y, z), but ${items.length} were given`,
-      last.start,
-      last.end,
-    );
-  }
+  checkCount(items, 4, "a quaternion needs 4 components (w, x, y, z)");
+  items.forEach((e, n) => {
+    if (mentionsUnit(e)) {
+      throw new InputSyntaxError(
+        `component ${"wxyz"[n]}, at character ${e.start + 1}, contains i, j or k: write either (w, x, y, z) or w + xi + yj + zk, not both`,
+        e.start,
+        e.end,
+      );
+    }
+  });
   return items;
 }
 
 function evaluateQuatItems(items: Expr[]): Quat {
   if (items.length === 1) return evaluate(items[0]!);
-  const [w, x, y, z] = items.map((e, n) => {
-    const q = evaluate(e);
-    if (!isReal(q)) {
-      fail(
-        `component ${"wxyz"[n]} contains i, j or k: write either (w, x, y, z) or w + xi + yj + zk, not both`,
-        e,
-      );
-    }
-    return q.w;
-  }) as [number, number, number, number];
+  const [w, x, y, z] = items.map((e) => real(e, "a component")) as [number, number, number, number];
   return quat(w, x, y, z);
 }
 
 /** The position of a parse error, for underlining it in the input; undefined for others. */
 export function errorSpan(e: unknown): Located | undefined {
-  return e instanceof InputSyntaxError || e instanceof InputRangeError ? { start: e.start, end: e.end } : undefined;
+  return e instanceof InputSyntaxError || e instanceof InputRangeError
+    ? { start: e.start, end: e.end }
+    : undefined;
 }
