@@ -52,11 +52,17 @@ describe("yaw–pitch–roll (intrinsic Y, X, Z)", () => {
 
   it("fromEuler(toEuler(q)) = ±q just outside the lock, where yaw alone is ill-conditioned", () => {
     fc.assert(
-      fc.property(angle, angle, fc.double({ min: -12, max: -8, noNaN: true }), fc.constantFrom(1, -1), (yaw, roll, e, s) => {
-        const q = fromEuler({ yaw, pitch: s * (Math.PI / 2 - 10 ** e), roll });
-        const r = toEuler(q);
-        expect(Q.sameRotation(fromEuler(r), q, r.locked ? AT_LOCK : CHAIN)).toBe(true);
-      }),
+      fc.property(
+        angle,
+        angle,
+        fc.double({ min: -12, max: -8, noNaN: true }),
+        fc.constantFrom(1, -1),
+        (yaw, roll, e, s) => {
+          const q = fromEuler({ yaw, pitch: s * (Math.PI / 2 - 10 ** e), roll });
+          const r = toEuler(q);
+          expect(Q.sameRotation(fromEuler(r), q, r.locked ? AT_LOCK : CHAIN)).toBe(true);
+        },
+      ),
       { numRuns: RUNS },
     );
   });
@@ -97,7 +103,9 @@ describe("yaw–pitch–roll (intrinsic Y, X, Z)", () => {
   });
 
   it("is locked within the tolerance of ±90° and not one slider step (0.1°) away", () => {
-    expect(toEuler(fromEuler({ yaw: 0, pitch: Math.PI / 2 - LOCK_TOLERANCE / 2, roll: 0.3 })).locked).toBe(true);
+    expect(toEuler(fromEuler({ yaw: 0, pitch: Math.PI / 2 - LOCK_TOLERANCE / 2, roll: 0.3 })).locked).toBe(
+      true,
+    );
     expect(toEuler(fromEuler({ yaw: 0, pitch: 89.9 * deg, roll: 0.3 })).locked).toBe(false);
     expect(toEuler(fromEuler({ yaw: 0, pitch: -89.9 * deg, roll: 0.3 })).locked).toBe(false);
     expect(toEuler(fromEuler({ yaw: 0, pitch: Math.PI / 2 - 1e-6, roll: 0.3 })).locked).toBe(false);

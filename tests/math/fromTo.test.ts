@@ -38,7 +38,7 @@ describe("fromTo, the shortest arc from a to b", () => {
     fc.assert(
       fc.property(vector, vector, (a, b) => {
         const q = Q.fromTo(a, b);
-        expect(Q.norm(q)).toBeCloseTo(1, 15);
+        expect(Math.abs(Q.norm(q) - 1)).toBeLessThan(ROUNDING);
         const v = Q.vectorPart(q);
         expect(V.dot(v, V.normalize(a))).toBeCloseTo(0, 12);
         expect(V.dot(v, V.normalize(b))).toBeCloseTo(0, 12);
@@ -91,7 +91,7 @@ describe("fromTo, the shortest arc from a to b", () => {
       fc.property(vector, (a) => {
         const q = Q.fromTo(a, V.neg(a));
         expect(q.w).toBe(0);
-        expect(V.dot(Q.vectorPart(q), V.normalize(a))).toBeCloseTo(0, 15);
+        expect(Math.abs(V.dot(Q.vectorPart(q), V.normalize(a)))).toBeLessThan(ROUNDING);
         expectClose(Q.rotate(q, V.normalize(a)), V.neg(V.normalize(a)), ROUNDING);
       }),
       { numRuns: RUNS },

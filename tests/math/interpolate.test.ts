@@ -60,6 +60,9 @@ describe("slerp", () => {
   it("agrees with three.js's Quaternion.slerp", () => {
     fc.assert(
       fc.property(unitQuat, unitQuat, tUnit, (p, q, t) => {
+        // Above |p·q| = 0.9995 (arcs under 1.8°) three.js switches to nlerp, which is off
+        // true slerp by up to ~1e-6 there: a comparison would measure three's shortcut.
+        fc.pre(Math.abs(Q.dot(p, q)) < 0.9995);
         const a = new Quaternion(p.x, p.y, p.z, p.w);
         a.slerp(new Quaternion(q.x, q.y, q.z, q.w), t);
         expect(Q.sameRotation(slerp(p, q, t), Q.quat(a.w, a.x, a.y, a.z), 1e-7)).toBe(true);
@@ -126,7 +129,8 @@ describe("lerp and nlerp", () => {
 
   it("nlerp follows slerp's path but not its speed: it runs fast in the middle", () => {
     const q = Q.fromAxisAngle({ x: 0, y: 1, z: 0 }, Math.PI);
-    const step = (f: typeof slerp, t: number) => Q.angleBetween(f(Q.IDENTITY, q, t), f(Q.IDENTITY, q, t + 0.01));
+    const step = (f: typeof slerp, t: number) =>
+      Q.angleBetween(f(Q.IDENTITY, q, t), f(Q.IDENTITY, q, t + 0.01));
     expect(step(nlerp, 0.495)).toBeGreaterThan(1.5 * step(nlerp, 0));
     expect(step(slerp, 0.495)).toBeCloseTo(step(slerp, 0), 12);
     // Same path: at every t the nlerp rotation lies on slerp's great circle.
@@ -177,6 +181,9 @@ describe("fast slerp (Blow, Game Developer, March 2002)", () => {
   it("takes cos α after the short-way flip: fastSlerp(p, q) = fastSlerp(p, −q)", () => {
     fc.assert(
       fc.property(unitQuat, unitQuat, tUnit, (p, q, t) => {
+        // At p·q = 0 both ways are 90° long and the short way is not unique: q and −q then
+        // rightly lead to different paths (p·q rounds to ±0 within a few ulps of that).
+        fc.pre(Math.abs(Q.dot(p, q)) > 1e-12);
         expectClose(fastSlerp(p, Q.neg(q), t), fastSlerp(p, q, t), ROUNDING);
       }),
       { numRuns: RUNS },
@@ -220,7 +227,8 @@ describe("the batch kernels", () => {
     q.set([b.w, b.x, b.y, b.z], 4 * m);
     t[m] = rand();
   }
-  const at = (arr: Float64Array, m: number) => Q.quat(arr[4 * m]!, arr[4 * m + 1]!, arr[4 * m + 2]!, arr[4 * m + 3]!);
+  const at = (arr: Float64Array, m: number) =>
+    Q.quat(arr[4 * m]!, arr[4 * m + 1]!, arr[4 * m + 2]!, arr[4 * m + 3]!);
   const kernels = [
     ["slerpFlat", I.slerpFlat, slerp],
     ["nlerpFlat", I.nlerpFlat, nlerp],
@@ -254,7 +262,9 @@ describe("the batch kernels", () => {
   }
 
   it("refuses arrays too short for the output", () => {
-    expect(() => I.slerpFlat(new Float64Array(8), new Float64Array(4), new Float64Array(8), 0.5)).toThrow(RangeError);
+    expect(() => I.slerpFlat(new Float64Array(8), new Float64Array(4), new Float64Array(8), 0.5)).toThrow(
+      RangeError,
+    );
     expect(() => I.nlerpFlat(new Float64Array(8), p, q, new Float64Array(1))).toThrow(RangeError);
   });
 });

@@ -147,11 +147,14 @@ describe("the algebra of the product", () => {
 describe("normalize and inverse", () => {
   it("normalize gives a unit quaternion in the same direction", () => {
     fc.assert(
-      fc.property(anyQuat.filter((q) => Q.norm(q) > 1e-6), (q) => {
-        const u = Q.normalize(q);
-        expect(Q.norm(u)).toBeCloseTo(1, 15);
-        expectClose(Q.scale(u, Q.norm(q)), q, CHAIN);
-      }),
+      fc.property(
+        anyQuat.filter((q) => Q.norm(q) > 1e-6),
+        (q) => {
+          const u = Q.normalize(q);
+          expect(Math.abs(Q.norm(u) - 1)).toBeLessThan(ROUNDING);
+          expectClose(Q.scale(u, Q.norm(q)), q, CHAIN);
+        },
+      ),
       { numRuns: RUNS },
     );
   });
@@ -172,10 +175,13 @@ describe("normalize and inverse", () => {
 
   it("q q⁻¹ = q⁻¹ q = 1, for non-unit q too", () => {
     fc.assert(
-      fc.property(anyQuat.filter((q) => Q.norm(q) > 1e-3), (q) => {
-        expectClose(mul(q, Q.inverse(q)), Q.IDENTITY, CHAIN);
-        expectClose(mul(Q.inverse(q), q), Q.IDENTITY, CHAIN);
-      }),
+      fc.property(
+        anyQuat.filter((q) => Q.norm(q) > 1e-3),
+        (q) => {
+          expectClose(mul(q, Q.inverse(q)), Q.IDENTITY, CHAIN);
+          expectClose(mul(Q.inverse(q), q), Q.IDENTITY, CHAIN);
+        },
+      ),
       { numRuns: RUNS },
     );
   });
@@ -266,11 +272,15 @@ describe("rotating vectors, p' = q p q⁻¹", () => {
 
   it("equals the vector part of the product q (0, v) q⁻¹", () => {
     fc.assert(
-      fc.property(anyQuat.filter((q) => Q.norm(q) > 1e-3), vector, (q, v) => {
-        const r = mul(mul(q, Q.pure(v)), Q.inverse(q));
-        expect(Math.abs(r.w)).toBeLessThan(1e-11);
-        expectClose(Q.rotate(q, v), Q.vectorPart(r), 1e-11);
-      }),
+      fc.property(
+        anyQuat.filter((q) => Q.norm(q) > 1e-3),
+        vector,
+        (q, v) => {
+          const r = mul(mul(q, Q.pure(v)), Q.inverse(q));
+          expect(Math.abs(r.w)).toBeLessThan(1e-11);
+          expectClose(Q.rotate(q, v), Q.vectorPart(r), 1e-11);
+        },
+      ),
       { numRuns: RUNS },
     );
   });

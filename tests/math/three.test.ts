@@ -17,7 +17,11 @@ describe("agreement with three.js", () => {
   it("mul(p, q) = multiplyQuaternions(p, q)", () => {
     fc.assert(
       fc.property(unitQuat, unitQuat, (p, q) => {
-        expectClose(Q.mul(p, q), fromThree(new Quaternion().multiplyQuaternions(toThree(p), toThree(q))), ROUNDING);
+        expectClose(
+          Q.mul(p, q),
+          fromThree(new Quaternion().multiplyQuaternions(toThree(p), toThree(q))),
+          ROUNDING,
+        );
       }),
       { numRuns: RUNS },
     );
@@ -37,7 +41,11 @@ describe("agreement with three.js", () => {
     fc.assert(
       fc.property(vector, fc.double({ min: -10, max: 10, noNaN: true }), (r, theta) => {
         const n = new Vector3(r.x, r.y, r.z).normalize();
-        expectClose(Q.fromAxisAngle(r, theta), fromThree(new Quaternion().setFromAxisAngle(n, theta)), ROUNDING);
+        expectClose(
+          Q.fromAxisAngle(r, theta),
+          fromThree(new Quaternion().setFromAxisAngle(n, theta)),
+          ROUNDING,
+        );
       }),
       { numRuns: RUNS },
     );
@@ -51,7 +59,9 @@ describe("agreement with three.js", () => {
         const theirs = [e[0], e[4], e[8], e[1], e[5], e[9], e[2], e[6], e[10]] as number[];
         const worst = Math.max(...m.map((v, n) => Math.abs(v - theirs[n]!)));
         if (worst > ROUNDING) throw new Error(`toMat3 differs from three.js by ${worst}`);
-        const back = fromThree(new Quaternion().setFromRotationMatrix(new Matrix4().makeRotationFromQuaternion(toThree(q))));
+        const back = fromThree(
+          new Quaternion().setFromRotationMatrix(new Matrix4().makeRotationFromQuaternion(toThree(q))),
+        );
         if (!Q.sameRotation(fromMat3(m), back, CHAIN)) throw new Error("fromMat3 differs from three.js");
       }),
       { numRuns: RUNS },

@@ -38,7 +38,7 @@ describe("normalize", () => {
     fc.assert(
       fc.property(vector, (a) => {
         const n = V.normalize(a);
-        expect(V.length(n)).toBeCloseTo(1, 15);
+        expect(Math.abs(V.length(n) - 1)).toBeLessThan(ROUNDING);
         expectClose(V.scale(n, V.length(a)), a, 1e-13);
       }),
       { numRuns: RUNS },
@@ -64,15 +64,20 @@ describe("angleBetween and perpendicular", () => {
   it("angleBetween is precise near 0 and π, where acos of the dot product is not", () => {
     const tiny = 1e-9;
     expect(V.angleBetween(V.X_AXIS, V.vec3(Math.cos(tiny), Math.sin(tiny), 0))).toBeCloseTo(tiny, 22);
-    expect(V.angleBetween(V.X_AXIS, V.vec3(-Math.cos(tiny), Math.sin(tiny), 0))).toBeCloseTo(Math.PI - tiny, 15);
+    expect(V.angleBetween(V.X_AXIS, V.vec3(-Math.cos(tiny), Math.sin(tiny), 0))).toBeCloseTo(
+      Math.PI - tiny,
+      15,
+    );
   });
 
   it("perpendicular(a) is a unit vector perpendicular to a, nearest +Y", () => {
     fc.assert(
       fc.property(vector, (a) => {
         const p = V.perpendicular(a);
-        expect(V.length(p)).toBeCloseTo(1, 15);
-        expect(V.dot(p, V.normalize(a))).toBeCloseTo(0, 15);
+        // A few roundings, magnified up to 1/0.43 by the last normalization: ROUNDING, not
+        // the half-ulp that toBeCloseTo(…, 15) asked for and random inputs sometimes missed.
+        expect(Math.abs(V.length(p) - 1)).toBeLessThan(ROUNDING);
+        expect(Math.abs(V.dot(p, V.normalize(a)))).toBeLessThan(ROUNDING);
       }),
       { numRuns: RUNS },
     );
