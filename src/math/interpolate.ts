@@ -59,13 +59,24 @@ export function nlerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions):
  * and q on the unit sphere. Never NaN for identical, nearly identical or antipodal inputs.
  */
 export function slerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptions): Quat {
-  slerpInto(SCRATCH, 0, p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z, t, opts?.shortest !== false);
-  return quat(SCRATCH[0]!, SCRATCH[1]!, SCRATCH[2]!, SCRATCH[3]!);
+  ONE_P[0] = p.w;
+  ONE_P[1] = p.x;
+  ONE_P[2] = p.y;
+  ONE_P[3] = p.z;
+  ONE_Q[0] = q.w;
+  ONE_Q[1] = q.x;
+  ONE_Q[2] = q.y;
+  ONE_Q[3] = q.z;
+  slerpFlat(ONE_OUT, ONE_P, ONE_Q, t, opts);
+  return quat(ONE_OUT[0]!, ONE_OUT[1]!, ONE_OUT[2]!, ONE_OUT[3]!);
 }
 
-// Reused by the value API so that slerp allocates only the Quat it returns; JavaScript
-// runs one call at a time, and nothing holds on to it.
-const SCRATCH = new Float64Array(4);
+// The value API runs the batch kernel on one element, so that the two cannot disagree and
+// slerp allocates only the Quat it returns. JavaScript runs one call at a time, and nothing
+// holds on to these.
+const ONE_P = new Float64Array(4);
+const ONE_Q = new Float64Array(4);
+const ONE_OUT = new Float64Array(4);
 
 /**
  * Blow's correction of t, as the slide intends it: t' = 2k t³ − 3k t² + (1 + k) t with
@@ -102,12 +113,8 @@ export function fastSlerp(p: Quat, q: Quat, t: number, opts?: InterpolationOptio
   return nlerp(p, r, tc, { shortest: false });
 }
 
-/**
- * The one slerp implementation; the value API and the batch kernel both call it, so
- * they cannot disagree. Writes 4 numbers at out[o…o+3]. All inputs are read before
- * anything is written, so `out` may alias the input arrays.
- */
-function slerpInto(
+/** The long way, d < 0 (only with shortest: false, so not worth the boxing cost above). */
+function slerpLongInto(
   out: Float64Array,
   o: number,
   pw: number,
@@ -118,48 +125,13 @@ function slerpInto(
   qx: number,
   qy: number,
   qz: number,
+  d: number,
   t: number,
-  shortest: boolean,
 ): void {
-  let d = pw * qw + px * qx + py * qy + pz * qz;
-  if (shortest && d < 0) {
-    d = -d;
-    qw = -qw;
-    qx = -qx;
-    qy = -qy;
-    qz = -qz;
-  }
-  if (d >= 0) {
-    const sinSq = 1 - d * d;
-    if (sinSq > SLERP_MIN_SIN_SQ) {
-      const sinA = Math.sqrt(sinSq);
-      const alpha = Math.atan2(sinA, d);
-      const inv = 1 / sinA;
-      const a = Math.sin((1 - t) * alpha) * inv;
-      const b = Math.sin(t * alpha) * inv;
-      out[o] = a * pw + b * qw;
-      out[o + 1] = a * px + b * qx;
-      out[o + 2] = a * py + b * qy;
-      out[o + 3] = a * pz + b * qz;
-      return;
-    }
-    // α < 1.5e-8: nlerp, exact to O(α³).
-    const s = 1 - t;
-    const w = s * pw + t * qw;
-    const x = s * px + t * qx;
-    const y = s * py + t * qy;
-    const z = s * pz + t * qz;
-    const inv = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
-    out[o] = w * inv;
-    out[o + 1] = x * inv;
-    out[o + 2] = y * inv;
-    out[o + 3] = z * inv;
-    return;
-  }
-  // Only the long way (shortest: false) gets here. Near α = π, 1 − d² and the two large,
-  // nearly opposite terms of the textbook formula cancel, so the arc is built instead
-  // from p and the unit part u of q perpendicular to p: p cos(tα) + u sin(tα). Where q
-  // has no such part (q = −p), u = p·i = (−x, w, z, −y), a full turn about p's own x.
+  // Near α = π, 1 − d² and the two large, nearly opposite terms of the textbook formula
+  // cancel, so the arc is built instead from p and the unit part u of q perpendicular to p:
+  // p cos(tα) + u sin(tα). Where q has no such part (q = −p), u = p·i = (−x, w, z, −y), a
+  // full turn about p's own x.
   let uw = qw - d * pw;
   let ux = qx - d * px;
   let uy = qy - d * py;
@@ -207,24 +179,61 @@ export function slerpFlat(
   t: TArray,
   opts?: InterpolationOptions,
 ): Float64Array {
+  // The one slerp implementation (the value API runs it too). It is written out in the
+  // loop rather than called per element because V8 did not inline such a call, and every
+  // double passed to a call that is not inlined is boxed on the heap: that made the kernel
+  // 3× slower. Every input of an element is read before its output is written, so `out`
+  // may alias p or q.
   const n = countOf(out, p, q, t);
   const shortest = opts?.shortest !== false;
   const scalar = typeof t === "number";
   for (let i = 0, j = 0; i < n; i++, j += 4) {
-    slerpInto(
-      out,
-      j,
-      p[j]!,
-      p[j + 1]!,
-      p[j + 2]!,
-      p[j + 3]!,
-      q[j]!,
-      q[j + 1]!,
-      q[j + 2]!,
-      q[j + 3]!,
-      scalar ? t : t[i]!,
-      shortest,
-    );
+    const t0 = scalar ? t : t[i]!;
+    const pw = p[j]!;
+    const px = p[j + 1]!;
+    const py = p[j + 2]!;
+    const pz = p[j + 3]!;
+    let qw = q[j]!;
+    let qx = q[j + 1]!;
+    let qy = q[j + 2]!;
+    let qz = q[j + 3]!;
+    let d = pw * qw + px * qx + py * qy + pz * qz;
+    if (shortest && d < 0) {
+      d = -d;
+      qw = -qw;
+      qx = -qx;
+      qy = -qy;
+      qz = -qz;
+    }
+    if (d >= 0) {
+      const sinSq = 1 - d * d;
+      if (sinSq > SLERP_MIN_SIN_SQ) {
+        // acos and sin rather than atan2(√(1 − d²), d): the same angle from the same d, at
+        // two thirds of the cost, and sin α taken of α itself keeps t = 0 and 1 exact.
+        const alpha = Math.acos(d);
+        const inv = 1 / Math.sin(alpha);
+        const a = Math.sin((1 - t0) * alpha) * inv;
+        const b = Math.sin(t0 * alpha) * inv;
+        out[j] = a * pw + b * qw;
+        out[j + 1] = a * px + b * qx;
+        out[j + 2] = a * py + b * qy;
+        out[j + 3] = a * pz + b * qz;
+        continue;
+      }
+      // α < 1.5e-8: nlerp, exact to O(α³).
+      const s = 1 - t0;
+      const w = s * pw + t0 * qw;
+      const x = s * px + t0 * qx;
+      const y = s * py + t0 * qy;
+      const z = s * pz + t0 * qz;
+      const inv = 1 / Math.sqrt(w * w + x * x + y * y + z * z);
+      out[j] = w * inv;
+      out[j + 1] = x * inv;
+      out[j + 2] = y * inv;
+      out[j + 3] = z * inv;
+      continue;
+    }
+    slerpLongInto(out, j, pw, px, py, pz, qw, qx, qy, qz, d, t0);
   }
   return out;
 }
@@ -314,7 +323,8 @@ function chordFlat(
     const nn = w * w + x * x + y * y + z * z;
     if (nn < NLERP_MIN_NORM_SQ) {
       // Antipodal on the long way, at the chord's midpoint: see the module comment.
-      slerpInto(out, j, pw, px, py, pz, qw, qx, qy, qz, tt, false);
+      // (|lerp| that small needs q ≈ −p, so d ≈ −1 here.)
+      slerpLongInto(out, j, pw, px, py, pz, qw, qx, qy, qz, d, tt);
       continue;
     }
     const inv = 1 / Math.sqrt(nn);
