@@ -26,5 +26,5 @@ export default tseslint.config(
       "no-restricted-globals": ["error", "window", "document", "navigator", "localStorage"],
     },
   },
-  { files: ["**/*.js"], extends: [tseslint.configs.disableTypeChecked] },
+  { files: ["**/*.js", "**/*.mjs"], extends: [tseslint.configs.disableTypeChecked] },
 );

@@ -1,0 +1,204 @@
+/**
+ * Every widget a lesson may place, with the attributes it accepts: the one list that the
+ * build checks lesson Markdown against, that embed.html checks ?widget= against, and that
+ * widgets read their starting state and URL state through. Pure data and parsing, no DOM,
+ * so that the build (Node) and the pages share it.
+ *
+ * One value format everywhere, in attributes and URLs alike: quaternions as parseQuat's
+ * text (w first), vectors as x,y,z, angles in degrees, booleans as true/false (or, in an
+ * attribute, present/absent).
+ */
+import { parseNumber, parseQuat, parseVec3 } from "../math/parse";
+import type { Quat } from "../math/quat";
+import type { Vec3 } from "../math/vec3";
+
+export type AttrSpec =
+  | { readonly type: "quat"; readonly default: string; readonly doc: string }
+  | { readonly type: "vec3"; readonly default: string; readonly doc: string; readonly nonZero?: boolean }
+  | {
+      readonly type: "angle" | "number";
+      readonly default: string;
+      readonly doc: string;
+      readonly min?: number;
+      readonly max?: number;
+    }
+  | { readonly type: "boolean"; readonly default: "true" | "false"; readonly doc: string }
+  | {
+      readonly type: "enum";
+      readonly values: readonly string[];
+      readonly default: string;
+      readonly doc: string;
+    };
+
+export interface WidgetSpec {
+  /** Shown as the widget's heading and in embed.html's list. */
+  readonly title: string;
+  /** What the widget shows, in words: the text a reader gets before (or without) the script. */
+  readonly description: string;
+  /** Draws with WebGL (three.js): the page then loads three.js, and needs a WebGL fallback. */
+  readonly needs3d: boolean;
+  readonly attributes: Readonly<Record<string, AttrSpec>>;
+}
+
+const angle = (def: number, doc: string, min = -360, max = 360): AttrSpec => ({
+  type: "angle",
+  default: String(def),
+  doc,
+  min,
+  max,
+});
+
+export const WIDGETS = {
+  "complex-plane": {
+    title: "The complex plane",
+    description:
+      "Two complex numbers z and w that you can drag, with their sum, their product and the conjugate of z drawn live, and a shape turned by e^{iθ}.",
+    needs3d: false,
+    attributes: {
+      z: { type: "vec3", default: "1,0.5,0", doc: "z as re,im,0 — the third component is ignored" },
+      w: { type: "vec3", default: "0.6,0.8,0", doc: "w as re,im,0" },
+      theta: angle(30, "the angle of e^{iθ} that turns the shape, in degrees"),
+      snap: { type: "boolean", default: "false", doc: "snap to the unit circle and to round angles" },
+    },
+  },
+  "hamilton-table": {
+    title: "Hamilton's multiplication table",
+    description:
+      "The products of 1, i, j and k, row times column, with the cyclic rule ij = k, jk = i, ki = j.",
+    needs3d: false,
+    attributes: {
+      row: { type: "enum", values: ["1", "i", "j", "k"], default: "i", doc: "the highlighted row" },
+      col: { type: "enum", values: ["1", "i", "j", "k"], default: "j", doc: "the highlighted column" },
+    },
+  },
+  "quat-calculator": {
+    title: "Quaternion calculator",
+    description:
+      "Type two quaternions p and q and see p + q, pq, qp, the conjugate, the norm and the inverse.",
+    needs3d: false,
+    attributes: {
+      p: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "the first operand, w first" },
+      q: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "the second operand, w first" },
+      op: {
+        type: "enum",
+        values: ["add", "mul", "conj", "norm", "inverse"],
+        default: "mul",
+        doc: "the operation shown first",
+      },
+    },
+  },
+  "exercise-product": {
+    title: "Exercise 1: q1 q2 and q2 q1",
+    description:
+      "Compute q1q2 and q2q1 for q1 = (√2/2, 0, 0, √2/2) and q2 = (√2/2, 0, √2/2, 0), then check your answers.",
+    needs3d: false,
+    attributes: {
+      q1: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "q1, w first" },
+      q2: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "q2, w first" },
+    },
+  },
+  "axis-angle": {
+    title: "Axis and angle",
+    description:
+      "A rotation quaternion built from an axis and an angle, (cos θ/2, sin θ/2 · axis), applied to a model.",
+    needs3d: true,
+    attributes: {
+      axis: { type: "vec3", default: "0,0,1", doc: "the rotation axis (normalized for you)", nonZero: true },
+      angle: angle(90, "the rotation angle θ, in degrees", -720, 720),
+    },
+  },
+  "rotate-vector": {
+    title: "Rotating a vector: p′ = q p q⁻¹",
+    description: "A vector p turned by a quaternion q, step by step through the product q p q⁻¹.",
+    needs3d: true,
+    attributes: {
+      q: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "the rotation, w first" },
+      p: { type: "vec3", default: "1,0,0", doc: "the vector to turn" },
+    },
+  },
+  "compose-order": {
+    title: "Composition order",
+    description:
+      "Two rotations applied one after the other, in both orders: q2 q1 first applies q1, then q2.",
+    needs3d: true,
+    attributes: {
+      q1: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "the first rotation, w first" },
+      q2: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "the second rotation, w first" },
+    },
+  },
+  "shortest-arc": {
+    title: "The shortest arc between two vectors",
+    description: "The unit quaternion that turns the direction of a onto that of b by the shortest arc.",
+    needs3d: true,
+    attributes: {
+      a: { type: "vec3", default: "1,0,0", doc: "the start direction", nonZero: true },
+      b: { type: "vec3", default: "0,1,0", doc: "the target direction", nonZero: true },
+    },
+  },
+  "gimbal-lock": {
+    title: "Gimbal lock",
+    description:
+      "Three nested gimbals (yaw about Y outermost, then pitch about X, then roll about Z). At pitch ±90° two rings line up and a degree of freedom is lost.",
+    needs3d: true,
+    attributes: {
+      yaw: angle(0, "yaw about Y, in degrees"),
+      pitch: angle(0, "pitch about X, in degrees"),
+      roll: angle(0, "roll about Z, in degrees"),
+    },
+  },
+  "slerp-sphere": {
+    title: "lerp, slerp and fast slerp on the sphere",
+    description: "The paths of lerp, slerp and fast slerp between two orientations, side by side, with t.",
+    needs3d: true,
+    attributes: {
+      p: { type: "quat", default: "1,0,0,0", doc: "the start orientation, w first" },
+      q: { type: "quat", default: "(√2/2, √2/2, 0, 0)", doc: "the end orientation, w first" },
+      t: { type: "number", default: "0.5", doc: "the interpolation parameter", min: 0, max: 1 },
+      shortest: { type: "boolean", default: "true", doc: "take the short way (negate q when p·q < 0)" },
+    },
+  },
+} as const satisfies Readonly<Record<string, WidgetSpec>>;
+
+export type WidgetName = keyof typeof WIDGETS;
+
+export function isWidgetName(name: string): name is WidgetName {
+  return Object.hasOwn(WIDGETS, name);
+}
+
+export type AttrValue = Quat | Vec3 | number | boolean | string;
+
+/**
+ * Reads one attribute or URL value by its spec. Throws an Error whose message says what is
+ * wrong, in words a lesson author or a student can act on; never returns a non-finite number.
+ * Angles are returned in degrees, as written: widgets convert to radians for the math.
+ */
+export function parseAttr(spec: AttrSpec, text: string): AttrValue {
+  switch (spec.type) {
+    case "quat":
+      return parseQuat(text);
+    case "vec3": {
+      const v = parseVec3(text);
+      if (spec.nonZero === true && v.x === 0 && v.y === 0 && v.z === 0) {
+        throw new RangeError("the zero vector has no direction: give a non-zero vector");
+      }
+      return v;
+    }
+    case "angle":
+    case "number": {
+      // "90°" would be read as radians by parseNumber: an angle here is degrees already.
+      if (spec.type === "angle" && /°|deg/u.test(text)) text = text.replace(/°|deg/gu, "");
+      const n = parseNumber(text);
+      const min = spec.min ?? -Infinity;
+      const max = spec.max ?? Infinity;
+      if (n < min || n > max) throw new RangeError(`${n} is outside ${min}…${max}`);
+      return n;
+    }
+    case "boolean":
+      if (text === "" || text === "true") return true;
+      if (text === "false") return false;
+      throw new SyntaxError(`"${text.slice(0, 40)}" is not true or false`);
+    case "enum":
+      if (spec.values.includes(text)) return text;
+      throw new SyntaxError(`"${text.slice(0, 40)}" is not one of ${spec.values.join(", ")}`);
+  }
+}

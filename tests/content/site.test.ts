@@ -1,0 +1,137 @@
+/**
+ * The whole site as the build renders it: the eight lessons of the issue, with their widgets,
+ * their wishes and their errata, and pages that are safe to serve from any sub-path.
+ */
+import { fileURLToPath } from "node:url";
+import { describe, expect, it } from "vitest";
+import { ERRATA } from "../../src/content/errata";
+import { loadSite } from "../../src/content/site";
+import { CSP } from "../../src/content/templates";
+
+const root = fileURLToPath(new URL("../..", import.meta.url));
+const site = loadSite(root);
+const pages = [...site.files.entries()].map(([path, render]) => ({ path, html: render() }));
+
+describe("the lessons", () => {
+  it("are the eight of the issue, in order", () => {
+    expect(site.lessons.map((l) => l.slug)).toEqual([
+      "01-complex-numbers",
+      "02-quaternion-algebra",
+      "03-rotation-quaternions",
+      "04-rotating-vectors",
+      "05-shortest-arc",
+      "06-gimbal-lock",
+      "07-interpolation",
+      "08-conclusions",
+    ]);
+  });
+
+  it("each has a title, a summary, learning goals and sections", () => {
+    for (const l of site.lessons) {
+      expect(l.doc.meta.title.length, l.slug).toBeGreaterThan(5);
+      expect(l.doc.meta.summary.length, l.slug).toBeGreaterThan(20);
+      expect(l.doc.meta.goals.length, l.slug).toBeGreaterThanOrEqual(2);
+      expect(l.doc.sections.length, l.slug).toBeGreaterThanOrEqual(3);
+    }
+  });
+
+  it("place the widgets the issue lists for them", () => {
+    const uses = Object.fromEntries(
+      site.lessons.map((l) => [l.slug, new Set(l.doc.widgets.map((w) => w.name))]),
+    );
+    const expected: Record<string, string[]> = {
+      "01-complex-numbers": ["complex-plane"],
+      "02-quaternion-algebra": ["hamilton-table", "quat-calculator", "exercise-product"],
+      "03-rotation-quaternions": ["axis-angle"],
+      "04-rotating-vectors": ["rotate-vector", "compose-order"],
+      "05-shortest-arc": ["shortest-arc"],
+      "06-gimbal-lock": ["gimbal-lock"],
+      "07-interpolation": ["slerp-sphere"],
+    };
+    for (const [slug, names] of Object.entries(expected)) {
+      for (const name of names) expect(uses[slug]?.has(name), `${slug} places <${name}>`).toBe(true);
+    }
+  });
+
+  it("fulfil the four wishes where the lecture does: compact 3, calculation 2 and 4, composition 4, interpolation 7", () => {
+    const by = (wish: string) =>
+      site.lessons
+        .filter((l) => (l.doc.meta.wishes as readonly string[]).includes(wish))
+        .map((l) => l.number);
+    expect(by("compact")).toEqual([3]);
+    expect(by("calculation")).toEqual([2, 4]);
+    expect(by("composition")).toEqual([4]);
+    expect(by("interpolation")).toEqual([7]);
+  });
+
+  it("are 3D exactly where a 3D widget is", () => {
+    expect(site.lessons.filter((l) => l.needs3d).map((l) => l.number)).toEqual([3, 4, 5, 6, 7]);
+  });
+
+  it("carry speaker notes for the presenter view", () => {
+    for (const l of site.lessons) {
+      const withNotes = l.doc.sections.filter((s) => s.notesHtml !== "").length;
+      expect(withNotes, l.slug).toBeGreaterThanOrEqual(Math.ceil(l.doc.sections.length / 2));
+    }
+  });
+});
+
+describe("the errata", () => {
+  it("are all placed in their own lesson", () => {
+    for (const e of ERRATA) {
+      const lesson = site.lessons.find((l) => l.slug === e.lesson);
+      expect(lesson?.doc.errata, e.id).toContain(e.id);
+    }
+  });
+
+  it("all appear on the errata page", () => {
+    const errata = pages.find((p) => p.path === "errata.html")!.html;
+    for (const e of ERRATA) expect(errata).toContain(`id="erratum-${e.id}"`);
+  });
+});
+
+describe("every page", () => {
+  it("carries the Content-Security-Policy", () => {
+    for (const p of pages)
+      expect(p.html, p.path).toContain(`http-equiv="Content-Security-Policy" content="${CSP}"`);
+  });
+
+  it("has no formula left untypeset", () => {
+    for (const p of pages) {
+      const text = p.html
+        .replace(/<script[\s\S]*?<\/script>/gu, "")
+        .replace(/<code>[\s\S]*?<\/code>|<pre[\s\S]*?<\/pre>/gu, "");
+      expect(text.match(/\$[^$\s][^$]*\$/u)?.[0], p.path).toBeUndefined();
+    }
+  });
+
+  it("loads nothing from elsewhere, and opens outside references apart", () => {
+    for (const p of pages) {
+      for (const [, src] of p.html.matchAll(/\ssrc="([^"]*)"/gu))
+        expect(src, p.path).not.toMatch(/^(?:[a-z]+:|\/\/)/iu);
+      for (const [tag] of p.html.matchAll(/<(?:a|link)\s[^>]*href="(?:[a-z]+:|\/\/)[^"]*"[^>]*>/giu)) {
+        if (tag.includes('href="mailto:')) continue;
+        expect(tag, p.path).toMatch(
+          /^<a [^>]*href="https?:\/\/[^"]*" rel="external noopener noreferrer" target="_blank"/u,
+        );
+      }
+    }
+  });
+
+  it("has exactly one h1 and a main landmark", () => {
+    for (const p of pages) {
+      expect(p.html.match(/<h1[\s>]/gu)?.length, p.path).toBe(1);
+      expect(p.html.match(/<main[\s>]/gu)?.length, p.path).toBe(1);
+    }
+  });
+
+  it("has unique element ids", () => {
+    for (const p of pages) {
+      const ids = [...p.html.replace(/<svg[\s\S]*?<\/svg>/gu, "").matchAll(/\sid="([^"]+)"/gu)].map(
+        (m) => m[1]!,
+      );
+      const dup = ids.filter((id, i) => ids.indexOf(id) !== i);
+      expect(dup, p.path).toEqual([]);
+    }
+  });
+});
