@@ -1,0 +1,50 @@
+/**
+ * The course map's live parts: each lesson card says whether the student has visited it,
+ * and the four wishes tick off as the lessons that fulfil them are visited. Progress comes
+ * from the one store, progress.ts; the cards and wishes are rendered at build time.
+ */
+import type { Progress } from "./progress";
+import { read, subscribe } from "./progress";
+
+export interface WishState {
+  readonly done: boolean;
+  /** For a screen reader and the sighted alike: "done", "1 of 2 lessons", "not yet". */
+  readonly label: string;
+}
+
+/** A wish is fulfilled once every lesson that fulfils it has been visited. */
+export function wishState(lessons: readonly string[], progress: Progress): WishState {
+  const seen = lessons.filter((slug) => Object.hasOwn(progress.visited, slug)).length;
+  if (lessons.length > 0 && seen === lessons.length) return { done: true, label: "done" };
+  if (seen === 0) return { done: false, label: "not yet" };
+  return { done: false, label: `${seen} of ${lessons.length} lessons` };
+}
+
+export function visitedLabel(iso: string | undefined, locale?: string): string {
+  if (iso === undefined) return "Not visited yet";
+  const date = new Date(iso);
+  return `Visited on ${date.toLocaleDateString(locale, { day: "numeric", month: "short", year: "numeric" })}`;
+}
+
+function show(progress: Progress): void {
+  for (const el of document.querySelectorAll<HTMLElement>("[data-progress-for]")) {
+    const slug = el.dataset.progressFor ?? "";
+    const iso = Object.hasOwn(progress.visited, slug) ? progress.visited[slug] : undefined;
+    el.textContent = visitedLabel(iso);
+    el.closest(".lesson-card")?.toggleAttribute("data-visited", iso !== undefined);
+  }
+  for (const li of document.querySelectorAll<HTMLElement>(".wish[data-lessons]")) {
+    const lessons = (li.dataset.lessons ?? "").split(" ").filter((s) => s !== "");
+    const state = wishState(lessons, progress);
+    li.toggleAttribute("data-done", state.done);
+    const label = li.querySelector(".wish-state");
+    if (label) label.textContent = state.label;
+  }
+}
+
+export function setupCourseMap(): void {
+  if (!document.body.classList.contains("page-map")) return;
+  show(read());
+  // Another tab finishing a lesson updates this one too.
+  subscribe(show);
+}

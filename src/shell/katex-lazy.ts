@@ -1,0 +1,37 @@
+/**
+ * Pages ship their formulas rendered at build time; KaTeX's script is only needed when a
+ * live readout changes, so it is loaded then, once, and shared by every widget.
+ */
+import type { KatexOptions } from "katex";
+
+type Render = (tex: string, el: HTMLElement, options: KatexOptions) => void;
+
+let loading: Promise<Render> | undefined;
+
+function load(): Promise<Render> {
+  loading ??= import("katex").then((m) => m.default.render.bind(m.default) as Render);
+  return loading;
+}
+
+/**
+ * Renders `tex` into `el`. Until KaTeX has loaded (or if it cannot load), the element
+ * shows `fallback` as plain text, so the readout is never empty or stale.
+ */
+export async function renderTex(
+  el: HTMLElement,
+  tex: string,
+  displayMode = false,
+  fallback?: string,
+): Promise<void> {
+  if (fallback !== undefined && !el.hasChildNodes()) el.textContent = fallback;
+  // Tag each request so that a slow, earlier render cannot overwrite a later one.
+  const ticket = String(Number(el.dataset.texTicket ?? "0") + 1);
+  el.dataset.texTicket = ticket;
+  try {
+    const render = await load();
+    if (el.dataset.texTicket !== ticket) return;
+    render(tex, el, { displayMode, throwOnError: false, output: "htmlAndMathml" });
+  } catch {
+    if (el.dataset.texTicket === ticket) el.textContent = fallback ?? tex;
+  }
+}

@@ -1,0 +1,134 @@
+/**
+ * The one store of the student's progress, `localStorage["rotations.progress.v1"]`:
+ * `{ visited: { [slug]: isoDate }, exercises: { [id]: { score, max, at } } }`.
+ * Whatever is stored there (another app's data, a hand edit, a half-written value) is read
+ * as far as it is valid; the rest is treated as no progress, never as an error.
+ */
+
+export const STORAGE_KEY = "rotations.progress.v1";
+
+export interface ExerciseResult {
+  readonly score: number;
+  readonly max: number;
+  /** ISO date-time of the attempt. */
+  readonly at: string;
+}
+
+export interface Progress {
+  readonly visited: Readonly<Record<string, string>>;
+  readonly exercises: Readonly<Record<string, ExerciseResult>>;
+}
+
+export type Listener = (progress: Progress) => void;
+
+/** Ids and slugs longer than this are not ours. */
+const MAX_ID_LENGTH = 200;
+
+function isRecord(v: unknown): v is Record<string, unknown> {
+  return typeof v === "object" && v !== null && !Array.isArray(v);
+}
+
+function isIsoDate(v: unknown): v is string {
+  return typeof v === "string" && v.length <= 40 && !Number.isNaN(Date.parse(v));
+}
+
+function validId(id: string): boolean {
+  return id.length > 0 && id.length <= MAX_ID_LENGTH;
+}
+
+function parseExercise(v: unknown): ExerciseResult | undefined {
+  if (!isRecord(v)) return undefined;
+  const { score, max, at } = v;
+  if (typeof score !== "number" || typeof max !== "number" || !isIsoDate(at)) return undefined;
+  if (!Number.isFinite(score) || !Number.isFinite(max) || max <= 0 || score < 0 || score > max)
+    return undefined;
+  return { score, max, at };
+}
+
+export function emptyProgress(): Progress {
+  return { visited: {}, exercises: {} };
+}
+
+/** The stored text as progress, keeping every valid entry and dropping the rest. */
+export function parseProgress(text: string | null): Progress {
+  if (text === null) return emptyProgress();
+  let data: unknown;
+  try {
+    data = JSON.parse(text);
+  } catch {
+    return emptyProgress();
+  }
+  if (!isRecord(data)) return emptyProgress();
+  // fromEntries defines own properties, so a key such as "__proto__" stays a plain key.
+  const visited = isRecord(data.visited)
+    ? Object.fromEntries(Object.entries(data.visited).filter(([k, v]) => validId(k) && isIsoDate(v)))
+    : {};
+  const exercises = isRecord(data.exercises)
+    ? Object.fromEntries(
+        Object.entries(data.exercises).flatMap(([k, v]) => {
+          const r = validId(k) ? parseExercise(v) : undefined;
+          return r ? [[k, r] as const] : [];
+        }),
+      )
+    : {};
+  return { visited, exercises } as Progress;
+}
+
+function storage(): Storage | undefined {
+  try {
+    return window.localStorage;
+  } catch {
+    // Blocked storage (a sandboxed LMS frame, strict privacy settings) means no progress kept.
+    return undefined;
+  }
+}
+
+const listeners = new Set<Listener>();
+
+export function read(): Progress {
+  try {
+    return parseProgress(storage()?.getItem(STORAGE_KEY) ?? null);
+  } catch {
+    return emptyProgress();
+  }
+}
+
+function write(progress: Progress): void {
+  try {
+    storage()?.setItem(STORAGE_KEY, JSON.stringify(progress));
+  } catch {
+    // A full or refused store: the page still works, only the record is lost.
+  }
+  for (const listener of listeners) listener(progress);
+}
+
+export function visit(slug: string, now: Date = new Date()): void {
+  if (!validId(slug)) return;
+  const p = read();
+  write({ ...p, visited: Object.fromEntries([...Object.entries(p.visited), [slug, now.toISOString()]]) });
+}
+
+export function recordExercise(id: string, score: number, max: number, now: Date = new Date()): void {
+  const result = parseExercise({ score, max, at: now.toISOString() });
+  if (!validId(id) || !result) return;
+  const p = read();
+  write({ ...p, exercises: Object.fromEntries([...Object.entries(p.exercises), [id, result]]) });
+}
+
+let listeningToOtherTabs = false;
+
+/** Calls `listener` after every change, here or in another tab. Returns the unsubscribe. */
+export function subscribe(listener: Listener): () => void {
+  listeners.add(listener);
+  if (!listeningToOtherTabs && typeof window !== "undefined") {
+    listeningToOtherTabs = true;
+    window.addEventListener("storage", (e) => {
+      if (e.key !== STORAGE_KEY && e.key !== null) return;
+      const p = read();
+      for (const l of listeners) l(p);
+    });
+  }
+  return () => {
+    listeners.delete(listener);
+  };
+}

@@ -1,0 +1,69 @@
+/** The lesson's sections (`section.lesson-section`), shared by presentation and presenter view. */
+
+export function lessonSections(root: ParentNode = document): HTMLElement[] {
+  return [...root.querySelectorAll<HTMLElement>("section.lesson-section")].filter((s) => s.id !== "");
+}
+
+export function sectionTitle(section: HTMLElement | undefined): string {
+  const h = section?.querySelector("h1, h2");
+  return h?.textContent.trim() ?? "";
+}
+
+export function indexOfSection(sections: readonly HTMLElement[], id: string | undefined): number {
+  const i = id === undefined ? -1 : sections.findIndex((s) => s.id === id);
+  return Math.max(0, i);
+}
+
+/** Shows only `sections[index]` (class is-current, the others hidden). */
+export function showOnly(sections: readonly HTMLElement[], index: number): void {
+  sections.forEach((s, i) => {
+    const current = i === index;
+    s.classList.toggle("is-current", current);
+    s.hidden = !current;
+  });
+}
+
+export function showAll(sections: readonly HTMLElement[]): void {
+  for (const s of sections) {
+    s.classList.remove("is-current");
+    s.hidden = false;
+  }
+}
+
+export function pageSlug(): string {
+  return document.body.dataset.page ?? "";
+}
+
+export const CHANNEL_NAME = "rotations-present";
+
+export interface GotoMessage {
+  readonly type: "goto";
+  readonly page: string;
+  readonly section: string;
+}
+
+/** A message from the channel, if it is a well-formed goto; anything else is dropped. */
+export function parseGoto(data: unknown): GotoMessage | undefined {
+  if (typeof data !== "object" || data === null) return undefined;
+  const { type, page, section } = data as Record<string, unknown>;
+  if (type !== "goto" || typeof page !== "string" || typeof section !== "string") return undefined;
+  return { type, page, section };
+}
+
+/**
+ * `{ type: "where", page }`: sent by a presenter view as it opens, so that it follows the
+ * projected window rather than dragging it back to the section in its own URL.
+ */
+export function isWhereMessage(data: unknown, page: string): boolean {
+  if (typeof data !== "object" || data === null) return false;
+  const { type, page: p } = data as Record<string, unknown>;
+  return type === "where" && p === page;
+}
+
+export function openChannel(): BroadcastChannel | undefined {
+  try {
+    return typeof BroadcastChannel === "function" ? new BroadcastChannel(CHANNEL_NAME) : undefined;
+  } catch {
+    return undefined;
+  }
+}

@@ -1,0 +1,74 @@
+/**
+ * `<html data-theme="light|dark|projector">`; without it the page follows
+ * prefers-color-scheme. `?theme=` wins for this visit (a projected link), then the choice
+ * stored by the toolbar control.
+ */
+
+export const THEMES = ["light", "dark", "projector"] as const;
+export type Theme = (typeof THEMES)[number];
+export const THEME_KEY = "rotations.theme";
+
+export function isTheme(v: unknown): v is Theme {
+  return typeof v === "string" && (THEMES as readonly string[]).includes(v);
+}
+
+/** The theme to apply, or undefined to follow the system. Invalid values count as absent. */
+export function resolveTheme(fromUrl: string | undefined, stored: string | null): Theme | undefined {
+  if (isTheme(fromUrl)) return fromUrl;
+  if (isTheme(stored)) return stored;
+  return undefined;
+}
+
+function readStored(): string | null {
+  try {
+    return localStorage.getItem(THEME_KEY);
+  } catch {
+    return null;
+  }
+}
+
+function store(theme: Theme | undefined): void {
+  try {
+    if (theme) localStorage.setItem(THEME_KEY, theme);
+    else localStorage.removeItem(THEME_KEY);
+  } catch {
+    // Without storage the choice lasts for this page only.
+  }
+}
+
+export function applyTheme(theme: Theme | undefined): void {
+  if (theme) document.documentElement.dataset.theme = theme;
+  else delete document.documentElement.dataset.theme;
+}
+
+const LABELS: Record<Theme | "system", string> = {
+  system: "System",
+  light: "Light",
+  dark: "Dark",
+  projector: "Projector",
+};
+
+export function setupTheme(fromUrl: string | undefined, toolbar: HTMLElement | null): void {
+  const theme = resolveTheme(fromUrl, readStored());
+  applyTheme(theme);
+  if (!toolbar) return;
+  const label = document.createElement("label");
+  label.className = "toolbar-theme";
+  label.append("Theme ");
+  const select = document.createElement("select");
+  select.name = "theme";
+  for (const value of ["system", ...THEMES] as const) {
+    const option = document.createElement("option");
+    option.value = value;
+    option.textContent = LABELS[value];
+    select.append(option);
+  }
+  select.value = theme ?? "system";
+  select.addEventListener("change", () => {
+    const chosen = isTheme(select.value) ? select.value : undefined;
+    applyTheme(chosen);
+    store(chosen);
+  });
+  label.append(select);
+  toolbar.append(label);
+}
