@@ -12,6 +12,7 @@ import katex from "katex";
 import MarkdownIt from "markdown-it";
 import type { StateBlock, StateInline, Token } from "markdown-it";
 import { parse as parseYaml } from "yaml";
+import { PRERENDER } from "../widgets/prerender";
 import { isWidgetName, parseAttr, WIDGETS } from "../widgets/schema";
 import type { AttrSpec, WidgetSpec } from "../widgets/schema";
 
@@ -474,7 +475,13 @@ function checkWidgets(html: string, env: Env, line: number): string {
       }
       env.widgets.push({ name, id, line: tagLine });
       const idAttr = attrs.has("id") ? "" : ` id="${id}"`;
-      return `<${name}${idAttr}${attrText}>${fallback(spec)}`;
+      const prerender = PRERENDER[name as keyof typeof WIDGETS];
+      let readout = "";
+      if (prerender) {
+        const tex = prerender(attrs);
+        readout = `<div class="widget-prerendered" data-tex="${escapeHtml(tex)}" aria-hidden="true">${typeset(tex, true, env.file, tagLine)}</div>`;
+      }
+      return `<${name}${idAttr}${attrText}>${fallback(spec)}${readout}`;
     },
   );
 }

@@ -7,6 +7,10 @@ import { describe, expect, it } from "vitest";
 import { ERRATA } from "../../src/content/errata";
 import { loadSite } from "../../src/content/site";
 import { CSP } from "../../src/content/templates";
+import { escapeHtml } from "../../src/content/markdown";
+import { parseQuat } from "../../src/math/parse";
+import { isOp, readout } from "../../src/widgets/quat-calculator/readout";
+import type { Op } from "../../src/widgets/quat-calculator/readout";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
 const site = loadSite(root);
@@ -73,6 +77,32 @@ describe("the lessons", () => {
       const withNotes = l.doc.sections.filter((s) => s.notesHtml !== "").length;
       expect(withNotes, l.slug).toBeGreaterThanOrEqual(Math.ceil(l.doc.sections.length / 2));
     }
+  });
+});
+
+describe("live readouts", () => {
+  it("are typeset at build time in their starting state, so KaTeX's script can wait", () => {
+    const html = pages.find((p) => p.path === "lessons/02-quaternion-algebra.html")!.html;
+    const calculators = [...html.matchAll(/<quat-calculator[^>]*>[\s\S]*?<\/quat-calculator>/gu)].map(
+      (m) => m[0],
+    );
+    expect(calculators.length).toBeGreaterThan(0);
+    for (const c of calculators) {
+      const pre =
+        /<div class="widget-prerendered" data-tex="([^"]*)" aria-hidden="true"><span class="katex-display">/u.exec(
+          c,
+        );
+      expect(pre, c.slice(0, 80)).not.toBeNull();
+    }
+    // The first calculator's starting state, by the widget's own pure readout.
+    const first = calculators[0]!;
+    const attr = (k: string) =>
+      new RegExp(`\\s${k}="([^"]*)"`, "u").exec(first.slice(0, first.indexOf(">")))?.[1];
+    const p = parseQuat(attr("p") ?? "(√2/2, 0, 0, √2/2)");
+    const q = parseQuat(attr("q") ?? "(√2/2, 0, √2/2, 0)");
+    const op = attr("op") ?? "mul";
+    expect(isOp(op)).toBe(true);
+    expect(first).toContain(`data-tex="${escapeHtml(readout(p, q, op as Op).tex)}"`);
   });
 });
 

@@ -5,107 +5,10 @@
  */
 import "./quat-calculator.css";
 import { parseQuat } from "../../math/parse";
-import type { Quat } from "../../math/quat";
-import { add, conj, inverse, mul, norm } from "../../math/quat";
 import { renderTex } from "../../shell/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
-
-/** Below this a component is shown as 0: rounding noise of the products, not a value. */
-const SHOW_AS_ZERO = 5e-13;
-/** How close a component must be to √2/2 or √3/2 to be written that way (double rounding is ~1e-16). */
-const EXACT_MATCH = 1e-12;
-
-interface Shown {
-  readonly text: string;
-  readonly tex: string;
-}
-
-const NAMED: readonly { value: number; text: string; tex: string }[] = [
-  { value: Math.SQRT2, text: "√2", tex: "\\sqrt{2}" },
-  { value: Math.SQRT1_2, text: "√2/2", tex: "\\tfrac{\\sqrt{2}}{2}" },
-  { value: Math.sqrt(3) / 2, text: "√3/2", tex: "\\tfrac{\\sqrt{3}}{2}" },
-];
-
-function magnitude(v: number): Shown {
-  const named = NAMED.find((n) => Math.abs(v - n.value) < EXACT_MATCH);
-  if (named) return { text: named.text, tex: named.tex };
-  const s = String(Number(v.toFixed(4)));
-  return { text: s, tex: s };
-}
-
-/** A real number as text and TeX: "−0.5", "√2/2". */
-export function showNumber(v: number): Shown {
-  if (Math.abs(v) < SHOW_AS_ZERO) return { text: "0", tex: "0" };
-  const m = magnitude(Math.abs(v));
-  return v < 0 ? { text: `−${m.text}`, tex: `-${m.tex}` } : m;
-}
-
-/** A quaternion as w + xi + yj + zk, zero terms left out: "√2/2 + √2/2k". */
-export function showQuat(q: Quat): Shown {
-  const terms: { sign: 1 | -1; m: Shown; unit: string }[] = [];
-  for (const [c, unit] of [
-    [q.w, ""],
-    [q.x, "i"],
-    [q.y, "j"],
-    [q.z, "k"],
-  ] as const) {
-    if (Math.abs(c) < SHOW_AS_ZERO) continue;
-    const m = magnitude(Math.abs(c));
-    // "1i" reads as a typo: a unit coefficient is left out.
-    const bare = unit !== "" && m.text === "1";
-    terms.push({ sign: c < 0 ? -1 : 1, m: bare ? { text: "", tex: "" } : m, unit });
-  }
-  if (terms.length === 0) return { text: "0", tex: "0" };
-  let text = "";
-  let tex = "";
-  terms.forEach(({ sign, m, unit }, n) => {
-    const op = n === 0 ? (sign < 0 ? "−" : "") : sign < 0 ? " − " : " + ";
-    const texOp = n === 0 ? (sign < 0 ? "-" : "") : sign < 0 ? " - " : " + ";
-    // "√2/2k" could be read as √2 over 2k, and "√2i" as √(2i): such a coefficient goes in brackets.
-    const coefficient = unit !== "" && /[/√]/u.test(m.text) ? `(${m.text})` : m.text;
-    text += `${op}${coefficient}${unit}`;
-    tex += `${texOp}${m.tex}${unit === "" ? "" : ` ${unit}`}`;
-  });
-  return { text, tex };
-}
-
-type Op = "add" | "mul" | "conj" | "norm" | "inverse";
-const OPS: readonly { value: Op; label: string }[] = [
-  { value: "add", label: "p + q" },
-  { value: "mul", label: "pq and qp" },
-  { value: "conj", label: "p* (conjugate)" },
-  { value: "norm", label: "|p| (norm)" },
-  { value: "inverse", label: "p⁻¹ (inverse)" },
-];
-
-interface Result {
-  readonly key: string;
-  readonly op: Op;
-  readonly label: string;
-  readonly tex: string;
-  readonly value: Shown;
-}
-
-function results(p: Quat, q: Quat): Result[] {
-  let inv: Shown;
-  try {
-    inv = showQuat(inverse(p));
-  } catch {
-    inv = { text: "none: 0 has no inverse", tex: "\\text{none: } 0 \\text{ has no inverse}" };
-  }
-  return [
-    { key: "sum", op: "add", label: "p + q", tex: "p + q", value: showQuat(add(p, q)) },
-    { key: "pq", op: "mul", label: "pq", tex: "pq", value: showQuat(mul(p, q)) },
-    { key: "qp", op: "mul", label: "qp", tex: "qp", value: showQuat(mul(q, p)) },
-    { key: "conj", op: "conj", label: "p*", tex: "p^{*}", value: showQuat(conj(p)) },
-    { key: "norm", op: "norm", label: "|p|", tex: "\\lvert p \\rvert", value: showNumber(norm(p)) },
-    { key: "inverse", op: "inverse", label: "p⁻¹", tex: "p^{-1}", value: inv },
-  ];
-}
-
-function isOp(v: string): v is Op {
-  return OPS.some((o) => o.value === v);
-}
+import { OPS, isOp, readout, results } from "./readout";
+import type { Op } from "./readout";
 
 interface Field {
   readonly input: HTMLInputElement;
@@ -119,6 +22,7 @@ class QuatCalculator extends WidgetElement {
   private readonly list = document.createElement("dl");
   private readonly rows = new Map<string, { row: HTMLDivElement; value: HTMLElement }>();
   private resetting = false;
+  private prerendered: HTMLElement | undefined;
 
   constructor() {
     super("quat-calculator");
@@ -170,6 +74,7 @@ class QuatCalculator extends WidgetElement {
   }
 
   protected setup(): void {
+    this.prerendered = this.querySelector<HTMLElement>(":scope > .widget-prerendered") ?? undefined;
     const form = document.createElement("form");
     form.className = "qc-form";
     form.noValidate = true;
@@ -231,9 +136,15 @@ class QuatCalculator extends WidgetElement {
       slot.value.textContent = r.value.text;
       slot.row.classList.toggle("is-featured", r.op === this.op);
     }
-    const featured = all.filter((r) => r.op === this.op);
-    const tex = featured.map((r) => `${r.tex} = ${r.value.tex}`).join(",\\quad ");
-    const text = featured.map((r) => `${r.label} = ${r.value.text}`).join(", ");
+    const { tex, text } = readout(this.getQuat("p"), this.getQuat("q"), this.op);
+    // The build typeset the starting state; KaTeX's script is fetched only once it changes.
+    const pre = this.prerendered;
+    this.prerendered = undefined;
+    pre?.remove();
+    if (pre?.dataset.tex === tex) {
+      this.tex.replaceChildren(...pre.childNodes);
+      return;
+    }
     void renderTex(this.tex, tex, true, text);
   }
 
