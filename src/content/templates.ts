@@ -72,14 +72,26 @@ interface Frame {
   readonly entry?: string;
 }
 
-export function head(title: string, description: string, entry = "/src/shell/page.ts"): string {
+/**
+ * The two KaTeX faces nearly every formula uses, fetched with the page rather than when the
+ * CSS is applied: text set in the fallback face and then swapped made errata.html shift
+ * (Lighthouse CLS up to 0.3).
+ */
+const MATH_FONTS = ["KaTeX_Main-Regular", "KaTeX_Math-Italic"]
+  .map(
+    (f) =>
+      `<link rel="preload" as="font" type="font/woff2" crossorigin href="/node_modules/katex/dist/fonts/${f}.woff2" />`,
+  )
+  .join("\n    ");
+
+export function head(title: string, description: string, entry = "/src/shell/page.ts", math = false): string {
   return `<meta charset="utf-8" />
     <meta name="viewport" content="width=device-width, initial-scale=1" />
     <meta http-equiv="Content-Security-Policy" content="${CSP}" />
     <meta name="description" content="${esc(description)}" />
     <meta name="color-scheme" content="light dark" />
     <title>${esc(title)}</title>
-    <link rel="icon" href="/favicon.svg" type="image/svg+xml" />
+    <link rel="icon" href="/favicon.svg" type="image/svg+xml" />${math ? `\n    ${MATH_FONTS}` : ""}
     <script type="module" src="${entry}"></script>`;
 }
 
@@ -127,7 +139,7 @@ function frame(model: SiteModel, f: Frame): string {
   return `<!doctype html>
 <html lang="en">
   <head>
-    ${head(f.title, f.description, f.entry)}
+    ${head(f.title, f.description, f.entry, f.main.includes('class="katex'))}
   </head>
   <body class="page ${f.bodyClass}" data-page="${esc(f.dataPage)}" data-needs-3d="${f.needs3d}">
     ${siteHeader(f.root)}
