@@ -237,7 +237,7 @@ export function erratumHtml(e: Erratum, lessonLink = ""): string {
     <dt>The slide has</dt><dd>${renderInline(e.wrong)}</dd>
     <dt>Correct</dt><dd>${renderInline(e.correct)}</dd>
     <dt>Why</dt><dd>${renderInline(e.reason)}</dd>
-    <dt>Pinned by the test</dt><dd><code>${esc(e.test)}</code></dd>
+    <dt>Checked by the test</dt><dd><code>${esc(e.test)}</code></dd>
   </dl>${lessonLink}
 </aside>
 `;
@@ -320,7 +320,7 @@ export function courseMap(model: SiteModel): string {
     .map((w) => {
       const by = model.lessons.filter((l) => l.wishes.includes(w));
       const where = by.map((l) => `<a href="lessons/${l.slug}.html">lesson ${l.number}</a>`).join(" and ");
-      return `<li class="wish" data-wish="${w}" data-lessons="${by.map((l) => l.slug).join(" ")}"><span class="wish-box" aria-hidden="true"></span> <span class="wish-text">${WISH_TEXT[w]}</span>${where ? ` <span class="wish-where">(${where})</span>` : ""} <span class="wish-state visually-hidden">not yet</span></li>`;
+      return `<li class="wish" data-wish="${w}" data-lessons="${by.map((l) => l.slug).join(" ")}"><span class="wish-box" aria-hidden="true"></span> <span class="wish-text">${WISH_TEXT[w]}</span>${where ? ` <span class="wish-where">(${where})</span>` : ""} <span class="wish-state">not yet</span></li>`;
     })
     .join("\n");
   return `<section class="wishes-section" aria-labelledby="wishes-h">

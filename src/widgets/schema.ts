@@ -52,12 +52,12 @@ export const WIDGETS = {
   "complex-plane": {
     title: "The complex plane",
     description:
-      "Two complex numbers z and w that you can drag, with their sum, their product and the conjugate of z drawn live, and a shape turned by e^{iθ}.",
+      "Two complex numbers z and w that you can drag, with their sum, their product and the conjugate of z drawn live, and a shape turned by e^(iθ).",
     needs3d: false,
     attributes: {
       z: { type: "vec3", default: "1,0.5,0", doc: "z as re,im,0 — the third component is ignored" },
       w: { type: "vec3", default: "0.6,0.8,0", doc: "w as re,im,0" },
-      theta: angle(30, "the angle of e^{iθ} that turns the shape, in degrees"),
+      theta: angle(30, "the angle θ of e^(iθ) that turns the shape, in degrees"),
       snap: { type: "boolean", default: "false", doc: "snap to the unit circle and to round angles" },
     },
   },
