@@ -5,7 +5,7 @@
 import "./base.css";
 import "./print.css";
 import "katex/dist/katex.min.css";
-import { loadWidgets } from "../widgets/load";
+import { BUILT, loadWidgets } from "../widgets/load";
 import { WIDGETS, isWidgetName } from "../widgets/schema";
 import { setupEmbed } from "./embed";
 import { notify } from "./notice";
@@ -21,6 +21,7 @@ function start(): void {
   if (!isWidgetName(name)) {
     notify(
       `Ignored ?widget=${quoteForNotice(name)}: there is no such widget. Known: ${Object.keys(WIDGETS).join(", ")}.`,
+      { ignored: "?widget" },
     );
     return;
   }
@@ -30,14 +31,31 @@ function start(): void {
   for (const sibling of host.parentElement?.children ?? []) {
     if (sibling !== host && sibling instanceof HTMLElement) sibling.hidden = true;
   }
+  const spec = WIDGETS[name];
   const widget = document.createElement(name);
   widget.id = name;
-  const fallback = document.createElement("p");
+  // The same fallback as the build writes into a lesson: the title, the description, and a
+  // line that load.ts replaces when the widget has no module yet.
+  const fallback = document.createElement("div");
   fallback.className = "widget-fallback";
-  fallback.textContent = WIDGETS[name].description;
+  const about = document.createElement("p");
+  const title = document.createElement("strong");
+  title.textContent = `${spec.title}.`;
+  about.append(title, ` ${spec.description}`);
+  const loading = document.createElement("p");
+  loading.className = "widget-loading";
+  loading.textContent = "The interactive view loads with the page's script.";
+  fallback.append(about, loading);
   widget.append(fallback);
+  if (!BUILT.includes(name)) {
+    // Nothing interactive will replace the fallback: the page needs a heading of its own.
+    const heading = document.createElement("h1");
+    heading.className = "embed-title";
+    heading.textContent = spec.title;
+    host.append(heading);
+  }
   host.append(widget);
-  document.title = `${WIDGETS[name].title} — Rotations in 3D`;
+  document.title = `${spec.title} — Rotations in 3D`;
   void loadWidgets(host);
 }
 

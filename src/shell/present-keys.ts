@@ -22,7 +22,7 @@ export interface Modifiers {
 }
 
 export type KeyAction =
-  "next" | "prev" | "enter" | "leave" | "fullscreen" | "blank" | "unblank" | "presenter" | "none";
+  "next" | "prev" | "enter" | "leave" | "fullscreen" | "blank" | "unblank" | "presenter" | "qr" | "none";
 
 const FORWARD = new Set(["ArrowRight", " ", "Spacebar"]);
 const BACK = new Set(["ArrowLeft"]);
@@ -50,5 +50,8 @@ export function decideKey(key: string, target: TargetKind, state: KeyState, mods
   if (letter === "f") return "fullscreen";
   if (letter === "b" || letter === ".") return state.blanked ? "unblank" : "blank";
   if (letter === "s") return "presenter";
+  // The toolbar (and its QR code button) is hidden while presenting: the lecturer shows the
+  // current slide's link to the room with a key.
+  if (letter === "q") return state.blanked ? "unblank" : "qr";
   return "none";
 }

@@ -16,6 +16,7 @@ import {
   showAll,
   showOnly,
 } from "./sections";
+import { showQr } from "./share";
 import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "./url-state";
 
 const TEXT_INPUTS = new Set(["text", "search", "email", "url", "tel", "password", "number", "date", "time"]);
@@ -121,6 +122,9 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
       case "presenter":
         openPresenterView();
         break;
+      case "qr":
+        void showQr();
+        break;
       case "none":
         break;
     }
@@ -160,6 +164,7 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
     if (i >= 0 && i !== index) show(i, true);
   });
 
+  addCornerControls();
   if (startPresenting) enter(false);
   return {
     enter: () => {
@@ -169,6 +174,27 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
       show(indexOfSection(sections, id), broadcast);
     },
   };
+}
+
+/**
+ * A small, faint QR button in a corner of the slide (CSS shows it only while presenting):
+ * for a lecturer with a mouse who does not know the Q key.
+ */
+function addCornerControls(): void {
+  if (document.querySelector(".present-corner")) return;
+  const corner = document.createElement("div");
+  corner.className = "present-corner";
+  const qr = document.createElement("button");
+  qr.type = "button";
+  qr.className = "present-qr";
+  qr.textContent = "QR";
+  qr.setAttribute("aria-label", "QR code of this slide");
+  qr.title = "QR code of this slide (Q)";
+  qr.addEventListener("click", () => {
+    void showQr();
+  });
+  corner.append(qr);
+  document.body.append(corner);
 }
 
 export function addPresentButton(toolbar: HTMLElement, presentation: Presentation): void {

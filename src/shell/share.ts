@@ -8,7 +8,7 @@ async function copyLink(): Promise<void> {
   const url = location.href;
   try {
     await navigator.clipboard.writeText(url);
-    notify("Link copied to the clipboard.");
+    notify("Link copied to the clipboard.", { transient: true });
   } catch {
     // No clipboard (an insecure origin, a refused permission, an old browser): show the
     // link itself, so it can still be copied by hand.
@@ -29,15 +29,26 @@ function qrDialog(): HTMLDialogElement {
   const canvas = document.createElement("canvas");
   canvas.className = "qr-canvas";
   canvas.setAttribute("role", "img");
+  const error = document.createElement("p");
+  error.className = "qr-error";
+  error.setAttribute("role", "alert");
+  error.hidden = true;
+  // A long link is a long unbroken word: it wraps anywhere and scrolls in a box of its own,
+  // so that the title and the Close button stay on screen.
   const url = document.createElement("p");
   url.className = "qr-url";
+  url.tabIndex = 0;
+  url.setAttribute("role", "group");
+  url.setAttribute("aria-label", "The link");
   const close = document.createElement("button");
   close.type = "button";
   close.textContent = "Close";
+  // showModal focuses the first focusable element: Close, not the scrollable link text.
+  close.autofocus = true;
   close.addEventListener("click", () => {
     dialog.close();
   });
-  dialog.append(title, canvas, url, close);
+  dialog.append(title, canvas, error, url, close);
   // A click on the backdrop (outside the dialog's box) closes it too.
   dialog.addEventListener("click", (e) => {
     if (e.target === dialog) dialog.close();
@@ -46,27 +57,37 @@ function qrDialog(): HTMLDialogElement {
   return dialog;
 }
 
-async function showQr(): Promise<void> {
+/** Opens the dialog with the current URL as a QR code (the toolbar button, and Q while presenting). */
+export async function showQr(): Promise<void> {
   const dialog = qrDialog();
   const canvas = dialog.querySelector("canvas");
   const url = dialog.querySelector(".qr-url");
-  if (!canvas || !url) return;
+  const error = dialog.querySelector<HTMLElement>(".qr-error");
+  if (!canvas || !url || !error) return;
   const href = location.href;
   url.textContent = href;
-  canvas.setAttribute("aria-label", `QR code of ${href}`);
+  canvas.setAttribute("aria-label", "QR code of the link below");
+  error.hidden = true;
+  canvas.hidden = false;
   try {
     const QRCode = await import("qrcode");
     // Black on white whatever the theme: phone cameras read dark modules on light best.
+    // Level L holds the most characters: a long link still fits before it gives up.
+    const level = href.length > 1000 ? "L" : "M";
     await QRCode.toCanvas(canvas, href, {
       width: 320,
       margin: 2,
-      errorCorrectionLevel: "M",
+      errorCorrectionLevel: level,
       color: { dark: "#000000", light: "#ffffff" },
     });
   } catch {
-    notify("The QR code could not be drawn; the link is shown instead.");
+    // Inside the dialog: a notice on the page would sit behind its backdrop, out of reach.
+    canvas.hidden = true;
+    const why = href.length > 1500 ? `: the link is too long for one (${href.length} characters)` : "";
+    error.textContent = `The QR code could not be drawn${why}. The link is below: copy it instead.`;
+    error.hidden = false;
   }
-  dialog.showModal();
+  if (!dialog.open) dialog.showModal();
 }
 
 function button(text: string, className: string, onClick: () => Promise<void>): HTMLButtonElement {

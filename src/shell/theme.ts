@@ -1,8 +1,11 @@
 /**
  * `<html data-theme="light|dark|projector">`; without it the page follows
  * prefers-color-scheme. `?theme=` wins for this visit (a projected link), then the choice
- * stored by the toolbar control.
+ * stored by the toolbar control. Choosing a theme in the control also rewrites ?theme=, so
+ * that the address (and Copy link, and a reload) says what the page shows.
  */
+import { notify } from "./notice";
+import { quoteForNotice, replaceSearch, splitQuery, withShellParam } from "./url-state";
 
 export const THEMES = ["light", "dark", "projector"] as const;
 export type Theme = (typeof THEMES)[number];
@@ -48,7 +51,25 @@ const LABELS: Record<Theme | "system", string> = {
   projector: "Projector",
 };
 
+/** The notice for a ?theme= that is not a theme, or undefined when it is one (or absent). */
+export function themeProblem(fromUrl: string | undefined): string | undefined {
+  if (fromUrl === undefined || isTheme(fromUrl)) return undefined;
+  return `Ignored ?theme=${quoteForNotice(fromUrl)}: not a theme (${THEMES.join(", ")})`;
+}
+
+/**
+ * The query after the student picks `chosen` (undefined: System) with `search` in the
+ * address: a ?theme= there follows the choice (System drops it); without one the address is
+ * left alone, since the stored choice already survives a reload.
+ */
+export function searchAfterChoice(search: string, chosen: Theme | undefined): string {
+  const has = splitQuery(search).some(([k]) => k === "theme");
+  return has ? withShellParam(search, "theme", chosen ?? null) : search;
+}
+
 export function setupTheme(fromUrl: string | undefined, toolbar: HTMLElement | null): void {
+  const problem = themeProblem(fromUrl);
+  if (problem !== undefined) notify(problem, { ignored: "?theme" });
   const theme = resolveTheme(fromUrl, readStored());
   applyTheme(theme);
   if (!toolbar) return;
@@ -68,6 +89,8 @@ export function setupTheme(fromUrl: string | undefined, toolbar: HTMLElement | n
     const chosen = isTheme(select.value) ? select.value : undefined;
     applyTheme(chosen);
     store(chosen);
+    const next = searchAfterChoice(location.search, chosen);
+    if (next !== location.search) replaceSearch(next);
   });
   label.append(select);
   toolbar.append(label);

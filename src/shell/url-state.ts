@@ -229,25 +229,46 @@ export function currentSectionId(): string | undefined {
 }
 
 /**
- * Keeps the hash on the section being read, so that Copy link and presentation mode start
- * where the reader is. replaceState, not location.hash: no scroll jump, no history entry.
+ * The query with one shell key set to `value` (in place, or at the end), or dropped when
+ * `value` is null: how the theme menu keeps ?theme= in step with the choice.
  */
-export function followSections(sections: readonly HTMLElement[]): void {
-  if (sections.length === 0 || typeof IntersectionObserver !== "function") return;
-  const observer = new IntersectionObserver(
-    (entries) => {
-      const root = document.documentElement;
-      if (root.classList.contains("presenting") || root.classList.contains("presenter-view")) return;
-      const top = entries
-        .filter((e) => e.isIntersecting)
-        .sort((a, b) => a.boundingClientRect.top - b.boundingClientRect.top)[0];
-      if (!top || top.target.id === currentSectionId()) return;
-      // The top of the page needs no hash: a plain link stays plain until the reader scrolls.
-      if (top.target === sections[0] && location.hash === "") return;
-      replaceHash(top.target.id);
-    },
-    // A thin band near the top of the viewport: the section whose text is being read.
-    { rootMargin: "0px 0px -70% 0px" },
-  );
-  for (const s of sections) observer.observe(s);
+export function withShellParam(search: string, key: string, value: string | null): string {
+  const out: QueryEntry[] = [];
+  let placed = false;
+  for (const entry of splitQuery(search)) {
+    if (entry[0] !== key) {
+      out.push(entry);
+      continue;
+    }
+    if (value !== null && !placed) out.push([key, value]);
+    placed = true;
+  }
+  if (value !== null && !placed) out.push([key, value]);
+  return stringifyQuery(out);
+}
+
+/**
+ * The notice for a hash that names nothing on the page (`exists` says what does), or
+ * undefined when there is no hash or it names something.
+ */
+export function unknownHashNotice(hash: string, exists: (id: string) => boolean): string | undefined {
+  const raw = hash.startsWith("#") ? hash.slice(1) : hash;
+  if (raw === "") return undefined;
+  let id = raw;
+  try {
+    id = decodeURIComponent(raw);
+  } catch {
+    // Broken escapes are quoted as typed.
+  }
+  if (exists(id) || exists(raw)) return undefined;
+  return `Ignored #${quoteForNotice(id)}: no such section`;
+}
+
+/** Drops the hash from the address (no scroll, no history entry), keeping the query. */
+export function clearHash(): void {
+  try {
+    history.replaceState(history.state, "", `${location.pathname}${location.search}`);
+  } catch {
+    // A refused replaceState leaves the hash; the notice has said it is ignored.
+  }
 }

@@ -40,6 +40,8 @@ export abstract class WidgetElement extends HTMLElement {
   readonly spec: WidgetSpec;
   private initial = new Map<string, Entry>();
   private state = new Map<string, Entry>();
+  /** The text of each value as the URL should have it: the state, minus what is still being typed. */
+  private committed = new Map<string, string>();
   private started = false;
   private urlTimer: ReturnType<typeof setTimeout> | undefined;
   private lastUrlWrite = 0;
@@ -136,13 +138,16 @@ export abstract class WidgetElement extends HTMLElement {
 
   private readUrl(): void {
     const { values, problems } = readWidgetParams(currentEntries(), this.urlPrefix, this.spec);
-    for (const { key, message } of problems) notify(`Ignored ?${quoteForNotice(key)}: ${message}`);
+    for (const { key, message } of problems) {
+      notify(`Ignored ?${quoteForNotice(key)}: ${message}`, { ignored: `?${quoteForNotice(key)}` });
+    }
     for (const [name, entry] of values) this.state.set(name, entry);
+    this.committed = new Map([...this.state].map(([name, entry]) => [name, entry.text]));
   }
 
   private buildChrome(): void {
     const fallback = this.querySelector(":scope > .widget-fallback");
-    const description = fallback?.textContent.trim() ?? this.spec.description;
+    const description = (fallback ? describedBy(fallback) : "") || this.spec.description;
     fallback?.remove();
     this.classList.add("widget", "widget-ready");
 
@@ -173,6 +178,7 @@ export abstract class WidgetElement extends HTMLElement {
   /** Back to the state the lesson wrote in the attributes; this widget's URL keys are cleared. */
   reset(): void {
     this.state = new Map(this.initial);
+    this.committed = new Map([...this.initial].map(([name, entry]) => [name, entry.text]));
     if (this.urlTimer !== undefined) clearTimeout(this.urlTimer);
     this.urlTimer = undefined;
     replaceSearch(withoutPrefix(location.search, this.urlPrefix));
@@ -216,21 +222,37 @@ export abstract class WidgetElement extends HTMLElement {
 
   /**
    * Sets state (already parsed values; `texts` optionally says how to write them), redraws,
-   * announces, and schedules the URL write.
+   * announces, and schedules the URL write. With `draft`, the values are shown but kept out
+   * of the URL until `commitUrl`: a half-typed "1" on its way to "1,2,3,4" is not a state
+   * anyone should reload into.
    */
   protected setValues(
     values: Readonly<Record<string, AttrValue>>,
     texts: Readonly<Record<string, string>> = {},
+    { draft = false }: { readonly draft?: boolean } = {},
   ): void {
     for (const [name, value] of Object.entries(values)) {
       const spec = this.attrSpec(name);
       if (!spec) continue;
       const text = Object.hasOwn(texts, name) ? (texts[name] ?? "") : formatValue(spec, value);
       this.state.set(name, { value, text });
+      if (!draft) this.committed.set(name, text);
     }
     this.update();
     this.announce(this.describe());
-    this.scheduleUrlWrite();
+    if (!draft) this.scheduleUrlWrite();
+  }
+
+  /** Puts the named values, as they are now, in the URL: the student has stopped typing. */
+  protected commitUrl(names: readonly string[]): void {
+    let changed = false;
+    for (const name of names) {
+      const text = this.state.get(name)?.text;
+      if (text === undefined || this.committed.get(name) === text) continue;
+      this.committed.set(name, text);
+      changed = true;
+    }
+    if (changed) this.scheduleUrlWrite();
   }
 
   private scheduleUrlWrite(): void {
@@ -248,7 +270,8 @@ export abstract class WidgetElement extends HTMLElement {
     const updates = new Map<string, string | null>();
     for (const [name, entry] of this.state) {
       const start = this.initial.get(name);
-      updates.set(name, start?.text === entry.text ? null : entry.text);
+      const text = this.committed.get(name) ?? entry.text;
+      updates.set(name, start?.text === text ? null : text);
     }
     replaceSearch(withWidgetParams(location.search, this.urlPrefix, updates));
   }
@@ -271,20 +294,56 @@ export abstract class WidgetElement extends HTMLElement {
 
   /**
    * Marks `el` as keeping the arrow keys (presentation mode then leaves them to it), and
-   * shows `hint` while focus is inside it.
+   * shows `hint` while focus is inside it, when that focus came from a keyboard: a tap on a
+   * phone without one focuses too, and "Arrow keys move…" means nothing there. Screen
+   * readers get the hint through aria-describedby either way.
    */
   protected keepsArrowKeys(el: HTMLElement, hint: string): void {
     el.dataset.keepsArrows = "";
     this.hint.textContent = hint;
     this.hint.id = `${this.widgetId}-hint`;
     el.setAttribute("aria-describedby", this.hint.id);
-    el.addEventListener("focusin", () => {
-      this.hint.hidden = false;
+    el.addEventListener("focusin", (e) => {
+      const target = e.target instanceof Element ? e.target : el;
+      this.hint.hidden = !keyboardFocus(target);
     });
     el.addEventListener("focusout", (e) => {
       if (!(e.relatedTarget instanceof Node && el.contains(e.relatedTarget))) this.hint.hidden = true;
     });
   }
+}
+
+/** The fallback's description paragraph(s), without the "loads with the page's script" line. */
+function describedBy(fallback: Element): string {
+  const copy = fallback.cloneNode(true) as Element;
+  for (const el of copy.querySelectorAll(".widget-loading")) el.remove();
+  const paragraphs = [...copy.querySelectorAll("p")];
+  const parts = paragraphs.length > 0 ? paragraphs.map((p) => p.textContent) : [copy.textContent];
+  return parts
+    .map((t) => t.replace(/\s+/gu, " ").trim())
+    .filter((t) => t !== "")
+    .join(" ");
+}
+
+const TOUCH_ONLY = "(hover: none) and (pointer: coarse)";
+
+function keyboardFocus(el: Element): boolean {
+  let visible = true;
+  try {
+    visible = el.matches(":focus-visible");
+  } catch {
+    // An engine without :focus-visible: fall back on the kind of device.
+  }
+  const touchOnly = typeof matchMedia === "function" && matchMedia(TOUCH_ONLY).matches;
+  // A phone's focus can still be "visible" after script moves it; a coarse, hoverless
+  // pointer and no keyboard event since say otherwise.
+  return visible && !(touchOnly && !lastInputWasKey);
+}
+
+let lastInputWasKey = false;
+if (typeof window !== "undefined") {
+  window.addEventListener("keydown", () => (lastInputWasKey = true), { capture: true, passive: true });
+  window.addEventListener("pointerdown", () => (lastInputWasKey = false), { capture: true, passive: true });
 }
 
 /** Registers a widget class under its name, once (hot reload and double imports are harmless). */

@@ -27,7 +27,8 @@ export async function loadWidgets(root: ParentNode = document): Promise<void> {
       // Honest about it: without a module the description is all there is, for now.
       for (const el of root.querySelectorAll(`${name} .widget-loading`)) {
         el.textContent =
-          "The interactive version of this view is not built yet: the description above says what it will show.";
+          "The interactive version of this widget is not built yet: the description above says what it will show.";
+        el.classList.add("widget-not-built");
       }
       return;
     }

@@ -15,7 +15,7 @@ describe("presentation keys", () => {
   });
 
   it("outside presentation no other key is taken", () => {
-    for (const key of ["ArrowRight", "PageDown", " ", "b", "f", "s", "Escape"]) {
+    for (const key of ["ArrowRight", "PageDown", " ", "b", "f", "s", "q", "Escape"]) {
       expect(decideKey(key, "other", READING), key).toBe("none");
     }
   });
@@ -48,6 +48,16 @@ describe("presentation keys", () => {
     expect(decideKey(".", "widget", PRESENTING)).toBe("blank");
     expect(decideKey("S", "control", PRESENTING)).toBe("presenter");
     for (const key of ["f", "b", ".", "s", "p"]) expect(decideKey(key, "text", PRESENTING), key).toBe("none");
+  });
+
+  it("Q shows the QR code of the current slide, except while typing or outside presentation", () => {
+    expect(decideKey("q", "other", PRESENTING)).toBe("qr");
+    expect(decideKey("Q", "range", PRESENTING)).toBe("qr");
+    expect(decideKey("q", "text", PRESENTING)).toBe("none");
+    expect(decideKey("q", "other", READING)).toBe("none");
+    expect(decideKey("q", "other", PRESENTING, { ctrl: true })).toBe("none");
+    // On a blank screen the slide comes back first, as with B.
+    expect(decideKey("q", "other", BLANKED)).toBe("unblank");
   });
 
   it("Esc leaves presentation, or first lifts the blank screen", () => {

@@ -9,7 +9,9 @@ import {
   sectionFromHash,
   splitQuery,
   stringifyQuery,
+  unknownHashNotice,
   unknownKeys,
+  withShellParam,
   withWidgetParams,
   withoutPrefix,
 } from "../../src/shell/url-state";
@@ -173,6 +175,39 @@ describe("the section hash", () => {
     expect(sectionFromHash("#%E0%A4%A")).toBeUndefined();
     expect(sectionFromHash("#<img src=x onerror=alert(1)>")).toBeUndefined();
     expect(sectionFromHash(`#${"a".repeat(200)}`)).toBeUndefined();
+  });
+});
+
+describe("a hash that names nothing", () => {
+  const ids = new Set(["intro", "product", "content"]);
+  const exists = (id: string) => ids.has(id);
+
+  it("is fine when empty or when it names something on the page", () => {
+    expect(unknownHashNotice("", exists)).toBeUndefined();
+    expect(unknownHashNotice("#", exists)).toBeUndefined();
+    expect(unknownHashNotice("#product", exists)).toBeUndefined();
+    expect(unknownHashNotice("#%70roduct", exists)).toBeUndefined();
+  });
+
+  it("is named in a notice, decoded, on one line and length-capped", () => {
+    expect(unknownHashNotice("#%3Cscript%3E", exists)).toBe("Ignored #<script>: no such section");
+    expect(unknownHashNotice("#nosuch", exists)).toBe("Ignored #nosuch: no such section");
+    expect(unknownHashNotice("#%E0%A4%A", exists)).toBe("Ignored #%E0%A4%A: no such section");
+    expect(unknownHashNotice("#a%0Ab", exists)).toBe("Ignored #a b: no such section");
+    expect(unknownHashNotice(`#${"x".repeat(5000)}`, exists)?.length).toBeLessThan(80);
+  });
+});
+
+describe("setting a shell key", () => {
+  it("replaces it in place, drops repeats, or adds it at the end", () => {
+    expect(withShellParam("?theme=dark&a.p=1", "theme", "projector")).toBe("?theme=projector&a.p=1");
+    expect(withShellParam("?theme=dark&a.p=1&theme=x", "theme", "light")).toBe("?theme=light&a.p=1");
+    expect(withShellParam("?a.p=1", "theme", "dark")).toBe("?a.p=1&theme=dark");
+  });
+
+  it("removes it with null", () => {
+    expect(withShellParam("?theme=dark", "theme", null)).toBe("");
+    expect(withShellParam("?present&theme=dark", "theme", null)).toBe("?present");
   });
 });
 

@@ -133,7 +133,12 @@ class HamiltonTable extends WidgetElement {
     this.equation.className = "hamilton-equation";
     this.rule.className = "hamilton-rule";
     readout.append(this.equation, this.rule);
-    this.body.append(table, readout);
+    // The cells shrink to fit a phone (the CSS); this box scrolls if even that is not enough,
+    // so that the table never widens the page.
+    const scroller = document.createElement("div");
+    scroller.className = "hamilton-scroll";
+    scroller.append(table);
+    this.body.append(scroller, readout);
     this.keepsArrowKeys(
       table,
       "Arrow keys move through the table; Home and End go to the row's ends; Tab leaves.",

@@ -1,13 +1,15 @@
 /**
  * <quat-calculator p="…" q="…" op="mul">: two quaternions typed as text (parseQuat, w
  * first) and what the lesson does with them: p + q, pq, qp, p*, |p|, p⁻¹. A typing error is
- * said in words beside its field and the last good result stays on screen.
+ * said in words beside its field; the last good result stays on screen, marked as stale and
+ * saying which value it is for. The URL takes a typed value once the student stops typing
+ * (Enter, leaving the field, or a pause), so that a reload shows what they saw.
  */
 import "./quat-calculator.css";
 import { parseQuat } from "../../math/parse";
 import { renderTex } from "../../shell/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
-import { OPS, isOp, readout, results } from "./readout";
+import { OPS, isOp, readout, results, showQuat, staleText } from "./readout";
 import type { Op } from "./readout";
 
 interface Field {
@@ -15,10 +17,18 @@ interface Field {
   readonly error: HTMLParagraphElement;
 }
 
+/** A valid value typed and then left alone this long goes in the URL. */
+const TYPING_PAUSE = 1500;
+
 class QuatCalculator extends WidgetElement {
   private fields = new Map<"p" | "q", Field>();
   private readonly select = document.createElement("select");
   private readonly tex = document.createElement("div");
+  /** What KaTeX draws into; the box around it scrolls when the formula is wider than the widget. */
+  private readonly texInner = document.createElement("div");
+  private readonly stale = document.createElement("p");
+  private readonly invalid = new Set<"p" | "q">();
+  private typingTimer: ReturnType<typeof setTimeout> | undefined;
   private readonly list = document.createElement("dl");
   private readonly rows = new Map<string, { row: HTMLDivElement; value: HTMLElement }>();
   private resetting = false;
@@ -53,23 +63,70 @@ class QuatCalculator extends WidgetElement {
     input.addEventListener("input", () => {
       this.onInput(name);
     });
+    // change fires on Enter and on leaving the field: the student has stopped typing.
+    input.addEventListener("change", () => {
+      this.commit();
+    });
+    input.addEventListener("keydown", (e) => {
+      if (e.key === "Enter") this.commit();
+    });
     wrap.append(label, input, error);
     this.fields.set(name, { input, error });
     return wrap;
   }
 
+  private commit(): void {
+    if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
+    this.typingTimer = undefined;
+    this.commitUrl(["p", "q"]);
+  }
+
   private onInput(name: "p" | "q"): void {
     const f = this.fields.get(name);
     if (!f) return;
+    if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
+    this.typingTimer = undefined;
     try {
       const value = parseQuat(f.input.value);
       f.input.removeAttribute("aria-invalid");
       f.error.textContent = "";
-      this.setValues({ [name]: value }, { [name]: f.input.value });
+      this.invalid.delete(name);
+      this.setValues({ [name]: value }, { [name]: f.input.value }, { draft: true });
+      this.typingTimer = setTimeout(() => {
+        this.commit();
+      }, TYPING_PAUSE);
     } catch (e) {
-      // The last good p and q (and their results) stay; only the message changes.
+      // The last good p and q (and their results) stay, marked as such.
       f.input.setAttribute("aria-invalid", "true");
       f.error.textContent = `${name}: ${e instanceof Error ? e.message : "not a quaternion"}`;
+      this.invalid.add(name);
+      this.showStale();
+    }
+  }
+
+  private showStale(): void {
+    const invalid = (["p", "q"] as const)
+      .filter((n) => this.invalid.has(n))
+      .map((n) => ({ name: n, shown: showQuat(this.getQuat(n)).text }));
+    this.stale.textContent = staleText(invalid);
+    this.stale.hidden = invalid.length === 0;
+    this.classList.toggle("is-stale", invalid.length > 0);
+  }
+
+  /** The formula box is a tab stop (with a name) only when it has something to scroll to. */
+  private fitTex(): void {
+    const overflows = this.tex.scrollWidth > this.tex.clientWidth + 1;
+    if (overflows) {
+      this.tex.tabIndex = 0;
+      this.tex.setAttribute("role", "group");
+      this.tex.setAttribute(
+        "aria-label",
+        `Formula, scrolls sideways: ${readout(this.getQuat("p"), this.getQuat("q"), this.op).text}`,
+      );
+    } else {
+      this.tex.removeAttribute("tabindex");
+      this.tex.removeAttribute("role");
+      this.tex.removeAttribute("aria-label");
     }
   }
 
@@ -98,8 +155,17 @@ class QuatCalculator extends WidgetElement {
     form.append(this.field("p"), this.field("q"), opLabel);
 
     this.tex.className = "qc-tex";
+    this.texInner.className = "qc-tex-formula";
     // The list below says the same in text; the rendered formula is for the eye.
-    this.tex.setAttribute("aria-hidden", "true");
+    this.texInner.setAttribute("aria-hidden", "true");
+    this.tex.append(this.texInner);
+    if (typeof ResizeObserver === "function") {
+      new ResizeObserver(() => {
+        this.fitTex();
+      }).observe(this.tex);
+    }
+    this.stale.className = "qc-stale";
+    this.stale.hidden = true;
     this.list.className = "qc-results";
     for (const r of results(this.getQuat("p"), this.getQuat("q"))) {
       const row = document.createElement("div");
@@ -111,7 +177,7 @@ class QuatCalculator extends WidgetElement {
       this.list.append(row);
       this.rows.set(r.key, { row, value: dd });
     }
-    this.body.append(form, this.tex, this.list);
+    this.body.append(form, this.stale, this.tex, this.list);
   }
 
   override reset(): void {
@@ -122,12 +188,16 @@ class QuatCalculator extends WidgetElement {
 
   protected update(): void {
     if (this.resetting) {
+      if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
+      this.typingTimer = undefined;
+      this.invalid.clear();
       for (const [name, f] of this.fields) {
         f.input.value = this.text(name);
         f.input.removeAttribute("aria-invalid");
         f.error.textContent = "";
       }
     }
+    this.showStale();
     if (this.select.value !== this.op) this.select.value = this.op;
     const all = results(this.getQuat("p"), this.getQuat("q"));
     for (const r of all) {
@@ -142,13 +212,21 @@ class QuatCalculator extends WidgetElement {
     this.prerendered = undefined;
     pre?.remove();
     if (pre?.dataset.tex === tex) {
-      this.tex.replaceChildren(...pre.childNodes);
+      this.texInner.replaceChildren(...pre.childNodes);
+      this.fitTex();
       return;
     }
-    void renderTex(this.tex, tex, true, text);
+    void renderTex(this.texInner, tex, true, text).then(() => {
+      this.fitTex();
+    });
   }
 
   protected describe(): string {
+    const stale = this.stale.hidden ? "" : ` ${this.stale.textContent}`;
+    return `${this.describeResults()}${stale}`;
+  }
+
+  private describeResults(): string {
     return results(this.getQuat("p"), this.getQuat("q"))
       .filter((r) => r.op === this.op)
       .map((r) => `${r.label} = ${r.value.text}`)

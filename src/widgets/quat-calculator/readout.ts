@@ -110,3 +110,10 @@ export function readout(p: Quat, q: Quat, op: Op): { tex: string; text: string }
     text: featured.map((r) => `${r.label} = ${r.value.text}`).join(", "),
   };
 }
+
+/** What the stale marker says: which values the results on screen are for. */
+export function staleText(invalid: readonly { name: string; shown: string }[]): string {
+  if (invalid.length === 0) return "";
+  const values = invalid.map(({ name, shown }) => `${name} = ${shown}`).join(" and ");
+  return `Showing results for the last valid ${values}.`;
+}
