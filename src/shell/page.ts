@@ -12,16 +12,33 @@ import { setupEmbed } from "./embed";
 import { notify } from "./notice";
 import { addPresentButton, setupPresentation } from "./present";
 import { setupPresenterView } from "./presenter";
-import { visit } from "./progress";
+import { followSections, settleOnHash } from "./follow";
 import { lessonSections, pageSlug } from "./sections";
+import { setupScrollables } from "./scrollables";
 import { setupShare } from "./share";
 import { setupTheme } from "./theme";
-import { currentEntries, followSections, quoteForNotice, shellParam, unknownKeys } from "./url-state";
+import {
+  clearHash,
+  currentEntries,
+  quoteForNotice,
+  shellParam,
+  unknownHashNotice,
+  unknownKeys,
+} from "./url-state";
+import { setupVisit } from "./visit";
 
 function widgetIds(): string[] {
   return widgetNamesIn(document).flatMap((name) =>
     [...document.querySelectorAll(name)].map((el) => (el.id === "" ? name : el.id)),
   );
+}
+
+/** A hash that names nothing on the page is said, and dropped, so Copy link does not pass it on. */
+function checkHash(): void {
+  const problem = unknownHashNotice(location.hash, (id) => document.getElementById(id) !== null);
+  if (problem === undefined) return;
+  notify(problem);
+  clearHash();
 }
 
 function start(): void {
@@ -33,15 +50,17 @@ function start(): void {
   if (has("embed")) setupEmbed();
 
   const isLesson = document.body.classList.contains("page-lesson");
-  const slug = pageSlug();
-  if (isLesson && slug !== "") visit(slug);
+  const sections = lessonSections();
+  if (isLesson) setupVisit(pageSlug(), sections);
   setupCourseMap();
+  setupScrollables();
 
   for (const { key, message } of unknownKeys(entries, widgetIds())) {
-    notify(`Ignored ?${quoteForNotice(key)}: ${message}`);
+    notify(`Ignored ?${quoteForNotice(key)}: ${message}`, { ignored: `?${quoteForNotice(key)}` });
   }
+  checkHash();
+  window.addEventListener("hashchange", checkHash);
 
-  const sections = lessonSections();
   if (has("presenter")) {
     setupPresenterView();
   } else {
@@ -53,7 +72,7 @@ function start(): void {
     followSections(sections);
   }
 
-  void loadWidgets(document);
+  settleOnHash(loadWidgets(document));
 }
 
 start();
