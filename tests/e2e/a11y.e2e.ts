@@ -1,0 +1,49 @@
+/**
+ * axe-core on every built page, in each of the three themes: contrast in particular differs
+ * between them, and the projector theme is the one a whole lecture hall reads.
+ */
+import { AxeBuilder } from "@axe-core/playwright";
+import { afterEach, describe, expect, inject, it } from "vitest";
+import { gotoSettled, openContext, type Watched } from "./support/browser";
+
+const TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
+
+// The projector theme is paired with a dark system preference: it must win over the
+// preference, and a dark one is the likelier to leak through if it does not.
+const THEMES = [
+  { theme: "light", colorScheme: "light" },
+  { theme: "dark", colorScheme: "dark" },
+  { theme: "projector", colorScheme: "dark" },
+] as const;
+
+let open: Watched | undefined;
+afterEach(async () => {
+  await open?.close();
+  open = undefined;
+});
+
+function withQuery(path: string, query: string): string {
+  return path.includes("?") ? `${path}&${query}` : `${path}?${query}`;
+}
+
+describe.each(inject("pages"))("%s", (path) => {
+  it.each(THEMES)(
+    "has no axe violation (WCAG 2.2 AA) in the $theme theme",
+    async ({ theme, colorScheme }) => {
+      open = await openContext({ colorScheme });
+      const { page } = open;
+      await gotoSettled(page, withQuery(path, `theme=${theme}`));
+      const results = await new AxeBuilder({ page }).withTags(TAGS).analyze();
+      const violations = results.violations.map(
+        (v) =>
+          `${v.id} (${v.impact ?? "?"}): ${v.help} — ${v.nodes
+            .slice(0, 8)
+            .map((n) => n.target.map(String).join(" "))
+            .join(" | ")}${v.nodes.length > 8 ? ` … ${v.nodes.length} in all` : ""}`,
+      );
+      expect(violations).toEqual([]);
+      // Otherwise the audit above checked some other theme's colours.
+      expect(await page.evaluate(() => document.documentElement.dataset.theme)).toBe(theme);
+    },
+  );
+});
