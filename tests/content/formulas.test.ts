@@ -4,6 +4,7 @@
  * math or code, or accounted for by FORMULA_MAP — another spelling that the lesson really
  * uses, the erratum that corrects it, or the reason it is not a formula.
  */
+import { existsSync } from "node:fs";
 import katex from "katex";
 import { describe, expect, test } from "vitest";
 import { ERRATA } from "../../src/content/errata";
@@ -17,6 +18,7 @@ import {
   lessonSlugs,
   lessonText,
   normalize,
+  SHARED_LECTURE_DIR,
 } from "./lecture-formulas";
 
 const slugs = lessonSlugs();
@@ -62,6 +64,12 @@ function outcomeOf(f: LectureFormula): Outcome {
   if ("erratum" in m) return "erratum";
   return "mapped";
 }
+
+// Beside the project the lecture may be newer than the tests' copy: then the copy (and so
+// this whole map) must be brought up to date first.
+test.runIf(existsSync(SHARED_LECTURE_DIR))("the tests' copy of the lecture is the shared lecture", () => {
+  expect(lectureText()).toBe(lectureText(SHARED_LECTURE_DIR));
+});
 
 describe("the lecture's formulas in the lessons", () => {
   test("the extraction finds the lecture's formulas of every kind", () => {

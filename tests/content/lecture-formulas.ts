@@ -7,13 +7,21 @@
 import { readdirSync, readFileSync } from "node:fs";
 
 export const REPO_ROOT = new URL("../../", import.meta.url);
-const LECTURE_DIR = new URL("../../../shared/lecture/", import.meta.url);
+/**
+ * A copy of the lecture kept with the tests, so that a clone anywhere can run them; the
+ * shared original beside the project, where there is one, must still match it (see
+ * formulas.test.ts), so that a change to the slides is not missed.
+ */
+export const LECTURE_DIR = new URL("lecture/", import.meta.url);
+export const SHARED_LECTURE_DIR = new URL("../../../shared/lecture/", import.meta.url);
 const LESSONS_DIR = new URL("lessons/", REPO_ROOT);
 
 /** The lecture: the one .txt file, the slides in order. */
-export function lectureText(): string {
-  const files = readdirSync(LECTURE_DIR).filter((f) => f.endsWith(".txt"));
-  return files.map((f) => readFileSync(new URL(f, LECTURE_DIR), "utf8")).join("\n");
+export function lectureText(dir: URL = LECTURE_DIR): string {
+  const files = readdirSync(dir)
+    .filter((f) => f.endsWith(".txt"))
+    .sort();
+  return files.map((f) => readFileSync(new URL(f, dir), "utf8")).join("\n");
 }
 
 export function lessonSlugs(): string[] {
