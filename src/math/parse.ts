@@ -6,12 +6,32 @@
  *   0.5 + 0.5i - 0.5j + 0.5k      cos(45°) + sin(45°)k      (1 + i)(1 + j)/2
  * Numbers may use − (U+2212), ·, ×, ÷, π or pi, °, ², √, sqrt, sin, cos and tan.
  *
+ * parseQuatExact and parseNumberExact evaluate the same tree in ./exact's field (rationals
+ * and square roots of rationals) where every step stays in it, for display without rounding.
+ *
  * Text is parsed into a small syntax tree first and evaluated second, so that the same
  * tree can also be evaluated exactly (lesson 2's calculator). Every failure is a
  * SyntaxError or a RangeError subclass that carries the position of the fault
  * (`start`, `end`: offsets into the text) and says in words what is wrong and where;
  * no function here returns a non-finite number.
  */
+import type { Exact, ExactQuat } from "./exact";
+import {
+  E0,
+  E1,
+  eDiv,
+  eIsRational,
+  eIsZero,
+  eMul,
+  eQuat,
+  eqAdd,
+  eqIsReal,
+  eqMul,
+  eqNeg,
+  eqSub,
+  rational,
+  sqrtOf,
+} from "./exact";
 import type { Quat } from "./quat";
 import { mul as qmul, quat } from "./quat";
 import type { Vec3 } from "./vec3";
@@ -583,6 +603,120 @@ export function evaluate(e: Expr): Quat {
   }
 }
 
+/* ---------------------------------------------------------------- exact evaluation */
+
+/** A step leaves the exact field (π, sin, °, a root of a root): the value has no exact form here. */
+class NotExact extends Error {}
+
+/** Beyond this exponent a power is not kept exact: 2^4096 is already past MAX_MAGNITUDE in ./exact. */
+const MAX_EXACT_EXPONENT = 4096;
+/** A decimal exponent beyond this (1e-5000) would make a denominator past ./exact's size bound. */
+const MAX_EXACT_DECIMAL_EXPONENT = 1000;
+
+const EXACT_UNITS = {
+  i: eQuat(E0, E1, E0, E0),
+  j: eQuat(E0, E0, E1, E0),
+  k: eQuat(E0, E0, E0, E1),
+} as const;
+
+function realQuat(x: Exact): ExactQuat {
+  return eQuat(x, E0, E0, E0);
+}
+
+/** A number token's text ("0.5", "1e-3", "2.", ".25") as the rational it denotes. */
+function exactNumber(text: string): Exact {
+  const m = /^(\d*)\.?(\d*)(?:[eE]([+-]?\d+))?$/u.exec(text);
+  if (!m) throw new NotExact();
+  const exponent = Number(m[3] ?? "0");
+  if (Math.abs(exponent) > MAX_EXACT_DECIMAL_EXPONENT) throw new NotExact();
+  const fraction = m[2] ?? "";
+  const digits = BigInt(`${m[1] ?? ""}${fraction}` || "0");
+  const scale = exponent - fraction.length;
+  return scale >= 0 ? rational(digits * 10n ** BigInt(scale)) : rational(digits, 10n ** BigInt(-scale));
+}
+
+function realExact(e: Expr): Exact {
+  const q = evaluateExact(e);
+  if (!eqIsReal(q)) throw new NotExact();
+  return q.w;
+}
+
+function divideExact(a: Exact, b: Exact): Exact {
+  const v = eDiv(a, b);
+  if (!v) throw new NotExact();
+  return v;
+}
+
+function powerExact<T>(base: T, n: number, one: T, times: (a: T, b: T) => T): T {
+  let result = one;
+  let square = base;
+  for (let m = n; m > 0; m >>= 1) {
+    if (m & 1) result = times(result, square);
+    if (m > 1) square = times(square, square);
+  }
+  return result;
+}
+
+/**
+ * Evaluates a syntax tree exactly, or throws NotExact (or ./exact's RangeError for a value
+ * too large to keep). Called only on trees that `evaluate` accepted, so the faults a
+ * student is told about have already been found and said there.
+ */
+function evaluateExact(e: Expr): ExactQuat {
+  switch (e.type) {
+    case "num":
+      return realQuat(exactNumber(e.text));
+    case "pi":
+    case "deg":
+      throw new NotExact();
+    case "unit":
+      return EXACT_UNITS[e.name];
+    case "neg":
+      return eqNeg(evaluateExact(e.arg));
+    case "call":
+      if (e.name !== "sqrt") throw new NotExact();
+      return realQuat(sqrtOf(realExact(e.arg)));
+    case "pow": {
+      const exponent = realExact(e.exponent);
+      const t = exponent.terms[0];
+      if (!eIsRational(exponent) || (t && t.d !== 1n)) throw new NotExact();
+      const n = Number(t?.n ?? 0n);
+      if (Math.abs(n) > MAX_EXACT_EXPONENT) throw new NotExact();
+      const b = evaluateExact(e.base);
+      if (!eqIsReal(b)) return powerExact(b, n, realQuat(E1), eqMul);
+      const v = powerExact(b.w, Math.abs(n), E1, eMul);
+      return realQuat(n < 0 ? divideExact(E1, v) : v);
+    }
+    case "binary": {
+      const a = evaluateExact(e.left);
+      const b = evaluateExact(e.right);
+      switch (e.op) {
+        case "+":
+          return eqAdd(a, b);
+        case "-":
+          return eqSub(a, b);
+        case "*":
+          return eqMul(a, b);
+        case "/": {
+          if (!eqIsReal(b) || eIsZero(b.w)) throw new NotExact();
+          const d = b.w;
+          return eQuat(divideExact(a.w, d), divideExact(a.x, d), divideExact(a.y, d), divideExact(a.z, d));
+        }
+      }
+    }
+  }
+}
+
+/** Runs an exact evaluation, with undefined for a value outside the exact field. */
+function tryExact<T>(f: () => T): T | undefined {
+  try {
+    return f();
+  } catch (e) {
+    if (e instanceof NotExact || e instanceof RangeError) return undefined;
+    throw e;
+  }
+}
+
 /* ---------------------------------------------------------------- entry points */
 
 function prepare(text: string): Token[] {
@@ -751,6 +885,35 @@ export function parseQuatSyntax(text: string): Expr[] {
     }
   });
   return items;
+}
+
+/**
+ * The exact value of a real number typed as parseNumber reads it: "√2/2", "0.5", "1/3";
+ * undefined where it has none in ./exact's field ("π/2", "cos(45°)", "2^0.5"). Bad input
+ * throws the same error as parseNumber.
+ */
+export function parseNumberExact(text: string): Exact | undefined {
+  const items = parseList(text);
+  checkCount(items, 1, "expected one number");
+  real(items[0]!, "the value");
+  return tryExact(() => realExact(items[0]!));
+}
+
+/**
+ * The exact value of a quaternion typed as parseQuat reads it: "(√2/2, 0, 0, √2/2)",
+ * "1/2, 1/2, 1/2, 1/2", "0.5 + 0.5i − 0.5j + 0.5k"; undefined where a component has no
+ * exact form here (π, sin, °, a non-integer power, a division by a sum of roots such as
+ * 1/(1 + √2), or a divisor that is zero only exactly). Bad input throws the same error as
+ * parseQuat, found by the same floating-point evaluation.
+ */
+export function parseQuatExact(text: string): ExactQuat | undefined {
+  const items = parseQuatSyntax(text);
+  evaluateQuatItems(items);
+  return tryExact(() => {
+    if (items.length === 1) return evaluateExact(items[0]!);
+    const [w, x, y, z] = items.map(realExact) as [Exact, Exact, Exact, Exact];
+    return eQuat(w, x, y, z);
+  });
 }
 
 function evaluateQuatItems(items: Expr[]): Quat {

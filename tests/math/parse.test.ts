@@ -7,9 +7,24 @@ import {
   MAX_DEPTH,
   MAX_INPUT_LENGTH,
   parseNumber,
+  parseNumberExact,
   parseQuat,
+  parseQuatExact,
   parseVec3,
 } from "../../src/math/parse";
+import type { ExactQuat } from "../../src/math/exact";
+import {
+  eEquals,
+  eqEquals,
+  eqToQuat,
+  eqToText,
+  eQuat,
+  eToText,
+  E0,
+  rational,
+  sqrtOf,
+  eMul,
+} from "../../src/math/exact";
 import type { Quat } from "../../src/math/quat";
 
 // Values the parser computes through a rounded transcendental (cos(π/4) of an already rounded
@@ -563,5 +578,150 @@ describe("random input gives a finite value or a located SyntaxError/RangeError,
       }),
       { numRuns: 4000 },
     );
+  });
+});
+
+describe("parseQuatExact and parseNumberExact evaluate the same syntax exactly", () => {
+  const half = rational(1, 2);
+  const r2half = eMul(sqrtOf(2), half);
+  const q1 = eQuat(r2half, E0, E0, r2half);
+
+  function exactOf(text: string): ExactQuat {
+    const q = parseQuatExact(text);
+    expect(q, `${text} has an exact value`).toBeDefined();
+    return q!;
+  }
+
+  test("(√2/2, 0, 0, √2/2) and sqrt(2)/2 0 0 sqrt(2)/2 are exactly √2/2 + (√2/2)k", () => {
+    expect(eqEquals(exactOf("(√2/2, 0, 0, √2/2)"), q1)).toBe(true);
+    expect(eqEquals(exactOf("sqrt(2)/2 0 0 sqrt(2)/2"), q1)).toBe(true);
+    expect(eqToText(exactOf("(√2/2, 0, 0, √2/2)"))).toBe("√2/2 + (√2/2)k");
+  });
+
+  test("1/2, 1/2, 1/2, 1/2 and 0.5 + 0.5i - 0.5j + 0.5k are exact halves", () => {
+    expect(eqEquals(exactOf("1/2, 1/2, 1/2, 1/2"), eQuat(half, half, half, half))).toBe(true);
+    expect(eqEquals(exactOf("0.5 + 0.5i - 0.5j + 0.5k"), eQuat(half, half, rational(-1, 2), half))).toBe(
+      true,
+    );
+  });
+
+  test("decimals and exponents are read as the rationals they denote: 0.1 is 1/10, not a double", () => {
+    expect(eToText(parseNumberExact("0.1")!)).toBe("1/10");
+    expect(eToText(parseNumberExact("1e-3")!)).toBe("1/1000");
+    expect(eToText(parseNumberExact("2.5E2")!)).toBe("250");
+    expect(eToText(parseNumberExact(".25")!)).toBe("1/4");
+    expect(eToText(parseNumberExact("−3.")!)).toBe("−3");
+  });
+
+  test("roots of rationals are reduced and rationalized: √8 = 2√2, sqrt(1/2) = √2/2, √0.75 = √3/2", () => {
+    expect(eToText(parseNumberExact("√8")!)).toBe("2√2");
+    expect(eEquals(parseNumberExact("sqrt(1/2)")!, r2half)).toBe(true);
+    expect(eToText(parseNumberExact("√0.75")!)).toBe("√3/2");
+    expect(eToText(parseNumberExact("√2·√3")!)).toBe("√6");
+  });
+
+  test("√2/2 · √2/2 is exactly 1/2, where doubles give 0.5000000000000001", () => {
+    expect(eToText(parseNumberExact("√2/2 · √2/2")!)).toBe("1/2");
+    expect(parseNumber("√2/2 · √2/2")).not.toBe(0.5);
+  });
+
+  test("Exercise 1's product typed as one expression is (1/2, −1/2, 1/2, 1/2) exactly", () => {
+    const product = exactOf("(√2/2 + √2/2 k)(√2/2 + √2/2 j)");
+    expect(eqEquals(product, eQuat(half, rational(-1, 2), half, half))).toBe(true);
+  });
+
+  test("i, j, k multiply by Hamilton's rules, and integer powers are exact: (1 + i)^4 = −4, 2^−2 = 1/4", () => {
+    expect(eqToText(exactOf("ijk"))).toBe("\u22121");
+    expect(eqToText(exactOf("(1 + i)^4"))).toBe("\u22124");
+    expect(eToText(parseNumberExact("2^-2")!)).toBe("1/4");
+    expect(eToText(parseNumberExact("(√2)³")!)).toBe("2√2");
+    expect(eToText(parseNumberExact("(1/2)^0")!)).toBe("1");
+  });
+
+  test("division by a single root is exact: 1/√2 = √2/2; by a sum of roots there is no exact form here", () => {
+    expect(eEquals(parseNumberExact("1/√2")!, r2half)).toBe(true);
+    expect(parseNumberExact("1/(1 + √2)")).toBeUndefined();
+    expect(parseNumber("1/(1 + √2)")).toBeCloseTo(Math.SQRT2 - 1, 15);
+  });
+
+  test("π, degrees, sin/cos/tan, non-integer powers and roots of roots have no exact form: undefined", () => {
+    for (const text of ["π/2", "90°", "cos(45°) + sin(45°)k", "2^0.5", "√√2", "sin(0)", "4^(1/2)"]) {
+      expect(parseQuatExact(text), text).toBeUndefined();
+    }
+    expect(parseNumberExact("pi")).toBeUndefined();
+  });
+
+  test("a divisor that only rounding kept away from zero has no exact quotient: undefined, not an error", () => {
+    expect(parseNumberExact("1/(√2·√2 − 2)")).toBeUndefined();
+    expect(Number.isFinite(parseNumber("1/(√2·√2 − 2)"))).toBe(true);
+  });
+
+  test("numbers too large to keep exact fall back to undefined: 1e-1500, (1/3)^5000", () => {
+    expect(parseNumberExact("1e-1500")).toBeUndefined();
+    expect(parseNumberExact("(1/3)^5000")).toBeUndefined();
+  });
+
+  test("bad input throws exactly the error parseQuat throws, with the same position", () => {
+    for (const text of ["", "(1, 2", "1, 2, 3", "1/0", "√-1", "1 + 2i, 0, 0, 0", "i/j", "1e999", "foo"]) {
+      let expected: unknown;
+      try {
+        parseQuat(text);
+      } catch (e) {
+        expected = e;
+      }
+      expect(expected, text).toBeDefined();
+      expect(() => parseQuatExact(text), text).toThrow(expected);
+      try {
+        parseQuatExact(text);
+      } catch (e) {
+        expect(errorSpan(e), text).toEqual(errorSpan(expected));
+        expect((e as Error).constructor, text).toBe((expected as Error).constructor);
+      }
+    }
+    expect(() => parseNumberExact("1 2")).toThrow(InputSyntaxError);
+  });
+
+  /**
+   * Random strings of digits, operators, roots and units: the exact value, where there is one,
+   * is the double value to within rounding. Numbers here are single digits and the strings
+   * short, so every intermediate stays below about 1e9 and a double's rounding below 1e-6 of
+   * it; relative to the size of the result (at least 1) that allows 1e-9, far below any shown digit.
+   */
+  const AGREES_WITH_DOUBLES = 1e-9;
+  const EXACT_ALPHABET = Array.from("0123456789.+-−*/^()√²ijk ,");
+  const exactish = fc
+    .array(fc.constantFrom(...EXACT_ALPHABET, "sqrt", "1/2", "√2/2", "√3/2"), { maxLength: 16 })
+    .map((ps) => ps.join(""));
+
+  test("on random input, the exact value agrees with parseQuat, or both refuse it the same way", () => {
+    let exactCount = 0;
+    fc.assert(
+      fc.property(exactish, (text) => {
+        let float: Quat | undefined;
+        let error: unknown;
+        try {
+          float = parseQuat(text);
+        } catch (e) {
+          error = e;
+        }
+        if (float === undefined) {
+          expect(() => parseQuatExact(text)).toThrow(error);
+          return;
+        }
+        const exact = parseQuatExact(text);
+        if (!exact) return;
+        exactCount++;
+        const e = eqToQuat(exact);
+        const scale = Math.max(1, ...Object.values(float).map(Math.abs));
+        const off = Math.max(...(["w", "x", "y", "z"] as const).map((c) => Math.abs(e[c] - float[c])));
+        expect(
+          off / scale,
+          `${text}: exact ${eqToText(exact)}, doubles ${JSON.stringify(float)}`,
+        ).toBeLessThan(AGREES_WITH_DOUBLES);
+      }),
+      { numRuns: 4000 },
+    );
+    // Not vacuous: many strings have an exact value.
+    expect(exactCount).toBeGreaterThan(200);
   });
 });
