@@ -8,8 +8,10 @@ import type { WidgetName } from "./schema";
 import { WIDGETS } from "./schema";
 
 const MODULES: Partial<Record<WidgetName, () => Promise<unknown>>> = {
+  "complex-plane": () => import("./complex-plane/index"),
   "hamilton-table": () => import("./hamilton-table/index"),
   "quat-calculator": () => import("./quat-calculator/index"),
+  "exercise-product": () => import("./exercise-product/index"),
 };
 
 /** The widgets that have a module; the others are left as their fallback text. */

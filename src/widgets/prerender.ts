@@ -7,7 +7,10 @@
 import { parseAttr, WIDGETS } from "./schema";
 import type { WidgetName } from "./schema";
 import type { Quat } from "../math/quat";
-import { isOp, readout } from "./quat-calculator/readout";
+import { exactOperands, isOp, readout } from "./quat-calculator/readout";
+import type { Vec3 } from "../math/vec3";
+import { complex } from "../math/complex";
+import { isMode, readoutTex } from "./complex-plane/plane";
 
 type Attrs = ReadonlyMap<string, string>;
 
@@ -18,13 +21,32 @@ function attr(name: WidgetName, attrs: Attrs, key: string): unknown {
 }
 
 export const PRERENDER: Partial<Record<WidgetName, (attrs: Attrs) => string>> = {
+  "complex-plane": (attrs) => {
+    const point = (key: string) => {
+      const v = attr("complex-plane", attrs, key) as Vec3;
+      return complex(v.x, v.y);
+    };
+    const mode = String(attr("complex-plane", attrs, "mode"));
+    if (!isMode(mode)) throw new Error(`unknown mode ${mode}`);
+    return readoutTex({
+      z: point("z"),
+      w: point("w"),
+      theta: attr("complex-plane", attrs, "theta") as number,
+      snap: attr("complex-plane", attrs, "snap") === true,
+      mode,
+    });
+  },
   "quat-calculator": (attrs) => {
     const op = String(attr("quat-calculator", attrs, "op"));
     if (!isOp(op)) throw new Error(`unknown op ${op}`);
+    const text = (key: "p" | "q"): string =>
+      attrs.get(key) ?? WIDGETS["quat-calculator"].attributes[key].default;
+    // As the widget does: exact results when both operands were written exactly.
     return readout(
       attr("quat-calculator", attrs, "p") as Quat,
       attr("quat-calculator", attrs, "q") as Quat,
       op,
+      exactOperands(text("p"), text("q")),
     ).tex;
   },
 };

@@ -59,6 +59,12 @@ export const WIDGETS = {
       w: { type: "vec3", default: "0.6,0.8,0", doc: "w as re,im,0" },
       theta: angle(30, "the angle θ of e^(iθ) that turns the shape, in degrees"),
       snap: { type: "boolean", default: "false", doc: "snap to the unit circle and to round angles" },
+      mode: {
+        type: "enum",
+        values: ["product", "euler", "rotate", "scale"],
+        default: "product",
+        doc: "what the plane shows: z and w with zw, z + w and z* (product); e^(iθ) tracing the circle (euler); the shape times e^(iθ) (rotate); the shape times z (scale)",
+      },
     },
   },
   "hamilton-table": {
@@ -95,6 +101,15 @@ export const WIDGETS = {
     attributes: {
       q1: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "q1, w first" },
       q2: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "q2, w first" },
+      variant: {
+        type: "number",
+        default: "0",
+        doc: '0: the pair q1, q2 above; 1 to 9999: the seed of a new pair drawn by "Try another"',
+        min: 0,
+        max: 9999,
+      },
+      a1: { type: "quat", default: "0", doc: "the answer typed for q1q2 (0: none yet)" },
+      a2: { type: "quat", default: "0", doc: "the answer typed for q2q1 (0: none yet)" },
     },
   },
   "axis-angle": {

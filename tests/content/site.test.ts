@@ -9,7 +9,7 @@ import { loadSite } from "../../src/content/site";
 import { CSP } from "../../src/content/templates";
 import { escapeHtml } from "../../src/content/markdown";
 import { parseQuat } from "../../src/math/parse";
-import { isOp, readout } from "../../src/widgets/quat-calculator/readout";
+import { exactOperands, isOp, readout } from "../../src/widgets/quat-calculator/readout";
 import type { Op } from "../../src/widgets/quat-calculator/readout";
 
 const root = fileURLToPath(new URL("../..", import.meta.url));
@@ -102,7 +102,9 @@ describe("live readouts", () => {
     const q = parseQuat(attr("q") ?? "(√2/2, 0, √2/2, 0)");
     const op = attr("op") ?? "mul";
     expect(isOp(op)).toBe(true);
-    expect(first).toContain(`data-tex="${escapeHtml(readout(p, q, op as Op).tex)}"`);
+    // Both operands are exact here, so the readout is too (1/2, not 0.5).
+    const exact = exactOperands(attr("p") ?? "(√2/2, 0, 0, √2/2)", attr("q") ?? "(√2/2, 0, √2/2, 0)");
+    expect(first).toContain(`data-tex="${escapeHtml(readout(p, q, op as Op, exact).tex)}"`);
   });
 });
 

@@ -1,12 +1,38 @@
 /**
  * <hamilton-table row="i" col="j">: the products of 1, i, j, k, row times column, as a
  * grid the arrow keys walk through. The highlighted product and the rule it follows are
- * shown and announced. Products come from src/math/quat.ts, not from a table typed here.
+ * shown and announced, and the cyclic diagram i → j → k beside the grid shows whether the
+ * chosen row × column goes with the cycle (+) or against it (−). Products come from
+ * src/math/quat.ts, not from a table typed here.
  */
 import "./hamilton-table.css";
 import { mul, quat } from "../../math/quat";
 import type { Quat } from "../../math/quat";
 import { WidgetElement, defineWidget } from "../base";
+import type { CycleUnit } from "./cycle";
+import { CYCLE, INNER_RADIUS, NODE_RADIUS, RADIUS, arc, cycleText, direction, nodeCenter } from "./cycle";
+
+const SVG = "http://www.w3.org/2000/svg";
+
+function svg<K extends keyof SVGElementTagNameMap>(
+  name: K,
+  attrs: Readonly<Record<string, string>> = {},
+): SVGElementTagNameMap[K] {
+  const el = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+  return el;
+}
+
+/** The cycle diagram's parts that change with the selected cell. */
+interface CycleView {
+  readonly arrows: Map<CycleUnit, SVGGElement>;
+  readonly against: SVGGElement;
+  readonly againstPath: SVGPathElement;
+  readonly againstHead: SVGPolygonElement;
+  readonly nodes: Map<CycleUnit, SVGGElement>;
+  readonly sign: SVGTextElement;
+  readonly text: HTMLParagraphElement;
+}
 
 const UNITS = ["1", "i", "j", "k"] as const;
 type Unit = (typeof UNITS)[number];
@@ -62,6 +88,7 @@ class HamiltonTable extends WidgetElement {
   private colHeads: HTMLTableCellElement[] = [];
   private readonly equation = document.createElement("p");
   private readonly rule = document.createElement("p");
+  private cycle: CycleView | undefined;
 
   constructor() {
     super("hamilton-table");
@@ -138,11 +165,113 @@ class HamiltonTable extends WidgetElement {
     const scroller = document.createElement("div");
     scroller.className = "hamilton-scroll";
     scroller.append(table);
-    this.body.append(scroller, readout);
+    const layout = document.createElement("div");
+    layout.className = "hamilton-layout";
+    layout.append(scroller, this.buildCycle());
+    this.body.append(layout, readout);
     this.keepsArrowKeys(
       table,
       "Arrow keys move through the table; Home and End go to the row's ends; Tab leaves.",
     );
+  }
+
+  /** The diagram: i, j, k on a circle with the cycle's arrows; its sentence says the same in words. */
+  private buildCycle(): HTMLElement {
+    const figure = document.createElement("figure");
+    figure.className = "hamilton-cycle";
+    const size = RADIUS + NODE_RADIUS + 8;
+    const drawing = svg("svg", {
+      viewBox: `${-size} ${-size} ${2 * size} ${2 * size}`,
+      class: "hamilton-cycle-svg",
+      // The sentence below is the diagram's meaning; the drawing repeats it for the eye.
+      "aria-hidden": "true",
+      focusable: "false",
+    });
+    drawing.append(svg("circle", { class: "cycle-ring", r: String(RADIUS), cx: "0", cy: "0" }));
+    const arrows = new Map<CycleUnit, SVGGElement>();
+    CYCLE.forEach((u, n) => {
+      const to = CYCLE[(n + 1) % 3] ?? "i";
+      const { path, head } = arc(u, to, RADIUS, true);
+      const g = svg("g", { class: "cycle-arrow", "data-from": u, "data-to": to });
+      g.append(svg("path", { d: path }), svg("polygon", { points: head }));
+      arrows.set(u, g);
+      drawing.append(g);
+    });
+    const against = svg("g", { class: "cycle-against" });
+    const againstPath = svg("path");
+    const againstHead = svg("polygon");
+    against.append(againstPath, againstHead);
+    drawing.append(against);
+    const nodes = new Map<CycleUnit, SVGGElement>();
+    for (const u of CYCLE) {
+      const c = nodeCenter(u);
+      const g = svg("g", {
+        class: "cycle-node",
+        "data-unit": u,
+        transform: `translate(${c.x.toFixed(2)} ${c.y.toFixed(2)})`,
+      });
+      const label = svg("text", { "text-anchor": "middle", "dominant-baseline": "central" });
+      label.textContent = u;
+      g.append(svg("circle", { r: String(NODE_RADIUS) }), label);
+      nodes.set(u, g);
+      drawing.append(g);
+    }
+    const sign = svg("text", {
+      class: "cycle-sign",
+      "text-anchor": "middle",
+      "dominant-baseline": "central",
+      x: "0",
+      y: "0",
+    });
+    drawing.append(sign);
+    const text = document.createElement("p");
+    text.className = "hamilton-cycle-text";
+    figure.append(drawing, text);
+    this.cycle = { arrows, against, againstPath, againstHead, nodes, sign, text };
+    return figure;
+  }
+
+  private updateCycle(): void {
+    const view = this.cycle;
+    if (!view) return;
+    const d = direction(this.row, this.col);
+    view.text.textContent = cycleText(this.row, this.col);
+    for (const [from, g] of view.arrows) {
+      g.classList.toggle("is-on", d.kind === "with" && d.from === from);
+    }
+    view.against.classList.toggle("is-on", d.kind === "against");
+    if (d.kind === "against") {
+      const { path, head } = arc(d.from, d.to, INNER_RADIUS, false);
+      view.againstPath.setAttribute("d", path);
+      view.againstHead.setAttribute("points", head);
+    }
+    for (const [u, g] of view.nodes) {
+      const role =
+        d.kind === "with" || d.kind === "against"
+          ? u === d.from
+            ? "from"
+            : u === d.to
+              ? "to"
+              : "third"
+          : d.kind === "square" && u === d.unit
+            ? "from"
+            : "";
+      g.setAttribute("class", `cycle-node${role === "" ? "" : ` is-${role}`}`);
+    }
+    // The result sits in the middle of the circle: +k with the cycle, −k against it.
+    view.sign.textContent =
+      d.kind === "with"
+        ? `+${d.third}`
+        : d.kind === "against"
+          ? `−${d.third}`
+          : d.kind === "square"
+            ? "−1"
+            : "";
+    view.sign.setAttribute(
+      "class",
+      `cycle-sign${d.kind === "against" || d.kind === "square" ? " is-minus" : ""}`,
+    );
+    this.dataset.cycle = d.kind;
   }
 
   private select(r: Unit, c: Unit, focus: boolean): void {
@@ -197,10 +326,11 @@ class HamiltonTable extends WidgetElement {
     this.colHeads.forEach((th, j) => th.classList.toggle("is-selected", j === c));
     this.equation.textContent = `${this.row} × ${this.col} = ${product(this.row, this.col)}`;
     this.rule.textContent = ruleFor(this.row, this.col);
+    this.updateCycle();
   }
 
   protected describe(): string {
-    return `${this.row} times ${this.col} is ${spoken(product(this.row, this.col))}. ${ruleFor(this.row, this.col)}`;
+    return `${this.row} times ${this.col} is ${spoken(product(this.row, this.col))}. ${ruleFor(this.row, this.col)} ${cycleText(this.row, this.col).replace(/−/gu, "minus ")}`;
   }
 }
 

@@ -4,13 +4,18 @@
  * said in words beside its field; the last good result stays on screen, marked as stale and
  * saying which value it is for. The URL takes a typed value once the student stops typing
  * (Enter, leaving the field, or a pause), so that a reload shows what they saw.
+ *
+ * Values typed exactly (fractions, decimals, square roots) give exact results (readout.ts);
+ * a disclosure writes pq out step by step (expand.ts), typeset only while it is open.
  */
 import "./quat-calculator.css";
-import { parseQuat } from "../../math/parse";
+import { eqToText } from "../../math/exact";
+import { errorSpan, parseQuat, parseQuatExact } from "../../math/parse";
 import { renderTex } from "../../shell/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
-import { OPS, isOp, readout, results, showQuat, staleText } from "./readout";
-import type { Op } from "./readout";
+import { productSteps } from "./expand";
+import { OPS, exactOperands, isOp, readout, results, showQuat, staleText } from "./readout";
+import type { ExactOperands, Op } from "./readout";
 
 interface Field {
   readonly input: HTMLInputElement;
@@ -33,6 +38,13 @@ class QuatCalculator extends WidgetElement {
   private readonly rows = new Map<string, { row: HTMLDivElement; value: HTMLElement }>();
   private resetting = false;
   private prerendered: HTMLElement | undefined;
+  private readonly steps = document.createElement("details");
+  /** The steps' formula; like the readout's box, it scrolls when wider than the widget. */
+  private readonly stepsTex = document.createElement("div");
+  private readonly stepsInner = document.createElement("div");
+  /** The TeX the steps show now, so that an unchanged state is not typeset again. */
+  private stepsShown = "";
+  private exactCache: { p: string; q: string; value: ExactOperands | undefined } | undefined;
 
   constructor() {
     super("quat-calculator");
@@ -98,16 +110,40 @@ class QuatCalculator extends WidgetElement {
     } catch (e) {
       // The last good p and q (and their results) stay, marked as such.
       f.input.setAttribute("aria-invalid", "true");
-      f.error.textContent = `${name}: ${e instanceof Error ? e.message : "not a quaternion"}`;
+      f.error.replaceChildren(
+        `${name}: ${e instanceof Error ? e.message : "not a quaternion"}`,
+        ...markedExcerpt(f.input.value, errorSpan(e)),
+      );
       this.invalid.add(name);
       this.showStale();
     }
   }
 
+  /** p and q in exact form when both have one, recomputed only when their text changes. */
+  private get exact(): ExactOperands | undefined {
+    const p = this.text("p");
+    const q = this.text("q");
+    if (this.exactCache?.p !== p || this.exactCache.q !== q) {
+      this.exactCache = { p, q, value: exactOperands(p, q) };
+    }
+    return this.exactCache.value;
+  }
+
+  /** A value as the results show it: exact when it was typed so. */
+  private shownValue(name: "p" | "q"): string {
+    try {
+      const e = parseQuatExact(this.text(name));
+      if (e) return eqToText(e);
+    } catch {
+      // The state's text always parses; the double below is the fallback regardless.
+    }
+    return showQuat(this.getQuat(name)).text;
+  }
+
   private showStale(): void {
     const invalid = (["p", "q"] as const)
       .filter((n) => this.invalid.has(n))
-      .map((n) => ({ name: n, shown: showQuat(this.getQuat(n)).text }));
+      .map((n) => ({ name: n, shown: this.shownValue(n) }));
     this.stale.textContent = staleText(invalid);
     this.stale.hidden = invalid.length === 0;
     this.classList.toggle("is-stale", invalid.length > 0);
@@ -115,19 +151,26 @@ class QuatCalculator extends WidgetElement {
 
   /** The formula box is a tab stop (with a name) only when it has something to scroll to. */
   private fitTex(): void {
-    const overflows = this.tex.scrollWidth > this.tex.clientWidth + 1;
-    if (overflows) {
-      this.tex.tabIndex = 0;
-      this.tex.setAttribute("role", "group");
-      this.tex.setAttribute(
-        "aria-label",
-        `Formula, scrolls sideways: ${readout(this.getQuat("p"), this.getQuat("q"), this.op).text}`,
-      );
-    } else {
-      this.tex.removeAttribute("tabindex");
-      this.tex.removeAttribute("role");
-      this.tex.removeAttribute("aria-label");
-    }
+    fitScroll(
+      this.tex,
+      `Formula, scrolls sideways: ${readout(this.getQuat("p"), this.getQuat("q"), this.op, this.exact).text}`,
+    );
+  }
+
+  private fitSteps(): void {
+    fitScroll(this.stepsTex, "The product pq step by step, scrolls sideways");
+  }
+
+  /** Typesets the steps of pq for the current state, while the disclosure is open. */
+  private showSteps(): void {
+    if (!this.steps.open) return;
+    const tex = productSteps(this.getQuat("p"), this.getQuat("q"), this.exact);
+    if (tex === this.stepsShown) return;
+    this.stepsShown = tex;
+    const pq = results(this.getQuat("p"), this.getQuat("q"), this.exact).find((r) => r.key === "pq");
+    void renderTex(this.stepsInner, tex, true, `pq = ${pq?.value.text ?? ""}`).then(() => {
+      this.fitSteps();
+    });
   }
 
   protected setup(): void {
@@ -164,6 +207,21 @@ class QuatCalculator extends WidgetElement {
         this.fitTex();
       }).observe(this.tex);
     }
+    this.steps.className = "qc-steps";
+    const summary = document.createElement("summary");
+    summary.textContent = "Show the product pq step by step";
+    this.stepsTex.className = "qc-steps-tex";
+    this.stepsInner.className = "qc-steps-formula";
+    this.stepsTex.append(this.stepsInner);
+    this.steps.append(summary, this.stepsTex);
+    this.steps.addEventListener("toggle", () => {
+      this.showSteps();
+    });
+    if (typeof ResizeObserver === "function") {
+      new ResizeObserver(() => {
+        this.fitSteps();
+      }).observe(this.stepsTex);
+    }
     this.stale.className = "qc-stale";
     this.stale.hidden = true;
     this.list.className = "qc-results";
@@ -177,7 +235,7 @@ class QuatCalculator extends WidgetElement {
       this.list.append(row);
       this.rows.set(r.key, { row, value: dd });
     }
-    this.body.append(form, this.stale, this.tex, this.list);
+    this.body.append(form, this.stale, this.tex, this.list, this.steps);
   }
 
   override reset(): void {
@@ -199,14 +257,16 @@ class QuatCalculator extends WidgetElement {
     }
     this.showStale();
     if (this.select.value !== this.op) this.select.value = this.op;
-    const all = results(this.getQuat("p"), this.getQuat("q"));
+    const exact = this.exact;
+    const all = results(this.getQuat("p"), this.getQuat("q"), exact);
     for (const r of all) {
       const slot = this.rows.get(r.key);
       if (!slot) continue;
       slot.value.textContent = r.value.text;
       slot.row.classList.toggle("is-featured", r.op === this.op);
     }
-    const { tex, text } = readout(this.getQuat("p"), this.getQuat("q"), this.op);
+    this.showSteps();
+    const { tex, text } = readout(this.getQuat("p"), this.getQuat("q"), this.op, exact);
     // The build typeset the starting state; KaTeX's script is fetched only once it changes.
     const pre = this.prerendered;
     this.prerendered = undefined;
@@ -227,10 +287,49 @@ class QuatCalculator extends WidgetElement {
   }
 
   private describeResults(): string {
-    return results(this.getQuat("p"), this.getQuat("q"))
+    return results(this.getQuat("p"), this.getQuat("q"), this.exact)
       .filter((r) => r.op === this.op)
       .map((r) => `${r.label} = ${r.value.text}`)
       .join("; ");
+  }
+}
+
+/** Longest stretch of the typed text shown on each side of the fault: the message says the rest. */
+const EXCERPT_CONTEXT = 24;
+
+/**
+ * The typed text around the fault, the faulty part in a <mark>, so that the error is shown at
+ * its place as well as said by its position. Text nodes only: the input never becomes markup.
+ */
+function markedExcerpt(text: string, span: { start: number; end: number } | undefined): Node[] {
+  if (!span || text.trim() === "") return [];
+  const from = Math.max(0, span.start - EXCERPT_CONTEXT);
+  const to = Math.min(text.length, span.end + EXCERPT_CONTEXT);
+  const excerpt = document.createElement("span");
+  excerpt.className = "qc-error-at";
+  const mark = document.createElement("mark");
+  // An empty span is the end of the input, where something is missing: a gap marks it.
+  mark.textContent = span.end > span.start ? text.slice(span.start, span.end) : "\u2002";
+  excerpt.append(
+    from > 0 ? "…" : "",
+    text.slice(from, span.start),
+    mark,
+    text.slice(span.end, to),
+    to < text.length ? "…" : "",
+  );
+  return [excerpt];
+}
+
+/** A box that scrolls sideways is a tab stop (with a name) only when it has something to scroll to. */
+function fitScroll(box: HTMLElement, label: string): void {
+  if (box.scrollWidth > box.clientWidth + 1) {
+    box.tabIndex = 0;
+    box.setAttribute("role", "group");
+    box.setAttribute("aria-label", label);
+  } else {
+    box.removeAttribute("tabindex");
+    box.removeAttribute("role");
+    box.removeAttribute("aria-label");
   }
 }
 

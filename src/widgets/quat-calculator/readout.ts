@@ -1,9 +1,50 @@
 /**
  * What the quaternion calculator shows, as text and as TeX: pure, so that the build can
  * typeset the starting readout (and the page need not load KaTeX until it changes).
+ *
+ * When both operands were typed in numbers that ../../math/exact keeps exactly (fractions,
+ * decimals, square roots), the results are computed and shown exactly: √2/2 · √2/2 is 1/2,
+ * not 0.5000000000000001. Otherwise they are doubles, shown to 4 decimals.
  */
+import type { ExactQuat } from "../../math/exact";
+import {
+  eIsRational,
+  eqAdd,
+  eqConj,
+  eqInverse,
+  eqMul,
+  eqNormSq,
+  eqToTex,
+  eqToText,
+  eToTex,
+  eToText,
+  sqrtOf,
+} from "../../math/exact";
+import { parseQuatExact } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { add, conj, inverse, mul, norm } from "../../math/quat";
+
+/** The operands in exact form, when both have one. */
+export interface ExactOperands {
+  readonly p: ExactQuat;
+  readonly q: ExactQuat;
+}
+
+/** The exact forms of p and q as typed; undefined when either has none (π, cos, …) or does not parse. */
+export function exactOperands(pText: string, qText: string): ExactOperands | undefined {
+  try {
+    const p = parseQuatExact(pText);
+    const q = parseQuatExact(qText);
+    return p && q ? { p, q } : undefined;
+  } catch {
+    // A text that does not parse has no exact form; the widget says why beside its field.
+    return undefined;
+  }
+}
+
+export function showExactQuat(q: ExactQuat): Shown {
+  return { text: eqToText(q), tex: eqToTex(q) };
+}
 
 /** Below this a component is shown as 0: rounding noise of the products, not a value. */
 const SHOW_AS_ZERO = 5e-13;
@@ -81,20 +122,66 @@ export interface Result {
   readonly value: Shown;
 }
 
-export function results(p: Quat, q: Quat): Result[] {
-  let inv: Shown;
+const NO_INVERSE: Shown = { text: "none: 0 has no inverse", tex: "\\text{none: } 0 \\text{ has no inverse}" };
+
+function floatInverse(p: Quat): Shown {
   try {
-    inv = showQuat(inverse(p));
+    return showQuat(inverse(p));
   } catch {
-    inv = { text: "none: 0 has no inverse", tex: "\\text{none: } 0 \\text{ has no inverse}" };
+    return NO_INVERSE;
   }
+}
+
+interface Values {
+  readonly sum: Shown;
+  readonly pq: Shown;
+  readonly qp: Shown;
+  readonly conj: Shown;
+  readonly norm: Shown;
+  readonly inverse: Shown;
+}
+
+function floatValues(p: Quat, q: Quat): Values {
+  return {
+    sum: showQuat(add(p, q)),
+    pq: showQuat(mul(p, q)),
+    qp: showQuat(mul(q, p)),
+    conj: showQuat(conj(p)),
+    norm: showNumber(norm(p)),
+    inverse: floatInverse(p),
+  };
+}
+
+/** Exact where the field allows: |p| needs |p|² rational, p⁻¹ a rational |p|²; else those two are doubles. */
+function exactValues(p: Quat, { p: ep, q: eq }: ExactOperands): Values {
+  const normSq = eqNormSq(ep);
+  let inv: Shown;
+  if (normSq.terms.length === 0) inv = NO_INVERSE;
+  else {
+    const e = eqInverse(ep);
+    inv = e ? showExactQuat(e) : floatInverse(p);
+  }
+  const root = eIsRational(normSq) ? sqrtOf(normSq) : undefined;
+  return {
+    sum: showExactQuat(eqAdd(ep, eq)),
+    pq: showExactQuat(eqMul(ep, eq)),
+    qp: showExactQuat(eqMul(eq, ep)),
+    conj: showExactQuat(eqConj(ep)),
+    norm: root ? { text: eToText(root), tex: eToTex(root) } : showNumber(norm(p)),
+    inverse: inv,
+  };
+}
+
+/** Every result, exact when `exact` gives both operands exactly (see exactOperands). */
+export function results(p: Quat, q: Quat, exact?: ExactOperands): Result[] {
+  const v = exact ? exactValues(p, exact) : floatValues(p, q);
   return [
-    { key: "sum", op: "add", label: "p + q", tex: "p + q", value: showQuat(add(p, q)) },
-    { key: "pq", op: "mul", label: "pq", tex: "pq", value: showQuat(mul(p, q)) },
-    { key: "qp", op: "mul", label: "qp", tex: "qp", value: showQuat(mul(q, p)) },
-    { key: "conj", op: "conj", label: "p*", tex: "p^{*}", value: showQuat(conj(p)) },
-    { key: "norm", op: "norm", label: "|p|", tex: "\\lvert p \\rvert", value: showNumber(norm(p)) },
-    { key: "inverse", op: "inverse", label: "p⁻¹", tex: "p^{-1}", value: inv },
+    { key: "sum", op: "add", label: "p + q", tex: "p + q", value: v.sum },
+    { key: "pq", op: "mul", label: "pq", tex: "pq", value: v.pq },
+    { key: "qp", op: "mul", label: "qp", tex: "qp", value: v.qp },
+    { key: "conj", op: "conj", label: "p*", tex: "p^{*}", value: v.conj },
+    { key: "norm", op: "norm", label: "|p|", tex: "\\lvert p \\rvert", value: v.norm },
+    { key: "inverse", op: "inverse", label: "p⁻¹", tex: "p^{-1}", value: v.inverse },
   ];
 }
 
@@ -103,8 +190,8 @@ export function isOp(v: string): v is Op {
 }
 
 /** The featured results of `op` as one display formula, and the same in words. */
-export function readout(p: Quat, q: Quat, op: Op): { tex: string; text: string } {
-  const featured = results(p, q).filter((r) => r.op === op);
+export function readout(p: Quat, q: Quat, op: Op, exact?: ExactOperands): { tex: string; text: string } {
+  const featured = results(p, q, exact).filter((r) => r.op === op);
   return {
     tex: featured.map((r) => `${r.tex} = ${r.value.tex}`).join(",\\quad "),
     text: featured.map((r) => `${r.label} = ${r.value.text}`).join(", "),

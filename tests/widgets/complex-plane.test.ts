@@ -1,0 +1,358 @@
+import fc from "fast-check";
+import { describe, expect, it } from "vitest";
+import type { Complex } from "../../src/math/complex";
+import { abs, arg, complex, expi, mul } from "../../src/math/complex";
+import {
+  DEG,
+  GRID,
+  MAX_MODULUS,
+  SHAPE,
+  SNAP_ANGLE,
+  UNIT_SNAP,
+  VIEW,
+  arcPath,
+  argumentArcs,
+  fitExtent,
+  fromView,
+  keyStep,
+  matrixOf,
+  pick,
+  place,
+  readoutLines,
+  readoutTex,
+  showCartesian,
+  snapPoint,
+  stepTheta,
+  toView,
+  transformShape,
+} from "../../src/widgets/complex-plane/plane";
+
+/** Double rounding of a few products and an atan2: far below anything shown (4 decimals). */
+const TOLERANCE = 1e-9;
+
+const coord = fc.double({ min: -MAX_MODULUS, max: MAX_MODULUS, noNaN: true, noDefaultInfinity: true });
+const point = fc.record({ re: coord, im: coord }).map(({ re, im }) => complex(re, im));
+const nonZero = point.filter((c) => abs(c) > 1e-3);
+
+/** The angle a − b folded into (−180°, 180°]. */
+function angleGap(a: number, b: number): number {
+  const d = ((((a - b) % 360) + 540) % 360) - 180;
+  return d === -180 ? 180 : d;
+}
+
+describe("snapping", () => {
+  it("puts the argument of every non-zero point on a multiple of 15°", () => {
+    fc.assert(
+      fc.property(nonZero, (c) => {
+        const k = arg(snapPoint(c)) / DEG / SNAP_ANGLE;
+        expect(Math.abs(k - Math.round(k))).toBeLessThan(TOLERANCE);
+      }),
+    );
+  });
+
+  it("pulls a modulus within 0.2 of 1 onto the unit circle, and leaves the others alone", () => {
+    fc.assert(
+      fc.property(nonZero, (c) => {
+        const r = abs(snapPoint(c));
+        if (Math.abs(abs(c) - 1) < UNIT_SNAP) expect(Math.abs(r - 1)).toBeLessThan(TOLERANCE);
+        else expect(Math.abs(r - abs(c))).toBeLessThan(TOLERANCE);
+      }),
+    );
+  });
+
+  it("turns a point by at most 7.5°, half the snapping angle", () => {
+    fc.assert(
+      fc.property(nonZero, (c) => {
+        const turned = angleGap(arg(snapPoint(c)) / DEG, arg(c) / DEG);
+        expect(Math.abs(turned)).toBeLessThanOrEqual(SNAP_ANGLE / 2 + TOLERANCE);
+      }),
+    );
+  });
+
+  it("is idempotent: a snapped point snaps to itself", () => {
+    fc.assert(
+      fc.property(nonZero, (c) => {
+        const once = snapPoint(c);
+        const twice = snapPoint(once);
+        expect(abs(complex(once.re - twice.re, once.im - twice.im))).toBeLessThan(TOLERANCE);
+      }),
+    );
+  });
+
+  it("leaves 0 at 0, and puts 1 + i on the unit circle at 45°", () => {
+    expect(snapPoint(complex(0, 0))).toEqual(complex(0, 0));
+    const s = snapPoint(complex(0.75, 0.7));
+    expect(Math.abs(s.re - Math.SQRT1_2)).toBeLessThan(TOLERANCE);
+    expect(Math.abs(s.im - Math.SQRT1_2)).toBeLessThan(TOLERANCE);
+  });
+
+  it("without snapping, places a point on the 0.01 grid within the allowed disc", () => {
+    fc.assert(
+      fc.property(point, (c) => {
+        const p = place(c, false);
+        for (const v of [p.re, p.im]) expect(Math.abs(v / GRID - Math.round(v / GRID))).toBeLessThan(1e-6);
+        // Rounding to the grid may step half a grid cell outside the disc's edge, no more.
+        expect(abs(p)).toBeLessThanOrEqual(MAX_MODULUS + GRID);
+      }),
+    );
+  });
+});
+
+describe("the arrow keys", () => {
+  it("move by 0.1 and by 0.5 with Shift, landing exactly on the grid", () => {
+    expect(keyStep(complex(1, 2), "ArrowRight", false, false)).toEqual(complex(1.1, 2));
+    expect(keyStep(complex(1, 2), "ArrowDown", true, false)).toEqual(complex(1, 1.5));
+    expect(keyStep(complex(0.2, 0.1), "ArrowLeft", false, false)).toEqual(complex(0.1, 0.1));
+  });
+
+  it("with snapping, turn by 15° (Shift: 45°) and keep the modulus", () => {
+    const start = snapPoint(complex(1, 0));
+    const turned = keyStep(start, "ArrowRight", false, true)!;
+    expect(Math.abs(arg(turned) / DEG - 15)).toBeLessThan(TOLERANCE);
+    expect(Math.abs(abs(turned) - 1)).toBeLessThan(TOLERANCE);
+    const back = keyStep(turned, "ArrowLeft", true, true)!;
+    expect(Math.abs(arg(back) / DEG + 30)).toBeLessThan(TOLERANCE);
+    const longer = keyStep(turned, "ArrowUp", false, true)!;
+    expect(Math.abs(abs(longer) - 1.25)).toBeLessThan(TOLERANCE);
+  });
+
+  it("ignore every other key", () => {
+    expect(keyStep(complex(1, 2), "a", false, false)).toBeUndefined();
+    expect(keyStep(complex(1, 2), "Enter", true, true)).toBeUndefined();
+  });
+});
+
+describe("the view", () => {
+  it("maps the plane to the view and back", () => {
+    fc.assert(
+      fc.property(point, fc.constantFrom(1.5, 2, 6, 20), (c, extent) => {
+        const back = fromView(toView(c, extent), extent);
+        expect(Math.abs(back.re - c.re) + Math.abs(back.im - c.im)).toBeLessThan(TOLERANCE);
+      }),
+    );
+  });
+
+  it("draws the imaginary axis upwards: i is above the origin", () => {
+    expect(toView(complex(0, 1), 2).y).toBeLessThan(toView(complex(0, 0), 2).y);
+    expect(toView(complex(0, 0), 2)).toEqual({ x: VIEW / 2, y: VIEW / 2 });
+  });
+
+  it("fits every point inside the view", () => {
+    fc.assert(
+      fc.property(fc.array(point, { minLength: 1, maxLength: 5 }), (points) => {
+        const e = fitExtent(points);
+        for (const p of points) {
+          const v = toView(p, e);
+          expect(v.x).toBeGreaterThanOrEqual(0);
+          expect(v.x).toBeLessThanOrEqual(VIEW);
+          expect(v.y).toBeGreaterThanOrEqual(0);
+          expect(v.y).toBeLessThanOrEqual(VIEW);
+        }
+      }),
+    );
+  });
+
+  it("shows the product of the two largest allowed points", () => {
+    const big = fromPolar4();
+    const e = fitExtent([mul(big, big)]);
+    const v = toView(mul(big, big), e);
+    expect(v.x).toBeLessThanOrEqual(VIEW);
+    expect(v.y).toBeGreaterThanOrEqual(0);
+  });
+
+  it("picks the nearest handle within reach, and none beyond it", () => {
+    const handles = [
+      { name: "z", at: { x: 100, y: 100 } },
+      { name: "w", at: { x: 120, y: 100 } },
+    ] as const;
+    expect(pick({ x: 104, y: 100 }, handles)).toBe("z");
+    expect(pick({ x: 115, y: 100 }, handles)).toBe("w");
+    expect(pick({ x: 300, y: 300 }, handles)).toBeUndefined();
+  });
+});
+
+function fromPolar4(): Complex {
+  return mul(complex(MAX_MODULUS, 0), expi(45 * DEG));
+}
+
+describe("the arcs of the arguments", () => {
+  it("add up: arg z + arg w = arg zw modulo 360°", () => {
+    fc.assert(
+      fc.property(nonZero, nonZero, (z, w) => {
+        const a = argumentArcs(z, w);
+        const sum = (a.z.sweep + a.w.sweep) / DEG;
+        expect(Math.abs(angleGap(sum, a.zw.sweep / DEG))).toBeLessThan(1e-7);
+      }),
+    );
+  });
+
+  it("w's arc starts where z's ends", () => {
+    fc.assert(
+      fc.property(nonZero, nonZero, (z, w) => {
+        const a = argumentArcs(z, w);
+        expect(a.w.from).toBe(a.z.from + a.z.sweep);
+      }),
+    );
+  });
+
+  it("become SVG arcs with the large-arc flag only past half a turn", () => {
+    expect(arcPath({ from: 0, sweep: 90 * DEG }, 10)).toBe("M 210 200 A 10 10 0 0 0 200 190");
+    expect(arcPath({ from: 0, sweep: -90 * DEG }, 10)).toBe("M 210 200 A 10 10 0 0 1 200 210");
+    expect(arcPath({ from: 0, sweep: 0 }, 10)).toBe("");
+  });
+});
+
+describe("the shape", () => {
+  it("multiplied by e^{iθ} is a rotation: an orthogonal matrix with det = +1, never a reflection", () => {
+    fc.assert(
+      fc.property(fc.double({ min: -360, max: 360, noNaN: true }), (deg) => {
+        const [[a, b], [c, d]] = matrixOf(expi(deg * DEG));
+        expect(a * d - b * c).toBeCloseTo(1, 12);
+        expect(a * b + c * d).toBeCloseTo(0, 12);
+        expect(a * a + c * c).toBeCloseTo(1, 12);
+      }),
+    );
+  });
+
+  it("multiplied by e^{iθ} keeps every point's distance from 0 and turns it by θ", () => {
+    fc.assert(
+      fc.property(fc.integer({ min: -360, max: 360 }), (deg) => {
+        const moved = transformShape(SHAPE, expi(deg * DEG));
+        moved.forEach((p, n) => {
+          const q = SHAPE[n]!;
+          expect(abs(p)).toBeCloseTo(abs(q), 12);
+          expect(Math.abs(angleGap(arg(p) / DEG, arg(q) / DEG + deg))).toBeLessThan(1e-9);
+        });
+      }),
+    );
+  });
+
+  it("multiplied by z scales by |z| (det = |z|² > 0): rotation and scaling, still no reflection", () => {
+    fc.assert(
+      fc.property(nonZero, (z) => {
+        const [[a, b], [c, d]] = matrixOf(z);
+        expect(a * d - b * c).toBeGreaterThan(0);
+        expect(a * d - b * c).toBeCloseTo(abs(z) ** 2, 9);
+        const moved = transformShape(SHAPE, z);
+        moved.forEach((p, n) => {
+          expect(abs(p)).toBeCloseTo(abs(SHAPE[n]!) * abs(z), 9);
+        });
+      }),
+    );
+  });
+
+  it("is asymmetric: no reflection of the plane maps the F onto itself as a set of corners", () => {
+    // A reflection has det −1; the F's corners under the mirror in the real axis differ from any rotation of it.
+    const mirrored = SHAPE.map((p) => complex(p.re, -p.im));
+    const key = (ps: readonly Complex[]) =>
+      ps
+        .map((p) => abs(p).toFixed(6))
+        .sort()
+        .join();
+    // Same distances from 0 (so a rotation would be the only candidate)…
+    expect(key(mirrored)).toBe(key(SHAPE));
+    // …but the order of the corners runs the other way round: the signed area flips.
+    const area = (ps: readonly Complex[]) =>
+      ps.reduce((s, p, n) => {
+        const q = ps[(n + 1) % ps.length]!;
+        return s + p.re * q.im - q.re * p.im;
+      }, 0);
+    expect(Math.sign(area(mirrored))).toBe(-Math.sign(area(SHAPE)));
+    expect(Math.sign(area(transformShape(SHAPE, expi(1))))).toBe(Math.sign(area(SHAPE)));
+  });
+});
+
+describe("the presentation steps", () => {
+  it("run θ through one turn in 30° steps, then give the slide back", () => {
+    const seen: number[] = [];
+    let theta = 0;
+    for (let next = stepTheta(theta, 1); next !== undefined; next = stepTheta(theta, 1)) {
+      seen.push(next);
+      theta = next;
+    }
+    expect(seen).toEqual([30, 60, 90, 120, 150, 180, 210, 240, 270, 300, 330, 360]);
+    expect(stepTheta(0, -1)).toBeUndefined();
+  });
+
+  it("go to the next multiple of 30° from a θ between them", () => {
+    expect(stepTheta(45, 1)).toBe(60);
+    expect(stepTheta(45, -1)).toBe(30);
+    expect(stepTheta(350, 1)).toBe(360);
+    expect(stepTheta(-20, 1)).toBe(0);
+  });
+});
+
+describe("the readouts", () => {
+  it("write a + bi as the lesson does", () => {
+    expect(showCartesian(complex(1, 2)).text).toBe("1 + 2i");
+    expect(showCartesian(complex(3, -1)).text).toBe("3 − i");
+    expect(showCartesian(complex(0, -2.5)).text).toBe("−2.5i");
+    expect(showCartesian(complex(-0.5, 0)).tex).toBe("-0.5");
+    expect(showCartesian(complex(1e-17, 0)).text).toBe("0");
+  });
+
+  it("show the lesson's worked example: (1 + 2i)(3 − i) = 5 + 5i, |zw| = √5 · √10", () => {
+    const lines = readoutLines({
+      z: complex(1, 2),
+      w: complex(3, -1),
+      theta: 30,
+      snap: false,
+      mode: "product",
+    });
+    const byName = new Map(lines.map((l) => [l.name, l.text]));
+    expect(byName.get("zw")).toBe("zw = 5 + 5i; modulus 7.071; argument 45°");
+    expect(byName.get("sum")).toBe("z + w = 4 + i");
+    expect(byName.get("conjugate")).toBe("z* = 1 − 2i");
+    expect(byName.get("moduli")).toBe("|z| |w| = 2.236 × 3.162 = 7.071 = |zw|");
+    expect(byName.get("arguments")).toBe("arg z + arg w = 63.43° + (−18.43°) = 45° = arg zw");
+  });
+
+  it("say when the arguments add up only modulo a whole turn", () => {
+    const lines = readoutLines({
+      z: complex(-1, 1),
+      w: complex(-1, 1),
+      theta: 0,
+      snap: false,
+      mode: "product",
+    });
+    expect(lines.find((l) => l.name === "arguments")?.text).toBe(
+      "arg z + arg w = 135° + 135° = 270°, which is −90° = arg zw up to a whole turn",
+    );
+  });
+
+  it("show products on the 0.01 grid exactly (4 decimals)", () => {
+    const grid = fc.integer({ min: -400, max: 400 }).map((n) => n / 100);
+    fc.assert(
+      fc.property(grid, grid, grid, grid, (a, b, c, d) => {
+        const zw = mul(complex(a, b), complex(c, d));
+        const text = showCartesian(zw).text;
+        const exact = { re: Math.round((a * c - b * d) * 1e4), im: Math.round((a * d + b * c) * 1e4) };
+        const parsed = parseCartesian(text);
+        expect(Math.round(parsed.re * 1e4)).toBe(exact.re);
+        expect(Math.round(parsed.im * 1e4)).toBe(exact.im);
+      }),
+    );
+  });
+
+  it("make one aligned display formula for KaTeX in every mode", () => {
+    for (const mode of ["product", "euler", "rotate", "scale"] as const) {
+      const tex = readoutTex({ z: complex(1, 2), w: complex(3, -1), theta: 30, snap: false, mode });
+      expect(tex.startsWith("\\begin{aligned}")).toBe(true);
+      expect(tex).toContain("&");
+    }
+    expect(
+      readoutTex({ z: complex(1, 0), w: complex(1, 0), theta: 90, snap: false, mode: "euler" }),
+    ).toContain("= i");
+  });
+});
+
+/** "5 − 2.5i", "−i", "3" back into numbers: the inverse of showCartesian, for the test above. */
+function parseCartesian(text: string): Complex {
+  const t = text.replace(/−/gu, "-").replace(/\s+/gu, "");
+  if (!t.endsWith("i")) return complex(Number(t), 0);
+  const m = /^(.*?)([+-]?[\d.]*)i$/u.exec(t);
+  if (!m) throw new Error(`not a + bi: ${text}`);
+  const coefficient = m[2] ?? "";
+  const im = coefficient === "" || coefficient === "+" ? 1 : coefficient === "-" ? -1 : Number(coefficient);
+  return complex(m[1] === "" ? 0 : Number(m[1]), im);
+}
