@@ -26,11 +26,25 @@ export function visitedLabel(iso: string | undefined, locale?: string): string {
   return `Visited on ${date.toLocaleDateString(locale, { day: "numeric", month: "short", year: "numeric" })}`;
 }
 
+/**
+ * The lesson's exercise results, from the ids exercises record under ("02-…/exercise-1"):
+ * "exercise 1: 2 of 2". Empty when the lesson has none recorded.
+ */
+export function exercisesLabel(slug: string, progress: Progress): string {
+  return Object.entries(progress.exercises)
+    .filter(([id]) => id.startsWith(`${slug}/`))
+    .map(([id, r]) => `${id.slice(slug.length + 1).replace(/-/gu, " ")}: ${r.score} of ${r.max}`)
+    .sort()
+    .join("; ");
+}
+
 function show(progress: Progress): void {
   for (const el of document.querySelectorAll<HTMLElement>("[data-progress-for]")) {
     const slug = el.dataset.progressFor ?? "";
     const iso = Object.hasOwn(progress.visited, slug) ? progress.visited[slug] : undefined;
-    el.textContent = visitedLabel(iso);
+    const exercises = exercisesLabel(slug, progress);
+    el.textContent =
+      visitedLabel(iso) + (exercises === "" ? "" : `. ${exercises[0]!.toUpperCase()}${exercises.slice(1)}.`);
     el.closest(".lesson-card")?.toggleAttribute("data-visited", iso !== undefined);
   }
   for (const li of document.querySelectorAll<HTMLElement>(".wish[data-lessons]")) {

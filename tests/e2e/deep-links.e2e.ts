@@ -8,7 +8,7 @@ import { afterAll, afterEach, beforeAll, describe, expect, it } from "vitest";
 import { parseQuat } from "../../src/math/parse";
 import type { Quat } from "../../src/math/quat";
 import { WIDGETS, parseAttr, type AttrSpec, type WidgetName } from "../../src/widgets/schema";
-import { gotoSettled, openContext, site, type Watched } from "./support/browser";
+import { gotoSettled, openContext, scrollSettled, site, type Watched } from "./support/browser";
 import { ALGEBRA_LESSON, requirePage, sectionState, withQuery } from "./support/site";
 import { calculatorField, readCalculator, readCalculatorOp, readTable, setTable } from "./support/widgets";
 
@@ -107,6 +107,8 @@ describe(`deep links on ${ALGEBRA_LESSON}`, () => {
     // A section in the middle: neither the top of the page nor the end of it.
     const target = ids[Math.floor(ids.length / 2)]!;
     await gotoSettled(page, `${path}#${target}`);
+    // On a page already loaded, only the hash changes, and the browser scrolls smoothly.
+    await scrollSettled(page);
     const top = await page.locator(`section#${target}`).evaluate((s) => s.getBoundingClientRect().top);
     expect(top, `#${target}'s top, in px from the viewport's`).toBeGreaterThan(-10);
     expect(top).toBeLessThan(200);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { visitedLabel, wishState } from "../../src/shell/course-map";
+import { exercisesLabel, visitedLabel, wishState } from "../../src/shell/course-map";
 import { emptyProgress } from "../../src/shell/progress";
 
 const visited = (...slugs: string[]) => ({
@@ -40,5 +40,19 @@ describe("the lesson cards", () => {
   it("say when a lesson was visited, or that it was not", () => {
     expect(visitedLabel(undefined)).toBe("Not visited yet");
     expect(visitedLabel("2026-12-14T10:00:00.000Z", "en-GB")).toBe("Visited on 14 Dec 2026");
+  });
+});
+
+describe("the lesson cards' exercise results", () => {
+  it("list the lesson's own exercises, and only those", () => {
+    const progress = {
+      ...emptyProgress(),
+      exercises: {
+        "02-quaternion-algebra/exercise-1": { score: 2, max: 2, at: "2026-12-14T10:00:00.000Z" },
+        "03-rotation-quaternions/exercise-1": { score: 0, max: 2, at: "2026-12-14T10:00:00.000Z" },
+      },
+    };
+    expect(exercisesLabel("02-quaternion-algebra", progress)).toBe("exercise 1: 2 of 2");
+    expect(exercisesLabel("01-complex-numbers", progress)).toBe("");
   });
 });

@@ -181,6 +181,29 @@ export async function gotoSettled(page: Page, path: string): Promise<void> {
   await nextFrames(page);
 }
 
+/**
+ * Waits until the page has stopped scrolling (the same scroll position for 5 frames, at most
+ * 3 s): a hash change on a loaded page scrolls smoothly, over several hundred ms.
+ */
+export async function scrollSettled(page: Page): Promise<void> {
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve) => {
+        const deadline = performance.now() + 3000;
+        let last = -1;
+        let same = 0;
+        const tick = (): void => {
+          const y = window.scrollY;
+          same = y === last ? same + 1 : 0;
+          last = y;
+          if (same >= 5 || performance.now() > deadline) resolve();
+          else requestAnimationFrame(tick);
+        };
+        tick();
+      }),
+  );
+}
+
 export async function nextFrames(page: Page, count = 2): Promise<void> {
   await page.evaluate(
     (n) =>
