@@ -190,7 +190,8 @@ describe("the arcs of the arguments", () => {
     fc.assert(
       fc.property(nonZero, nonZero, (z, w) => {
         const a = argumentArcs(z, w);
-        expect(a.w.from).toBe(a.z.from + a.z.sweep);
+        // ===, not Object.is: an arc starting at −0 starts where one ending at +0 ends.
+        expect(a.w.from === a.z.from + a.z.sweep, `${a.w.from} vs ${a.z.from + a.z.sweep}`).toBe(true);
       }),
     );
   });
@@ -326,10 +327,14 @@ describe("the readouts", () => {
       fc.property(grid, grid, grid, grid, (a, b, c, d) => {
         const zw = mul(complex(a, b), complex(c, d));
         const text = showCartesian(zw).text;
-        const exact = { re: Math.round((a * c - b * d) * 1e4), im: Math.round((a * d + b * c) * 1e4) };
+        // "+ 0" turns −0 (0 · −0.01) into 0: the readout shows no sign on zero, rightly.
+        const exact = {
+          re: Math.round((a * c - b * d) * 1e4) + 0,
+          im: Math.round((a * d + b * c) * 1e4) + 0,
+        };
         const parsed = parseCartesian(text);
-        expect(Math.round(parsed.re * 1e4)).toBe(exact.re);
-        expect(Math.round(parsed.im * 1e4)).toBe(exact.im);
+        expect(Math.round(parsed.re * 1e4) + 0).toBe(exact.re);
+        expect(Math.round(parsed.im * 1e4) + 0).toBe(exact.im);
       }),
     );
   });
