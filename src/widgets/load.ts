@@ -12,6 +12,7 @@ const MODULES: Partial<Record<WidgetName, () => Promise<unknown>>> = {
   "hamilton-table": () => import("./hamilton-table/index"),
   "quat-calculator": () => import("./quat-calculator/index"),
   "exercise-product": () => import("./exercise-product/index"),
+  "axis-angle": () => import("./axis-angle/index"),
 };
 
 /** The widgets that have a module; the others are left as their fallback text. */

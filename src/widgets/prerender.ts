@@ -11,6 +11,7 @@ import { exactOperands, isOp, readout } from "./quat-calculator/readout";
 import type { Vec3 } from "../math/vec3";
 import { complex } from "../math/complex";
 import { isMode, readoutTex } from "./complex-plane/plane";
+import { readoutTex as axisAngleTex, stateOf as axisAngleState } from "./axis-angle/readout";
 
 type Attrs = ReadonlyMap<string, string>;
 
@@ -21,6 +22,10 @@ function attr(name: WidgetName, attrs: Attrs, key: string): unknown {
 }
 
 export const PRERENDER: Partial<Record<WidgetName, (attrs: Attrs) => string>> = {
+  "axis-angle": (attrs) =>
+    axisAngleTex(
+      axisAngleState(attr("axis-angle", attrs, "axis") as Vec3, attr("axis-angle", attrs, "angle") as number),
+    ),
   "complex-plane": (attrs) => {
     const point = (key: string) => {
       const v = attr("complex-plane", attrs, key) as Vec3;

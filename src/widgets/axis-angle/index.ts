@@ -1,0 +1,356 @@
+/**
+ * <axis-angle axis="0,0,1" angle="90">: q = (cos θ/2, sin θ/2 · r̂), a modified axis-angle.
+ * The axis is dragged on a sphere (or turned with the arrow keys), the angle set on a
+ * slider; the aeroplane turns about the drawn axis, an arc shows θ, and the readouts give
+ * q and its matrix. Dragging away from the axis turns the view (an arcball).
+ */
+import "./axis-angle.css";
+import {
+  BufferAttribute,
+  BufferGeometry,
+  CylinderGeometry,
+  Group,
+  Line,
+  LineBasicMaterial,
+  Mesh,
+  MeshBasicMaterial,
+  SphereGeometry,
+  Vector3,
+  WireframeGeometry,
+  LineSegments,
+} from "three";
+import type { Quat } from "../../math/quat";
+import { fromAxisAngle, rotate } from "../../math/quat";
+import type { Vec3 } from "../../math/vec3";
+import * as V from "../../math/vec3";
+import { parseVec3 } from "../../math/parse";
+import { renderTex } from "../../shell/katex-lazy";
+import { buildAeroplane } from "../../scene/aeroplane";
+import {
+  arcballTurn,
+  dragView,
+  isArrowKey,
+  keyTurn,
+  turnInView,
+  worldDirectionAt,
+} from "../../scene/arcball";
+import { toThree } from "../../scene/convert";
+import { SceneView } from "../../scene/view";
+import { WidgetElement, defineWidget } from "../base";
+import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
+import { DEG, describeState, readoutLines, readoutTex, roundAxis, showAngle, stateOf } from "./readout";
+
+/** A press this close to the axis tip (scene units, about a fingertip at the usual size) grabs it. */
+const GRAB = 0.35;
+/** One arrow key turns the axis by this much: 5°, so 18 presses make a quarter turn. */
+const KEY_STEP = 5 * DEG;
+/** While dragging, KaTeX typesets at most this often: each render is a few ms. */
+const TEX_INTERVAL = 150;
+const ARC_POINTS = 97;
+
+class AxisAngle extends WidgetElement {
+  private view: SceneView | undefined;
+  private readonly stage = document.createElement("div");
+  private readonly angleInput = document.createElement("input");
+  private readonly angleOut = document.createElement("output");
+  private readonly axisInput = document.createElement("input");
+  private readonly axisError = document.createElement("p");
+  private readonly tex = document.createElement("div");
+  private readonly textReadout = document.createElement("ul");
+  private prerendered: HTMLElement | undefined;
+  private texTimer: ReturnType<typeof setTimeout> | undefined;
+  private lastTex = 0;
+  private shownTex = "";
+
+  private viewQuat: Quat = START_VIEW;
+  private drag:
+    { pointer: number; kind: "axis" | "view"; from: { x: number; y: number }; start: Quat } | undefined;
+
+  private world = new Group();
+  private plane = buildAeroplane();
+  private axisGroup = new Group();
+  private arc = new Line(new BufferGeometry(), new LineBasicMaterial({ color: 0xe07b00 }));
+
+  constructor() {
+    super("axis-angle");
+  }
+
+  private get axis(): Vec3 {
+    return this.getVec3("axis");
+  }
+
+  private get angle(): number {
+    return this.getNumber("angle");
+  }
+
+  override connectedCallback(): void {
+    super.connectedCallback();
+    // Moved in the DOM after being disposed: build the picture again.
+    if (this.view === undefined && this.stage.isConnected) this.buildScene();
+  }
+
+  override disconnectedCallback(): void {
+    super.disconnectedCallback();
+    // A move is a disconnect then a connect in one task: dispose only if it stays away.
+    setTimeout(() => {
+      if (!this.isConnected) {
+        this.view?.dispose();
+        this.view = undefined;
+      }
+    }, 0);
+  }
+
+  protected setup(): void {
+    this.prerendered = this.querySelector<HTMLElement>(":scope > .widget-prerendered") ?? undefined;
+    const id = this.widgetId;
+
+    const controls = document.createElement("div");
+    controls.className = "aa-controls";
+    const angleLabel = document.createElement("label");
+    angleLabel.htmlFor = `${id}-angle`;
+    angleLabel.textContent = "Angle θ";
+    this.angleInput.type = "range";
+    this.angleInput.id = `${id}-angle`;
+    this.angleInput.min = "-360";
+    this.angleInput.max = "720";
+    this.angleInput.step = "1";
+    this.angleInput.addEventListener("input", () => {
+      this.setValues({ angle: Number(this.angleInput.value) });
+    });
+    this.angleOut.htmlFor.add(this.angleInput.id);
+    this.angleOut.className = "aa-angle-out";
+    const angleRow = document.createElement("div");
+    angleRow.className = "aa-angle";
+    angleRow.append(angleLabel, this.angleInput, this.angleOut);
+
+    const axisLabel = document.createElement("label");
+    axisLabel.htmlFor = `${id}-axis`;
+    axisLabel.textContent = "Axis x, y, z";
+    this.axisInput.id = `${id}-axis`;
+    this.axisInput.type = "text";
+    this.axisInput.spellcheck = false;
+    this.axisInput.autocomplete = "off";
+    this.axisError.className = "aa-error";
+    this.axisError.id = `${id}-axis-error`;
+    this.axisError.setAttribute("aria-live", "polite");
+    this.axisInput.setAttribute("aria-describedby", this.axisError.id);
+    const commitAxis = (): void => {
+      this.typeAxis(this.axisInput.value);
+    };
+    this.axisInput.addEventListener("change", commitAxis);
+    this.axisInput.addEventListener("keydown", (e) => {
+      if (e.key === "Enter") commitAxis();
+    });
+    const axisRow = document.createElement("div");
+    axisRow.className = "aa-axis";
+    axisRow.append(axisLabel, this.axisInput, this.axisError);
+
+    const preset = document.createElement("button");
+    preset.type = "button";
+    preset.className = "aa-preset";
+    preset.textContent = "90° about z";
+    preset.addEventListener("click", () => {
+      this.setValues({ axis: V.Z_AXIS, angle: 90 });
+    });
+    controls.append(angleRow, axisRow, preset);
+
+    this.stage.className = "aa-stage";
+    this.stage.tabIndex = 0;
+    this.stage.setAttribute("role", "application");
+    this.stage.setAttribute("aria-label", "The axis on its sphere and the aeroplane it turns");
+    this.stage.addEventListener("keydown", (e) => {
+      this.onKey(e);
+    });
+    this.stage.addEventListener("pointerdown", (e) => {
+      this.onPointerDown(e);
+    });
+    this.stage.addEventListener("pointermove", (e) => {
+      this.onPointerMove(e);
+    });
+    const end = (e: PointerEvent): void => {
+      if (this.drag?.pointer === e.pointerId) this.drag = undefined;
+    };
+    this.stage.addEventListener("pointerup", end);
+    this.stage.addEventListener("pointercancel", end);
+
+    this.tex.className = "aa-tex";
+    this.tex.setAttribute("aria-hidden", "true");
+    // The same values in words; the typeset formula beside it is for the eye.
+    this.textReadout.className = "aa-text visually-hidden";
+    this.textReadout.setAttribute("aria-label", "Values");
+
+    const layout = document.createElement("div");
+    layout.className = "aa-layout";
+    const readouts = document.createElement("div");
+    readouts.className = "aa-readouts";
+    readouts.append(this.tex, this.textReadout);
+    layout.append(this.stage, readouts);
+    this.body.append(controls, layout);
+    this.keepsArrowKeys(
+      this.stage,
+      "Arrow keys turn the axis by 5° about the screen's axes; Shift+arrows turn the view. Drag the axis's tip to move it, drag elsewhere to turn the view.",
+    );
+    this.buildScene();
+  }
+
+  private buildScene(): void {
+    this.world = new Group();
+    this.plane = buildAeroplane();
+    const ghost = buildAeroplane({ ghost: true });
+    const sphere = new LineSegments(
+      new WireframeGeometry(new SphereGeometry(SPHERE, 16, 10)),
+      new LineBasicMaterial({ color: 0x8a8f98, transparent: true, opacity: 0.25 }),
+    );
+    this.axisGroup = new Group();
+    const rod = new Mesh(
+      new CylinderGeometry(0.025, 0.025, 2 * SPHERE, 8),
+      new MeshBasicMaterial({ color: 0x7b2cbf }),
+    );
+    const tip = new Mesh(new SphereGeometry(0.09, 16, 12), new MeshBasicMaterial({ color: 0x7b2cbf }));
+    tip.position.y = SPHERE;
+    // The axis is modelled along +Y and turned onto r̂ each frame.
+    this.axisGroup.add(rod, tip);
+    const geometry = new BufferGeometry();
+    geometry.setAttribute("position", new BufferAttribute(new Float32Array(ARC_POINTS * 3), 3));
+    this.arc = new Line(geometry, new LineBasicMaterial({ color: 0xe07b00 }));
+    this.world.add(ghost, this.plane, sphere, this.axisGroup, this.arc);
+    this.view = new SceneView(this.stage, {
+      name: "axis-angle",
+      halfHeight: HALF_HEIGHT,
+      label: "An aeroplane turned about the drawn axis, its grey ghost at the reference orientation",
+      beforeRender: () => {
+        this.place();
+      },
+    });
+    this.view.scene.add(this.world);
+    this.view.requestRender();
+  }
+
+  /** Moves the objects to the current state: runs inside a frame, only when one is drawn. */
+  private place(): void {
+    const s = stateOf(this.axis, this.angle);
+    toThree(this.viewQuat, this.world.quaternion);
+    toThree(s.q, this.plane.quaternion);
+    const up = new Vector3(0, 1, 0);
+    this.axisGroup.quaternion.setFromUnitVectors(up, new Vector3(s.axis.x, s.axis.y, s.axis.z));
+    // The arc of θ: a point off the axis turned through 0…θ, near the axis's tip.
+    const attr = this.arc.geometry.getAttribute("position") as BufferAttribute;
+    const centre = V.scale(s.axis, SPHERE * 0.75);
+    const start = V.scale(V.perpendicular(s.axis), 0.45);
+    const theta = s.angle * DEG;
+    for (let i = 0; i < ARC_POINTS; i++) {
+      const p = rotate(fromAxisAngle(s.axis, (theta * i) / (ARC_POINTS - 1)), start);
+      attr.setXYZ(i, centre.x + p.x, centre.y + p.y, centre.z + p.z);
+    }
+    attr.needsUpdate = true;
+    this.arc.geometry.computeBoundingSphere();
+  }
+
+  protected update(): void {
+    const s = stateOf(this.axis, this.angle);
+    if (Number(this.angleInput.value) !== s.angle) this.angleInput.value = String(s.angle);
+    this.angleInput.setAttribute("aria-valuetext", showAngle(s.angle));
+    this.angleOut.textContent = showAngle(s.angle);
+    if (document.activeElement !== this.axisInput)
+      this.axisInput.value = this.text("axis").replaceAll(",", ", ");
+    const lines = readoutLines(s);
+    this.textReadout.replaceChildren(
+      ...lines.map((l) => {
+        const li = document.createElement("li");
+        li.dataset.value = l.name;
+        li.textContent = l.text;
+        return li;
+      }),
+    );
+    this.scheduleTex();
+    this.view?.requestRender();
+  }
+
+  protected describe(): string {
+    return describeState(stateOf(this.axis, this.angle));
+  }
+
+  private typeAxis(text: string): void {
+    try {
+      const v = parseVec3(text);
+      if (V.lengthSq(v) === 0)
+        throw new RangeError("the zero vector has no direction: give a non-zero vector");
+      this.axisError.textContent = "";
+      this.axisInput.removeAttribute("aria-invalid");
+      this.setValues({ axis: v }, { axis: text.trim() });
+    } catch (e) {
+      // The previous axis stays: a typo loses nothing.
+      this.axisError.textContent = `Not an axis: ${e instanceof Error ? e.message : "give three numbers x, y, z"}. The axis is still ${this.text("axis")}.`;
+      this.axisInput.setAttribute("aria-invalid", "true");
+    }
+  }
+
+  private setAxis(v: Vec3): void {
+    const a = roundAxis(V.normalize(v));
+    if (V.lengthSq(a) === 0) return;
+    this.setValues({ axis: a });
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
+    e.preventDefault();
+    if (e.shiftKey) {
+      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
+      this.view?.requestRender();
+      return;
+    }
+    this.setAxis(turnInView(this.viewQuat, keyTurn(e.key, KEY_STEP), V.normalize(this.axis)));
+  }
+
+  private onPointerDown(e: PointerEvent): void {
+    if (!this.view?.drawing || (e.pointerType === "mouse" && e.button !== 0)) return;
+    const p = this.view.cameraPoint(e.clientX, e.clientY);
+    const tip = rotate(this.viewQuat, V.scale(V.normalize(this.axis), SPHERE));
+    const nearTip = Math.hypot(tip.x - p.x, tip.y - p.y) < GRAB && tip.z >= -0.2;
+    this.drag = { pointer: e.pointerId, kind: nearTip ? "axis" : "view", from: p, start: this.viewQuat };
+    this.stage.setPointerCapture(e.pointerId);
+    e.preventDefault();
+  }
+
+  private onPointerMove(e: PointerEvent): void {
+    const d = this.drag;
+    if (!d || d.pointer !== e.pointerId || !this.view) return;
+    const p = this.view.cameraPoint(e.clientX, e.clientY);
+    if (d.kind === "axis") {
+      this.setAxis(worldDirectionAt(this.viewQuat, p.x, p.y, SPHERE));
+    } else {
+      this.viewQuat = dragView(d.start, arcballTurn(d.from, p, SPHERE));
+      this.view.requestRender();
+    }
+  }
+
+  private scheduleTex(): void {
+    const s = stateOf(this.axis, this.angle);
+    const tex = readoutTex(s);
+    const pre = this.prerendered;
+    this.prerendered = undefined;
+    pre?.remove();
+    // The build typeset the starting state; KaTeX's script is fetched only once it changes.
+    if (pre?.dataset.tex === tex) {
+      this.tex.replaceChildren(...pre.childNodes);
+      this.shownTex = tex;
+      return;
+    }
+    if (tex === this.shownTex || this.texTimer !== undefined) return;
+    const wait = this.drag ? Math.max(0, this.lastTex + TEX_INTERVAL - Date.now()) : 0;
+    const render = (): void => {
+      this.texTimer = undefined;
+      this.lastTex = Date.now();
+      const now = stateOf(this.axis, this.angle);
+      this.shownTex = readoutTex(now);
+      const text = readoutLines(now)
+        .map((l) => l.text)
+        .join("; ");
+      void renderTex(this.tex, this.shownTex, true, text);
+    };
+    if (wait === 0) render();
+    else this.texTimer = setTimeout(render, wait);
+  }
+}
+
+defineWidget("axis-angle", AxisAngle);

@@ -1,0 +1,15 @@
+/**
+ * Where <axis-angle> puts things, in scene units: pure, so that the e2e tests can find the
+ * axis's tip on the screen from the same numbers the widget draws with.
+ */
+import type { Quat } from "../../math/quat";
+import { fromAxisAngle, mul } from "../../math/quat";
+import { X_AXIS, Y_AXIS } from "../../math/vec3";
+
+const DEG = Math.PI / 180;
+/** The radius of the sphere the axis is dragged on. */
+export const SPHERE = 1.5;
+/** Half the height the camera sees: the sphere and the aeroplane's wings with a margin. */
+export const HALF_HEIGHT = 1.9;
+/** The starting view: a three-quarter look from above, so the depth of the axis reads. */
+export const START_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 20 * DEG), fromAxisAngle(Y_AXIS, -35 * DEG));

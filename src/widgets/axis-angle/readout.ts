@@ -1,0 +1,96 @@
+/**
+ * What <axis-angle> computes and says, without the DOM: q = (cos θ/2, sin θ/2 · r̂) and its
+ * matrix, as text for the screen reader and as TeX for the eye. Pure, so that the build
+ * typesets the starting readout and unit tests check it. The math is src/math; degrees
+ * appear only here, at the edge the student sees.
+ */
+import type { Mat3 } from "../../math/mat3";
+import { toMat3 } from "../../math/mat3";
+import type { Quat } from "../../math/quat";
+import { fromAxisAngle } from "../../math/quat";
+import type { Vec3 } from "../../math/vec3";
+import { normalize } from "../../math/vec3";
+
+export const DEG = Math.PI / 180;
+/** Four decimals: enough to see cos 45° = 0.7071, few enough to read aloud. */
+const DIGITS = 4;
+const MINUS = "\u2212";
+
+export interface AxisAngleState {
+  /** The unit axis r̂. */
+  readonly axis: Vec3;
+  /** Degrees, as set. */
+  readonly angle: number;
+  readonly q: Quat;
+  readonly m: Mat3;
+}
+
+export function stateOf(axis: Vec3, angleDeg: number): AxisAngleState {
+  const q = fromAxisAngle(axis, angleDeg * DEG);
+  return { axis: normalize(axis), angle: angleDeg, q, m: toMat3(q) };
+}
+
+/** A number as the readout shows it: four decimals, a true minus sign, no "−0.0000". */
+export function showNumber(n: number): string {
+  const t = n.toFixed(DIGITS);
+  if (Number(t) === 0) return (0).toFixed(DIGITS);
+  return t.replace("-", MINUS);
+}
+
+/** In the formula, trailing zeros go (0.5, not 0.5000): the typeset line must fit a phone. */
+function texNumber(n: number): string {
+  return showNumber(n)
+    .replace(MINUS, "-")
+    .replace(/(\.\d*?)0+$/u, "$1")
+    .replace(/\.$/u, "");
+}
+
+export function showAngle(deg: number): string {
+  const t = Number.isInteger(deg) ? String(deg) : deg.toFixed(1);
+  return `${t.replace("-", MINUS)}°`;
+}
+
+export interface ReadoutLine {
+  readonly name: "axis" | "angle" | "q" | "matrix";
+  readonly text: string;
+}
+
+export function readoutLines(s: AxisAngleState): ReadoutLine[] {
+  const { q, m } = s;
+  const row = (i: number): string =>
+    [m[3 * i], m[3 * i + 1], m[3 * i + 2]].map((v) => showNumber(v ?? 0)).join(", ");
+  return [
+    { name: "axis", text: `axis r = (${[s.axis.x, s.axis.y, s.axis.z].map(showNumber).join(", ")})` },
+    { name: "angle", text: `angle θ = ${showAngle(s.angle)}` },
+    { name: "q", text: `q = (${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})` },
+    { name: "matrix", text: `matrix rows: (${row(0)}), (${row(1)}), (${row(2)})` },
+  ];
+}
+
+export function readoutTex(s: AxisAngleState): string {
+  const { q, m } = s;
+  const half = showAngle(s.angle / 2)
+    .replace(MINUS, "-")
+    .replace("°", "^\\circ");
+  const r = [s.axis.x, s.axis.y, s.axis.z].map(texNumber).join(", ");
+  const qs = [q.w, q.x, q.y, q.z].map(texNumber).join(", ");
+  const rows = [0, 1, 2]
+    .map((i) => [0, 1, 2].map((j) => texNumber(m[3 * i + j] ?? 0)).join(" & "))
+    .join(" \\\\ ");
+  return (
+    `\\begin{aligned} \\hat{\\mathbf r} &= (${r}) \\\\ ` +
+    `q &= (\\cos ${half},\\ \\sin ${half}\\,\\hat{\\mathbf r}) \\\\ ` +
+    `&= (${qs}) \\\\ R &= \\begin{pmatrix} ${rows} \\end{pmatrix} \\end{aligned}`
+  );
+}
+
+export function describeState(s: AxisAngleState): string {
+  const lines = readoutLines(s);
+  return `${lines[1]?.text ?? ""} about ${lines[0]?.text ?? ""}: ${lines[2]?.text ?? ""}.`;
+}
+
+/** Rounds an axis for the URL: four decimals keep the direction within 0.01°. */
+export function roundAxis(v: Vec3): Vec3 {
+  const r = (n: number): number => Math.round(n * 1e4) / 1e4 + 0;
+  return { x: r(v.x), y: r(v.y), z: r(v.z) };
+}

@@ -1,0 +1,283 @@
+/**
+ * <axis-angle> in Chromium: the canvas draws, keys and drags change q exactly as
+ * fromAxisAngle says (read from the widget's text readout), the URL round trips, nothing is
+ * drawn while idle, and without WebGL the widget says so in words. Also measures the JS
+ * time per frame while dragging, and saves screenshots under /tmp/axis-angle/.
+ */
+import { mkdirSync, writeFileSync } from "node:fs";
+import type { Page } from "playwright-core";
+import { afterEach, describe, expect, it } from "vitest";
+import { fromAxisAngle, rotate } from "../../src/math/quat";
+import type { Quat } from "../../src/math/quat";
+import { normalize, vec3 } from "../../src/math/vec3";
+import type { Vec3 } from "../../src/math/vec3";
+import { HALF_HEIGHT, SPHERE, START_VIEW } from "../../src/widgets/axis-angle/layout";
+import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
+import { requirePage, withQuery } from "./support/site";
+
+const LESSON = "lessons/03-rotation-quaternions.html";
+const ID = "axis-angle-z";
+/** The readout shows four decimals: a value agrees with src/math when within half a unit of the last one. */
+const SHOWN = 0.5e-4 + 1e-12;
+const DEG = Math.PI / 180;
+
+let open: Watched | undefined;
+afterEach(async () => {
+  await open?.close();
+  open = undefined;
+});
+
+function numbers(text: string): number[] {
+  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?/gu)].map((m) => Number(m[0]));
+}
+
+interface Readout {
+  axis: Vec3;
+  angle: number;
+  q: Quat;
+}
+
+async function readout(page: Page, id = ID): Promise<Readout> {
+  const line = async (name: string): Promise<number[]> =>
+    numbers((await page.locator(`[id="${id}"] .aa-text li[data-value="${name}"]`).textContent()) ?? "");
+  const [ax = NaN, ay = NaN, az = NaN] = await line("axis");
+  const [angle = NaN] = await line("angle");
+  const [w = NaN, x = NaN, y = NaN, z = NaN] = await line("q");
+  return { axis: vec3(ax, ay, az), angle, q: { w, x, y, z } };
+}
+
+function expectQ(actual: Quat, expected: Quat): void {
+  for (const k of ["w", "x", "y", "z"] as const)
+    expect(Math.abs(actual[k] - expected[k]), k).toBeLessThanOrEqual(SHOWN);
+}
+
+/** The q that src/math gives for the shown axis and angle (the axis as shown: 4 decimals). */
+function expectConsistent(r: Readout): void {
+  expectQ(r.q, fromAxisAngle(r.axis, r.angle * DEG));
+}
+
+async function frameEntries(page: Page): Promise<number[]> {
+  return page.evaluate(() => performance.getEntriesByName("frame:axis-angle").map((e) => e.duration));
+}
+
+/** The screen position of a camera-plane point in the widget's stage. */
+async function screenOf(page: Page, p: { x: number; y: number }): Promise<{ x: number; y: number }> {
+  const box = await page.locator(`[id="${ID}"] canvas`).boundingBox();
+  if (!box) throw new Error("no canvas box");
+  const s = box.height / (2 * HALF_HEIGHT);
+  return { x: box.x + box.width / 2 + p.x * s, y: box.y + box.height / 2 - p.y * s };
+}
+
+describe(`<axis-angle> on ${LESSON}`, () => {
+  it("starts at 90° about z with q = (√2/2, 0, 0, √2/2), and draws", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const r = await readout(page);
+    expectQ(r.q, { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 });
+    expectConsistent(r);
+    await page.locator(`[id="${ID}"] canvas`).scrollIntoViewIfNeeded();
+    await expect.poll(async () => (await frameEntries(page)).length).toBeGreaterThan(0);
+    // The typeset readout is the build's: its TeX matches what the widget would write.
+    await expect.poll(() => page.locator(`[id="${ID}"] .aa-tex .katex`).count()).toBeGreaterThan(0);
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("turns q as fromAxisAngle says when the angle slider and the axis keys move", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const slider = page.locator(`[id="${ID}"] input[type=range]`);
+    await slider.focus();
+    for (let i = 0; i < 5; i++) await slider.press("ArrowRight");
+    let r = await readout(page);
+    expect(r.angle).toBe(95);
+    expectConsistent(r);
+    expectQ(r.q, fromAxisAngle(vec3(0, 0, 1), 95 * DEG));
+
+    const stage = page.locator(`[id="${ID}"] .aa-stage`);
+    await stage.focus();
+    await stage.press("ArrowUp");
+    await stage.press("ArrowRight");
+    r = await readout(page);
+    expect(Math.abs(r.axis.z - 1), "the axis moved off z").toBeGreaterThan(1e-3);
+    expectConsistent(r);
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("drags the axis tip to where the pointer is on the sphere, and q follows", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    await page.locator(`[id="${ID}"] canvas`).scrollIntoViewIfNeeded();
+    const tip = rotate(START_VIEW, vec3(0, 0, SPHERE));
+    const from = await screenOf(page, tip);
+    // To the sphere's point straight in front of the viewer: the axis becomes the view direction.
+    const to = await screenOf(page, { x: 0, y: 0 });
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.evaluate(() => {
+      performance.clearMeasures("frame:axis-angle");
+    });
+    const steps = 40;
+    for (let i = 1; i <= steps; i++) {
+      await page.mouse.move(from.x + ((to.x - from.x) * i) / steps, from.y + ((to.y - from.y) * i) / steps);
+    }
+    await nextFrames(page, 2);
+    await page.mouse.up();
+    const durations = await frameEntries(page);
+    expect(durations.length, "frames drawn during the drag").toBeGreaterThan(5);
+    const mean = durations.reduce((a, b) => a + b, 0) / durations.length;
+    const sorted = [...durations].sort((a, b) => a - b);
+    const p95 = sorted[Math.floor(sorted.length * 0.95)] ?? NaN;
+    console.log(
+      `axis-angle frame JS time while dragging: ${durations.length} frames, mean ${mean.toFixed(2)} ms, p95 ${p95.toFixed(2)} ms, max ${Math.max(...durations).toFixed(2)} ms`,
+    );
+
+    const r = await readout(page);
+    // The point in front of the viewer, seen through the start view, in world coordinates.
+    const expected = normalize(
+      rotate({ w: START_VIEW.w, x: -START_VIEW.x, y: -START_VIEW.y, z: -START_VIEW.z }, vec3(0, 0, 1)),
+    );
+    for (const k of ["x", "y", "z"] as const) expect(Math.abs(r.axis[k] - expected[k]), k).toBeLessThan(0.02);
+    expectConsistent(r);
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("round trips its state through the URL, and the preset brings back 90° about z", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, withQuery(requirePage(LESSON), `${ID}.axis=1,1,0&${ID}.angle=120`));
+    let r = await readout(page);
+    expect(r.angle).toBe(120);
+    expectQ(r.q, fromAxisAngle(vec3(1, 1, 0), 120 * DEG));
+    const slider = page.locator(`[id="${ID}"] input[type=range]`);
+    await slider.focus();
+    await slider.press("ArrowLeft");
+    await expect.poll(() => page.evaluate(() => location.search)).toContain(`${ID}.angle=119`);
+    await page.reload();
+    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    r = await readout(page);
+    expect(r.angle).toBe(119);
+    expectQ(r.q, fromAxisAngle(vec3(1, 1, 0), 119 * DEG));
+    await page.locator(`[id="${ID}"] .aa-preset`).click();
+    r = await readout(page);
+    expectQ(r.q, { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 });
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("keeps its axis and says why when a typed axis is not one", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const field = page.locator(`[id="${ID}"] .aa-axis input`);
+    await field.fill("0, 0, 0");
+    await field.press("Enter");
+    await expect.poll(() => page.locator(`[id="${ID}"] .aa-error`).textContent()).toMatch(/zero vector/u);
+    expectQ((await readout(page)).q, { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 });
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("draws no frame while idle", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    await page.locator(`[id="${ID}"] canvas`).scrollIntoViewIfNeeded();
+    await page.waitForTimeout(500);
+    const before = (await frameEntries(page)).length;
+    await page.waitForTimeout(1000);
+    expect((await frameEntries(page)).length - before, "frames drawn in 1 s of idleness").toBe(0);
+  });
+
+  it("says so in words when its WebGL context is lost, and draws again when it is restored", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const widget = page.locator(`[id="${ID}"]`);
+    await widget.locator("canvas").scrollIntoViewIfNeeded();
+    const lost = await widget.locator("canvas").evaluate((c: HTMLCanvasElement) => {
+      const ext = c.getContext("webgl2")?.getExtension("WEBGL_lose_context");
+      ext?.loseContext();
+      (window as unknown as { loseExt?: unknown }).loseExt = ext;
+      return ext !== undefined && ext !== null;
+    });
+    expect(lost, "WEBGL_lose_context available").toBe(true);
+    await expect.poll(() => widget.locator(".scene-notice").innerText()).toMatch(/lost its WebGL context/u);
+    // The readouts go on without the picture.
+    const slider = widget.locator("input[type=range]");
+    await slider.focus();
+    await slider.press("ArrowRight");
+    expectConsistent(await readout(page));
+    await page.evaluate(() => {
+      performance.clearMeasures("frame:axis-angle");
+      (window as unknown as { loseExt: { restoreContext(): void } }).loseExt.restoreContext();
+    });
+    await expect.poll(() => widget.locator(".scene-notice").isHidden()).toBe(true);
+    await expect.poll(async () => (await frameEntries(page)).length).toBeGreaterThan(0);
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("frees its WebGL context when it leaves the page", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const freed = await page.evaluate(async (id) => {
+      const w = document.getElementById(id);
+      const canvas = w?.querySelector("canvas");
+      const gl = canvas?.getContext("webgl2");
+      if (!w || !gl) return "no context to free";
+      w.remove();
+      await new Promise((r) => setTimeout(r, 100));
+      return gl.isContextLost() ? "freed" : "still held";
+    }, ID);
+    expect(freed).toBe("freed");
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("says in words that WebGL is missing, and keeps its readouts, without WebGL", async () => {
+    open = await openContext({ flavour: "no-webgl" });
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const widget = page.locator(`[id="${ID}"]`);
+    await expect.poll(() => widget.innerText()).toMatch(/needs WebGL/u);
+    const slider = widget.locator("input[type=range]");
+    await slider.focus();
+    await slider.press("ArrowRight");
+    const r = await readout(page);
+    expect(r.angle).toBe(91);
+    expectConsistent(r);
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("looks right: screenshots in light, dark, projector, phone and presentation", async () => {
+    mkdirSync("/tmp/axis-angle", { recursive: true });
+    const shots: { name: string; query: string; viewport: { width: number; height: number } }[] = [
+      { name: "light", query: "theme=light", viewport: { width: 1280, height: 800 } },
+      { name: "dark", query: "theme=dark", viewport: { width: 1280, height: 800 } },
+      { name: "projector", query: "theme=projector", viewport: { width: 1280, height: 800 } },
+      { name: "phone", query: "theme=light", viewport: { width: 390, height: 844 } },
+      {
+        name: "turned-120-about-111",
+        query: `theme=light&${ID}.axis=1,1,1&${ID}.angle=120`,
+        viewport: { width: 1280, height: 800 },
+      },
+    ];
+    for (const s of shots) {
+      open = await openContext({ viewport: s.viewport });
+      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      const w = open.page.locator(`[id="${ID}"]`);
+      await w.scrollIntoViewIfNeeded();
+      await nextFrames(open.page, 3);
+      writeFileSync(`/tmp/axis-angle/${s.name}.png`, await w.screenshot());
+      await open.close();
+      open = undefined;
+    }
+    open = await openContext({ viewport: { width: 1280, height: 720 } });
+    await gotoSettled(open.page, withQuery(requirePage(LESSON), "present") + "#axis-angle");
+    await open.page.waitForTimeout(800);
+    writeFileSync("/tmp/axis-angle/present-section.png", await open.page.screenshot());
+    await open.page.locator(`[id="${ID}"]`).scrollIntoViewIfNeeded();
+    await nextFrames(open.page, 3);
+    writeFileSync("/tmp/axis-angle/present.png", await open.page.screenshot());
+  });
+});
