@@ -84,7 +84,20 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
 
   const move = (direction: 1 | -1): void => {
     // A widget with steps (an animation in stages) takes the key before the slide changes.
-    for (const w of widgetsOfCurrent()) if (w.step(direction)) return;
+    for (const w of widgetsOfCurrent()) {
+      if (w.step(direction)) {
+        // The audience must see what the step changed: a widget below the fold is brought in.
+        const box = w.getBoundingClientRect();
+        if (box.top < 0 || box.bottom > window.innerHeight) {
+          const smooth = !window.matchMedia("(prefers-reduced-motion: reduce)").matches;
+          w.scrollIntoView({
+            block: box.height > window.innerHeight ? "start" : "center",
+            behavior: smooth ? "smooth" : "instant",
+          });
+        }
+        return;
+      }
+    }
     show(index + direction, true);
   };
 
