@@ -7,6 +7,13 @@ export default defineConfig({
   base: "./",
   server: { port: 5173, strictPort: true },
   // Sourcemaps would double what an LMS package carries, for no reader's benefit.
-  build: { target: "es2022", sourcemap: false },
+  build: {
+    target: "es2022",
+    sourcemap: false,
+    // three.js alone is about 540 kB minified (138 kB gzipped). It is loaded only by the 3D
+    // widgets' dynamic imports (npm run audit measures it per page), so the default 500 kB
+    // warning says nothing new.
+    chunkSizeWarningLimit: 700,
+  },
   plugins: [coursePlugin()],
 });

@@ -71,7 +71,21 @@ export function loadSite(root: string): Site {
   checkLinks(lessons, pages);
   checkErrata(lessons);
 
-  const model: T.SiteModel = {
+  const model = siteModel(lessons, pages);
+
+  const files = new Map<string, () => string>();
+  lessons.forEach((l, i) => {
+    files.set(`lessons/${l.slug}.html`, () => T.lessonPage(model, l, lessons[i - 1], lessons[i + 1]));
+  });
+  for (const p of pages) files.set(`${p.slug}.html`, () => T.textPage(model, p));
+  files.set("errata.html", () => T.errataPage(model, ERRATA));
+  files.set("embed.html", () => T.embedPage(model));
+  return { lessons, pages, files };
+}
+
+/** What the templates need to know of every lesson and page: the course map, the footer. */
+export function siteModel(lessons: readonly LessonEntry[], pages: readonly PageEntry[]): T.SiteModel {
+  return {
     lessons: lessons.map((l) => ({
       slug: l.slug,
       number: l.number,
@@ -82,15 +96,6 @@ export function loadSite(root: string): Site {
     })),
     pages: pages.map((p) => ({ slug: p.slug, title: p.doc.meta.title })),
   };
-
-  const files = new Map<string, () => string>();
-  lessons.forEach((l, i) => {
-    files.set(`lessons/${l.slug}.html`, () => T.lessonPage(model, l, lessons[i - 1], lessons[i + 1]));
-  });
-  for (const p of pages) files.set(`${p.slug}.html`, () => T.textPage(model, p));
-  files.set("errata.html", () => T.errataPage(model, ERRATA));
-  files.set("embed.html", () => T.embedPage(model));
-  return { lessons, pages, files };
 }
 
 function listMarkdown(dir: string, pattern: RegExp): string[] {

@@ -8,7 +8,7 @@
  */
 import { resolve, sep } from "node:path";
 import type { Plugin } from "vite";
-import { loadSite } from "./site";
+import { loadSite, siteModel } from "./site";
 import type { Site } from "./site";
 import { escapeHtml } from "./markdown";
 import * as T from "./templates";
@@ -34,17 +34,7 @@ export function coursePlugin(): Plugin {
       .join("/");
     return getSite().files.has(rel) ? rel : undefined;
   };
-  const modelOf = (s: Site): T.SiteModel => ({
-    lessons: s.lessons.map((l) => ({
-      slug: l.slug,
-      number: l.number,
-      title: l.doc.meta.title,
-      summary: l.doc.meta.summary,
-      goals: l.doc.meta.goals,
-      wishes: l.doc.meta.wishes,
-    })),
-    pages: s.pages.map((p) => ({ slug: p.slug, title: p.doc.meta.title })),
-  });
+  const modelOf = (s: Site): T.SiteModel => siteModel(s.lessons, s.pages);
 
   return {
     name: "course-content",
