@@ -99,6 +99,74 @@ describe(`<complex-plane> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
+  it("on a phone a finger drags z without scrolling the page, and a swipe beside the points scrolls", async () => {
+    open = await openContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const svg = page.locator(`[id="${PLANE}"] svg`);
+    // At once: the page scrolls smoothly, and a touch must land where the handle is now.
+    await svg.evaluate((el) => {
+      el.scrollIntoView({ block: "center", behavior: "instant" });
+    });
+    await page.waitForTimeout(100);
+    const cdp = await page.context().newCDPSession(page);
+    // Real touch input, so that the browser's own scrolling (and touch-action) takes part.
+    async function swipe(x: number, y: number, dx: number, dy: number): Promise<void> {
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y }] });
+      for (let n = 1; n <= 10; n++) {
+        const point = { x: x + (dx * n) / 10, y: y + (dy * n) / 10 };
+        await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [point] });
+        await page.waitForTimeout(16);
+      }
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+      await page.waitForTimeout(300);
+    }
+    const scrollY = () => page.evaluate(() => window.scrollY);
+
+    const before = await readValue(page, PLANE, "z");
+    const top = await scrollY();
+    const box = await page.locator(`[id="${PLANE}"] .cp-handle.cp-z`).boundingBox();
+    if (!box) throw new Error("z's handle is not on screen");
+    // Up and to the right: a finger moving up would scroll the page down if it were not kept.
+    await swipe(box.x + box.width / 2, box.y + box.height / 2, 30, -60);
+    const after = await readValue(page, PLANE, "z");
+    expect(after.re, "z followed the finger right").toBeGreaterThan(before.re);
+    expect(after.im, "z followed the finger up").toBeGreaterThan(before.im);
+    expect(await scrollY(), "the page did not scroll under the drag").toBe(top);
+
+    // Beside the points, near the plane's lower left corner: the page scrolls as anywhere else.
+    const plane = await svg.boundingBox();
+    if (!plane) throw new Error("the plane is not on screen");
+    await swipe(plane.x + plane.width * 0.1, plane.y + plane.height * 0.9, 0, -200);
+    expect(await scrollY(), "a swipe beside the points scrolls the page").toBeGreaterThan(top + 50);
+    expect(await readValue(page, PLANE, "z")).toEqual(after);
+    expect(open.errors()).toEqual([]);
+  });
+
+  it("in the euler mode the plane is no tab stop, and no arrow-key hint shows", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(LESSON));
+    const host = page.locator(`[id="${EULER}"]`);
+    expect(await host.locator("svg").getAttribute("tabindex")).toBe("-1");
+    // Tab from the θ slider onward never lands on the svg.
+    await host.locator('input[type="range"]').focus();
+    for (let n = 0; n < 6; n++) {
+      await page.keyboard.press("Tab");
+      const onSvg = await page.evaluate(() => document.activeElement?.tagName.toLowerCase() === "svg");
+      expect(onSvg).toBe(false);
+    }
+    expect(await host.locator(".widget-hint").isHidden()).toBe(true);
+    // Play says what it does next by its label alone: no aria-pressed besides.
+    const play = host.getByRole("button", { name: /^Play/u });
+    await play.click();
+    await expect.poll(() => host.locator("button", { hasText: "Pause" }).count()).toBe(1);
+    expect(await host.locator("button[aria-pressed]").count()).toBe(0);
+    await host.locator("button", { hasText: "Pause" }).click();
+    expect(await host.locator("button[aria-pressed]").count()).toBe(0);
+    expect(open.errors()).toEqual([]);
+  });
+
   it("the arrow keys move the focused point by 0.1 (Shift: 0.5), and zw stays mul(z, w)", async () => {
     open = await openContext();
     const { page } = open;

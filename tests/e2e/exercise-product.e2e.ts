@@ -218,4 +218,17 @@ describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
     expect(await cycle(page)).toMatchObject({ kind: "identity", sign: "", on: [] });
     expect(open?.errors()).toEqual([]);
   });
+
+  it("Ctrl+End goes to the last cell (k × k) and Ctrl+Home to the first (1 × 1), as in an ARIA grid", async () => {
+    const page = await openLesson();
+    await setTable(page, TABLE, "i", "j");
+    await page.keyboard.press("Control+End");
+    expect(await readTable(page, TABLE)).toEqual({ row: "k", col: "k" });
+    await page.keyboard.press("Control+Home");
+    expect(await readTable(page, TABLE)).toEqual({ row: "1", col: "1" });
+    // Plain End still stays in the row.
+    await page.keyboard.press("End");
+    expect(await readTable(page, TABLE)).toEqual({ row: "1", col: "k" });
+    expect(open?.errors()).toEqual([]);
+  });
 });

@@ -67,16 +67,16 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
         pq: `1/2 ${MINUS} (1/2)i + (1/2)j + (1/2)k`,
         qp: "1/2 + (1/2)i + (1/2)j + (1/2)k",
       });
-    // The starting state is the same, so the formula is the build's, typeset exactly.
+    // Typeset exactly, whether by the build or in the page (the TeX is in the MathML).
     expect(await readoutTex(page, ".qc-tex")).toContain("pq = \\tfrac{1}{2} - \\tfrac{1}{2} i");
     expect(open.errors()).toEqual([]);
   });
 
-  it("shows typed fractions and decimals as exact products, as src/math/exact computes them", async () => {
+  it("shows typed fractions as exact products, as src/math/exact computes them", async () => {
     open = await openContext();
     const { page } = open;
     await gotoSettled(page, requirePage(ALGEBRA_LESSON));
-    const p = "0.5 + 0.5i - 0.5j + 0.5k";
+    const p = "1/2 + 1/2i - 1/2j + 1/2k";
     const q = "1/2, 1/2, 1/2, 1/2";
     await type(page, "p", p);
     await type(page, "q", q);
@@ -90,10 +90,22 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
+  it("shows typed decimals as decimals: 0.7071 is rounded, not 7071/10000", async () => {
+    open = await openContext();
+    const { page } = open;
+    await gotoSettled(page, requirePage(ALGEBRA_LESSON));
+    await type(page, "p", "(0.7071, 0, 0, 0.7071)");
+    await type(page, "q", "1");
+    await expect.poll(async () => (await readResults(page))["p + q"]).toBe("1.7071 + 0.7071k");
+    expect((await readResults(page))["|p|"]).toBe("1");
+    expect(open.errors()).toEqual([]);
+  });
+
   it("falls back to 4 decimals when an operand has no exact form (degrees, cos)", async () => {
     open = await openContext();
     const { page } = open;
     await gotoSettled(page, requirePage(ALGEBRA_LESSON));
+    await type(page, "q", "(√2/2, 0, √2/2, 0)");
     await type(page, "p", "cos(45°) + sin(45°)k");
     await expect.poll(async () => (await readResults(page)).pq).toBe(`0.5 ${MINUS} 0.5i + 0.5j + 0.5k`);
     expect(open.errors()).toEqual([]);
@@ -124,7 +136,7 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
     await field.fill("i");
     await expect.poll(() => error.textContent()).toBe("");
     expect(await stale.isVisible()).toBe(false);
-    expect((await readResults(page)).pq).toBe(exactProduct("i", "(√2/2, 0, √2/2, 0)"));
+    expect((await readResults(page)).pq).toBe(exactProduct("i", "(0, 1, 0, 0)"));
     expect(open.errors()).toEqual([]);
   });
 
@@ -158,6 +170,9 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
     open = await openContext();
     const { page } = open;
     await gotoSettled(page, requirePage(ALGEBRA_LESSON));
+    // Exercise 1's pair, which the lesson's calculator does not start with (it would give the
+    // exercise away).
+    await type(page, "q", "(√2/2, 0, √2/2, 0)");
     const summary = page.locator(`[id="${ID}"] summary`, { hasText: "Show the product pq step by step" });
     expect(await summary.isVisible()).toBe(true);
     // Closed, nothing is typeset: KaTeX's work waits for a student who asks.

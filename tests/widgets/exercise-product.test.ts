@@ -119,8 +119,44 @@ describe("Exercise 1's own pair", () => {
     // The j component of q1q2 is w1y2 (1·j) here; every other term is 0.
     expect(v.terms.map((t) => `${t.left}${t.right}`)).toEqual(["1j"]);
     expect(feedback(v, "pq", LESSON)).toBe(
-      "The j component (y) is wrong: its non-zero terms are w₁y₂ (1·j = j (1 is the identity)): check each of them.",
+      "The j component (y) is wrong: its only non-zero term is w₁y₂ = √2/2 · √2/2 = 1/2, with the unit product 1·j = j (1 is the identity): check it.",
     );
+  });
+
+  it("a wrong real part says the term's value apart from the unit rule: w₁w₂ is 1/2, not 1", () => {
+    const v = checkOne("pq", "(0.3, -1/2, 1/2, 1/2)", Q1, Q2).verdict;
+    expect(v.kind).toBe("component");
+    if (v.kind !== "component") return;
+    expect(v.component).toBe(0);
+    // w1w2 = 1/2 and z1z2 = 0 (q2 has no k part), so w1w2 is the only non-zero term.
+    expect(feedback(v, "pq", LESSON)).toBe(
+      "The real part (w) is wrong: its only non-zero term is w₁w₂ = √2/2 · √2/2 = 1/2, with the unit product 1·1 = 1: check it.",
+    );
+  });
+
+  it("several non-zero terms are each worked out, a negative unit product with what the term adds", () => {
+    const both = withExact({ q1: quat(0.5, 0.5, 0.5, 0.5), q2: quat(0.5, 0.5, 0.5, 0.5) });
+    const v = checkOne("pq", "(0.3, 1/2, 1/2, 1/2)", both.q1, both.q2).verdict;
+    expect(v.kind).toBe("component");
+    if (v.kind !== "component") return;
+    const text = feedback(v, "pq", both);
+    expect(text).toMatch(
+      /^The real part \(w\) is wrong: its non-zero terms are w₁w₂ = 1\/2 · 1\/2 = 1\/4, with the unit product 1·1 = 1; /u,
+    );
+    expect(text).toMatch(/x₁x₂ = 1\/2 · 1\/2 = 1\/4, with the unit product i² = −1, so it adds −1\/4; /u);
+    expect(text).toMatch(/: check each of them\.$/u);
+  });
+
+  it("feedback on q2q1 names q2q1's own parts: the cross product v2 × v1, not v1 × v2", () => {
+    // q1q2 typed for q2q1: the cross term z₂y₁… of q2q1 has the other sign.
+    const r = checkExercise(Q1, Q2, "(1/2, -1/2, 1/2, 1/2)", "(1/2, -1/2, 1/2, 1/2)");
+    const v = r.qp.verdict;
+    expect(v.kind).toBe("term");
+    if (v.kind !== "term") return;
+    expect(v.term.origin).toBe("cross");
+    const text = feedback(v, "qp", LESSON);
+    expect(text).toMatch(/from the cross product v2 × v1 has the wrong sign/u);
+    expect(text).not.toMatch(/v1 × v2/u);
   });
 
   it("bad input is a syntax verdict with the place of the error, and nothing is scored", () => {

@@ -90,12 +90,21 @@ describe("the step-by-step product", () => {
     const tex = productSteps(eqToQuat(q1), eqToQuat(q2), { p: q1, q: q2 });
     expect(tex).toContain("kj = -i");
     expect(tex).toContain("\\tfrac{\\sqrt{2}}{2} \\cdot \\tfrac{\\sqrt{2}}{2}\\,kj");
-    expect(tex).toContain("(the other 12 terms are 0)");
+    expect(tex).toContain("(the other 12 of the 16 terms are 0)");
     expect(
       tex.endsWith("&= \\tfrac{1}{2} - \\tfrac{1}{2} i + \\tfrac{1}{2} j + \\tfrac{1}{2} k\\end{aligned}"),
     ).toBe(true);
     // Exact: no 0.5000000000000001 anywhere in the steps.
     expect(tex).not.toMatch(/\d\.\d/u);
+  });
+
+  test("each rule is noted on the line where it is applied: kj = −i beside the −½i, not on the line before", () => {
+    const tex = productSteps(eqToQuat(q1), eqToQuat(q2), { p: q1, q: q2 });
+    const lines = tex.replace(/^\\begin\{aligned\}|\\end\{aligned\}$/gu, "").split(" \\\\ ");
+    const noted = lines.filter((l) => l.includes("\\text{by }"));
+    expect(noted).toHaveLength(1);
+    // The k row of p after the rules: √2/2·√2/2 k and −(√2/2·√2/2) i.
+    expect(noted[0]).toMatch(/- \\tfrac\{1\}\{2\}\\,i\\qquad \\text\{by \} kj = -i$/u);
   });
 
   test("i·i is written i^2 before the rule and −1 after it, with the terms collected by unit", () => {

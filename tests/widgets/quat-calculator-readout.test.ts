@@ -28,7 +28,23 @@ describe("the calculator's results, exact where the input was", () => {
     const forms = ["(√2/2, 0, 0, √2/2)", "sqrt(2)/2 0 0 sqrt(2)/2", "√2/2 + √2/2 k"];
     const texts = forms.map((p) => shown(p, "1/2, 1/2, 1/2, 1/2").pq);
     expect(new Set(texts).size).toBe(1);
-    expect(shown("0.5 + 0.5i - 0.5j + 0.5k", "1").pq).toBe("1/2 + (1/2)i \u2212 (1/2)j + (1/2)k");
+  });
+
+  test("decimal input is taken as rounded and shown in decimals, not as 7071/10000", () => {
+    const p = "(0.7071, 0, 0, 0.7071)";
+    const q = "1, 0, 0, 0";
+    expect(exactOperands(p, q)).toBeUndefined();
+    expect(exactOperands("1", ".5")).toBeUndefined();
+    const r = shown(p, q);
+    // Exactly these were 17071/10000 + (7071/10000)k and 7071√2/10000.
+    expect(r.sum).toBe("1.7071 + 0.7071k");
+    expect(r.norm).toBe("1");
+    expect(Object.values(r).join(" ")).not.toMatch(/\d\/\d|7071√/u);
+    expect(shown("0.5 + 0.5i - 0.5j + 0.5k", "1").pq).toBe("0.5 + 0.5i \u2212 0.5j + 0.5k");
+  });
+
+  test("integers, fractions and roots stay exact", () => {
+    expect(exactOperands("1, 2, 0, -2", "1/2 + √3/2 k")).toBeDefined();
   });
 
   test("|p| with an irrational |p|² falls back to 4 decimals, the rest stays exact", () => {

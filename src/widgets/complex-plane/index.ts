@@ -43,6 +43,10 @@ import {
 } from "./plane";
 
 const SVG = "http://www.w3.org/2000/svg";
+/** How far (view units) a length label wants to be from the labels drawn before it: about a label's width. */
+const CLEAR_LABEL = 28;
+/** Below this length (as a part of the unit circle's radius) a cos θ or sin θ segment is too short to name. */
+const SHORT_SEGMENT = 0.12;
 /** While dragging, KaTeX typesets at most this often: each render is a few ms, a pointer move is 8. */
 const TEX_INTERVAL = 150;
 /** One turn of e^{iθ} takes this long when playing: slow enough to follow the projections. */
@@ -297,6 +301,9 @@ class ComplexPlane extends WidgetElement {
 
   private buildSvg(): void {
     this.svg.setAttribute("role", "group");
+    // Chromium makes a clipping box without focusable content a tab stop, as in the euler and
+    // rotate modes, which have no point: the points are the tab stops, never the plane itself.
+    this.svg.setAttribute("tabindex", "-1");
     this.svg.setAttribute("aria-label", "The complex plane: real axis across, imaginary axis up");
     this.svg.addEventListener("pointerdown", (e) => {
       this.onPointerDown(e);
@@ -310,6 +317,15 @@ class ComplexPlane extends WidgetElement {
     this.svg.addEventListener("pointerup", end);
     this.svg.addEventListener("pointercancel", end);
     this.svg.addEventListener("lostpointercapture", end);
+    // Chromium reads touch-action only on the root <svg>, not on a handle inside it, so the
+    // page would scroll under a dragged point. A touch that starts a drag (pointerdown came
+    // first and set `dragging`) or lands on a handle keeps the finger; any other swipe scrolls.
+    const keepFinger = (e: TouchEvent): void => {
+      const onHandle = e.target instanceof Element && e.target.closest(".cp-handle") !== null;
+      if (this.dragging !== undefined || (e.type === "touchstart" && onHandle)) e.preventDefault();
+    };
+    this.svg.addEventListener("touchstart", keepFinger, { passive: false });
+    this.svg.addEventListener("touchmove", keepFinger, { passive: false });
 
     const arcsGroup = el("g", {}, "cp-arcs");
     arcsGroup.append(
@@ -407,6 +423,9 @@ class ComplexPlane extends WidgetElement {
 
   /* ------------------------------------------------------------ drawing */
 
+  /** Where the labels drawn so far in this frame sit (their middles), for the ones after to keep clear of. */
+  private taken: ViewPoint[] = [];
+
   private placeVector(parts: VectorParts, c: Complex, on: boolean): void {
     show(parts.group, on);
     if (!on) return;
@@ -424,7 +443,10 @@ class ComplexPlane extends WidgetElement {
     // Near the view's edge the label goes inside, or it would be cut off.
     if (anchor === "start" && x > VIEW - 48) [x, anchor] = [p.x - 12, "end"];
     if (anchor === "end" && x < 48) [x, anchor] = [p.x + 12, "start"];
-    const y = Math.min(VIEW - 8, Math.max(18, p.y + uy * 20 + 6));
+    // Along the real axis the label would sit on the axis and what is drawn there: above it.
+    const flat = Math.abs(uy) < 0.3 && parts === this.vectors.get("eitheta");
+    const y = Math.min(VIEW - 8, Math.max(18, p.y + uy * 20 + 6 - (flat ? 16 : 0)));
+    this.taken.push({ x: anchor === "start" ? x + 12 : anchor === "end" ? x - 12 : x, y: y - 5 });
     parts.label.setAttribute("x", x.toFixed(2));
     parts.label.setAttribute("y", y.toFixed(2));
     parts.label.setAttribute("text-anchor", anchor);
@@ -438,11 +460,22 @@ class ComplexPlane extends WidgetElement {
     const o = toView(complex(0, 0), this.extent);
     const p = toView(c, this.extent);
     const len = Math.hypot(p.x - o.x, p.y - o.y);
-    // Beside the middle of the segment, on its clockwise side.
+    // Beside the middle of the segment, on its clockwise side, unless a label drawn before
+    // (a point's name, another length) is nearer there than on the other side.
     const nx = len > 1 ? (p.y - o.y) / len : 0;
     const ny = len > 1 ? -(p.x - o.x) / len : 1;
-    t.setAttribute("x", ((o.x + p.x) / 2 - nx * 16).toFixed(2));
-    t.setAttribute("y", ((o.y + p.y) / 2 - ny * 16 + 5).toFixed(2));
+    const side = (k: number): ViewPoint => ({
+      x: (o.x + p.x) / 2 - k * nx * 16,
+      y: (o.y + p.y) / 2 - k * ny * 16,
+    });
+    const clearance = (q: ViewPoint): number =>
+      Math.min(Infinity, ...this.taken.map((a) => Math.hypot(a.x - q.x, a.y - q.y)));
+    const cw = side(1);
+    const ccw = side(-1);
+    const at = clearance(cw) >= Math.min(CLEAR_LABEL, clearance(ccw)) ? cw : ccw;
+    this.taken.push(at);
+    t.setAttribute("x", at.x.toFixed(2));
+    t.setAttribute("y", (at.y + 5).toFixed(2));
     t.textContent = showModulus(c).text;
   }
 
@@ -457,6 +490,7 @@ class ComplexPlane extends WidgetElement {
     const { zw, sum, conjugate, eitheta } = stateOf(s);
     const product = s.mode === "product";
     const turning = s.mode === "euler" || s.mode === "rotate";
+    this.taken = [];
 
     for (const name of ["z", "w"] as const) {
       const h = this.handles.get(name);
@@ -501,12 +535,16 @@ class ComplexPlane extends WidgetElement {
       const mid = th / 2;
       const r = ARC_RADIUS_ZW * 0.6 + 14;
       this.thetaLabel.setAttribute("x", (VIEW / 2 + r * Math.cos(mid)).toFixed(2));
-      this.thetaLabel.setAttribute("y", (VIEW / 2 - r * Math.sin(mid) + 5).toFixed(2));
+      // Never on the real axis (θ near 0), where cos θ and e^{iθ} are drawn.
+      this.thetaLabel.setAttribute("y", Math.min(VIEW / 2 - r * Math.sin(mid) + 5, VIEW / 2 - 8).toFixed(2));
       this.thetaLabel.textContent = "θ";
     }
     const euler = s.mode === "euler";
     for (const x of [this.cosLine, this.sinLine, this.cosLabel, this.sinLabel]) show(x, euler);
     if (euler) {
+      // A segment shorter than its name gets no name: it would sit on e^{iθ}'s dot and label.
+      show(this.sinLabel, Math.abs(eitheta.im) > SHORT_SEGMENT);
+      show(this.cosLabel, Math.abs(eitheta.re) > SHORT_SEGMENT * 2);
       const p = toView(eitheta, e);
       const foot = toView(complex(eitheta.re, 0), e);
       setLine(this.cosLine, toView(complex(0, 0), e), foot);
@@ -543,7 +581,6 @@ class ComplexPlane extends WidgetElement {
     this.thetaInput.setAttribute("aria-valuetext", showAngle(s.theta).text);
     this.thetaOut.textContent = showAngle(s.theta).text;
     this.playButton.textContent = this.playing ? "Pause" : reducedMotion() ? "Play (in 30° steps)" : "Play";
-    this.playButton.setAttribute("aria-pressed", String(this.playing));
     if (!this.dragging) this.refit();
     this.draw();
 

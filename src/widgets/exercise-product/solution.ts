@@ -298,12 +298,20 @@ function unitRule(term: Term): string {
   return `${left}${right} = ${value} (${forward ? "with" : "against"} the cycle i → j → k → i)`;
 }
 
-const ORIGIN_WORDS = {
-  scalars: "the product of the scalar parts",
-  dot: "the dot product −v1·v2",
-  "scalar-vector": "the terms w1v2 + w2v1",
-  cross: "the cross product v1 × v2",
-} as const;
+/** Where a term comes from, named with the factors of the product checked: v2 × v1 for q2q1. */
+function originWords(origin: Term["origin"], which: Which): string {
+  const [l, r] = factorNames(which);
+  switch (origin) {
+    case "scalars":
+      return "the product of the scalar parts";
+    case "dot":
+      return `the dot product −v${l}·v${r}`;
+    case "scalar-vector":
+      return `the terms w${l}v${r} + w${r}v${l}`;
+    case "cross":
+      return `the cross product v${l} × v${r}`;
+  }
+}
 
 function componentName(c: Component): string {
   return COMPONENT_NAMES[c];
@@ -335,21 +343,49 @@ export function feedback(verdict: Verdict, which: Which, problem: Problem): stri
     case "term": {
       const t = verdict.term;
       const where = `The ${componentName(verdict.component)} is wrong`;
-      const what = `the term ${termFactors(t, which)} from ${ORIGIN_WORDS[t.origin]}`;
+      const what = `the term ${termFactors(t, which)} from ${originWords(t.origin, which)}`;
       const value = termValue(t, which, problem);
       return verdict.error === "sign"
         ? `${where}: ${what} has the wrong sign. It carries ${unitRule(t)}, so it adds ${value}.`
         : `${where}: ${what} seems to be missing. It carries ${unitRule(t)} and adds ${value}.`;
     }
     case "component": {
-      const terms = verdict.terms.map((t) => `${termFactors(t, which)} (${unitRule(t)})`);
+      // The factors' values and the unit rule are said apart: "w₁w₂ = √2/2 · √2/2 = 1/2,
+      // with the unit product 1·1 = 1", so the rule is not read as the term's value.
+      const terms = verdict.terms.map((t) => termWorking(t, which, problem));
       const list =
         terms.length === 0
           ? "all of its terms are 0 here, so it is 0"
-          : `its non-zero terms are ${terms.join(", ")}: check each of them`;
+          : terms.length === 1
+            ? `its only non-zero term is ${terms[0] ?? ""}: check it`
+            : `its non-zero terms are ${terms.join("; ")}: check each of them`;
       return `The ${componentName(verdict.component)} is wrong: ${list}.`;
     }
   }
+}
+
+/** A term's two factors and their product, exact when the factors are: ["1/2", "√2/2", "√2/4"]. */
+function termParts(term: Term, which: Which, problem: Problem): [string, string, string] {
+  const exact = withExact(problem).exact;
+  const [li, ri] = [UNIT_INDEX[term.left], UNIT_INDEX[term.right]];
+  if (!exact) {
+    const [p, q] = which === "pq" ? [problem.q1, problem.q2] : [problem.q2, problem.q1];
+    const a = components(p)[li];
+    const b = components(q)[ri];
+    return [showNumber(a).text, showNumber(b).text, showNumber(a * b).text];
+  }
+  const [p, q] = which === "pq" ? [exact.q1, exact.q2] : [exact.q2, exact.q1];
+  const a = fourOf(p)[li];
+  const b = fourOf(q)[ri];
+  return [eToText(a), eToText(b), eToText(eMul(a, b))];
+}
+
+/** "z₁z₂ = 1/2 · 1/2 = 1/4, with the unit product k² = −1, so it adds −1/4". */
+function termWorking(term: Term, which: Which, problem: Problem): string {
+  const [a, b, product] = termParts(term, which, problem);
+  const rule = `with the unit product ${unitRule(term)}`;
+  const adds = term.sign < 0 ? `, so it adds ${termValue(term, which, problem)}` : "";
+  return `${termFactors(term, which)} = ${a} · ${b} = ${product}, ${rule}${adds}`;
 }
 
 /** A term's value, exact when the factors are: "−1/2" rather than "−0.5". */

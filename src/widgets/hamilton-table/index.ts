@@ -171,7 +171,7 @@ class HamiltonTable extends WidgetElement {
     this.body.append(layout, readout);
     this.keepsArrowKeys(
       table,
-      "Arrow keys move through the table; Home and End go to the row's ends; Tab leaves.",
+      "Arrow keys move through the table; Home and End go to the row's ends, Ctrl+Home and Ctrl+End to the first and last cell; Tab leaves.",
     );
   }
 
@@ -280,9 +280,17 @@ class HamiltonTable extends WidgetElement {
   }
 
   private onKey(e: KeyboardEvent): void {
-    if (e.altKey || e.ctrlKey || e.metaKey) return;
+    if (e.altKey || e.metaKey) return;
     let r = UNITS.indexOf(this.row);
     let c = UNITS.indexOf(this.col);
+    // As in an ARIA grid: Ctrl+Home is the first cell (1×1), Ctrl+End the last (k×k).
+    if (e.ctrlKey) {
+      if (e.key !== "Home" && e.key !== "End") return;
+      r = c = e.key === "Home" ? 0 : 3;
+      e.preventDefault();
+      this.select(UNITS[r] ?? "1", UNITS[c] ?? "1", true);
+      return;
+    }
     switch (e.key) {
       case "ArrowUp":
         r = Math.max(0, r - 1);

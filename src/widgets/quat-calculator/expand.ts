@@ -197,18 +197,18 @@ export function expansionTex<T>(
   });
   const omitted = 16 - live.length;
   if (omitted > 0) {
-    lines.push(`&\\phantom{=} \\text{(the other ${omitted} terms are 0)}`);
+    // Said as a part of sixteen, so that the four or so lines above add up to the sixteen terms.
+    lines.push(`&\\phantom{=} \\text{(the other ${omitted} of the 16 terms are 0)}`);
   }
-  // Hamilton's rules: each product of units becomes ±1, ±i, ±j or ±k.
-  const used = live.filter((t) => t.left !== "1" && t.right !== "1");
-  const rules = [
-    ...new Map(used.map((t) => [`${t.left}${t.right}`, ruleTex(t.left, t.right, t.rule)])).values(),
-  ];
-  const applied = rows.map((row, r) =>
-    row.map((t, m) => coefficientTimes(n, t.value, t.rule.unit, r === 0 && m === 0)).join(""),
-  );
-  applied.forEach((body, r) => {
-    const note = r === 0 && rules.length > 0 ? `\\qquad \\text{by } ${rules.join(",\\ ")}` : "";
+  // Hamilton's rules: each product of units becomes ±1, ±i, ±j or ±k. Each line names the
+  // rules used on it, so "by kj = −i" stands beside the term it turned into −i.
+  rows.forEach((row, r) => {
+    const body = row.map((t, m) => coefficientTimes(n, t.value, t.rule.unit, r === 0 && m === 0)).join("");
+    const used = row.filter((t) => t.left !== "1" && t.right !== "1");
+    const rules = [
+      ...new Map(used.map((t) => [`${t.left}${t.right}`, ruleTex(t.left, t.right, t.rule)])).values(),
+    ];
+    const note = rules.length > 0 ? `\\qquad \\text{by } ${rules.join(",\\ ")}` : "";
     lines.push(`${r === 0 ? "&=" : "&\\phantom{=}"} ${body}${note}`);
   });
   // Collected by unit: each coefficient is the sum of the terms that landed on it.

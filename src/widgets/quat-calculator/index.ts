@@ -5,7 +5,7 @@
  * saying which value it is for. The URL takes a typed value once the student stops typing
  * (Enter, leaving the field, or a pause), so that a reload shows what they saw.
  *
- * Values typed exactly (fractions, decimals, square roots) give exact results (readout.ts);
+ * Values typed exactly (integers, fractions, square roots; not decimals) give exact results (readout.ts);
  * a disclosure writes pq out step by step (expand.ts), typeset only while it is open.
  */
 import "./quat-calculator.css";

@@ -2,8 +2,8 @@
  * What the quaternion calculator shows, as text and as TeX: pure, so that the build can
  * typeset the starting readout (and the page need not load KaTeX until it changes).
  *
- * When both operands were typed in numbers that ../../math/exact keeps exactly (fractions,
- * decimals, square roots), the results are computed and shown exactly: √2/2 · √2/2 is 1/2,
+ * When both operands were typed in numbers that ../../math/exact keeps exactly (integers,
+ * fractions, square roots; not decimals, which are taken as rounded), the results are computed and shown exactly: √2/2 · √2/2 is 1/2,
  * not 0.5000000000000001. Otherwise they are doubles, shown to 4 decimals.
  */
 import type { ExactQuat } from "../../math/exact";
@@ -30,8 +30,16 @@ export interface ExactOperands {
   readonly q: ExactQuat;
 }
 
-/** The exact forms of p and q as typed; undefined when either has none (π, cos, …) or does not parse. */
+/** A number written with a decimal point: "0.7071", ".5", "2.". */
+const DECIMAL = /\d\.|\.\d/u;
+
+/**
+ * The exact forms of p and q as typed; undefined when either has none (π, cos, …), does not
+ * parse, or is written in decimals: 0.7071 is a rounded value, and 7071/10000 would show the
+ * rounding as if it were meant, so decimal input gets the 4-decimal display.
+ */
 export function exactOperands(pText: string, qText: string): ExactOperands | undefined {
+  if (DECIMAL.test(pText) || DECIMAL.test(qText)) return undefined;
   try {
     const p = parseQuatExact(pText);
     const q = parseQuatExact(qText);
