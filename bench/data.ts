@@ -3,19 +3,8 @@
  * library's own layout so that no benchmark pays for a conversion.
  */
 
-/**
- * mulberry32: tiny, fast, and good enough for test inputs. A fixed seed makes every run
- * time exactly the same inputs, so runs (and machines) can be compared.
- */
-export function mulberry32(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let r = Math.imul(a ^ (a >>> 15), 1 | a);
-    r = (r + Math.imul(r ^ (r >>> 7), 61 | r)) ^ r;
-    return ((r ^ (r >>> 14)) >>> 0) / 4294967296;
-  };
-}
+// The same seeded generator as the course's own exercise variants and tests.
+export { mulberry32 } from "../src/math/random";
 
 /**
  * n unit quaternions, uniform on the 3-sphere (Shoemake's method), stored w, x, y, z. Uniform

@@ -11,6 +11,7 @@ import { WIDGETS, parseAttr, type AttrSpec, type WidgetName } from "../../src/wi
 import { gotoSettled, openContext, scrollSettled, site, type Watched } from "./support/browser";
 import { ALGEBRA_LESSON, requirePage, sectionState, withQuery } from "./support/site";
 import { calculatorField, readCalculator, readCalculatorOp, readTable, setTable } from "./support/widgets";
+import { mulberry32 as random } from "../../src/math/random";
 
 let open: Watched | undefined;
 afterEach(async () => {
@@ -120,18 +121,6 @@ describe(`deep links on ${ALGEBRA_LESSON}`, () => {
 });
 
 /* ------------------------------------------------------------------ fuzz */
-
-/** mulberry32: small, seeded, the same sequence on every machine. */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 const SEED = 20_241_214;
 

@@ -7,6 +7,7 @@ import type { Quat } from "../../src/math/quat";
 import { normalize, quat } from "../../src/math/quat";
 import type { Vec3 } from "../../src/math/vec3";
 import { vec3 } from "../../src/math/vec3";
+import { mulberry32 } from "../../src/math/random";
 
 /** A few dozen roundings of unit-sized numbers (ε = 2.2e-16): one or two products deep. */
 export const ROUNDING = 1e-14;
@@ -44,17 +45,8 @@ export function near(actual: number, expected: number, tolerance: number): boole
   return Math.abs(actual - expected) <= tolerance;
 }
 
-/** A seeded PRNG (mulberry32) for deterministic sweeps outside fast-check. */
-export function prng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+/** A seeded PRNG for deterministic sweeps outside fast-check. */
+export const prng = mulberry32;
 
 function componentsOf(a: Quat | Vec3): number[] {
   return "w" in a ? [a.w, a.x, a.y, a.z] : [a.x, a.y, a.z];

@@ -20,9 +20,9 @@ import {
   MAX_VARIANT,
   distinctMistakes,
   nextSeed,
-  random,
   variant,
 } from "../../src/widgets/exercise-product/variants";
+import { mulberry32 as random } from "../../src/math/random";
 
 /** Products of doubles built from √2/2 and √3/2 agree with the exact values to rounding: a few ulps. */
 const ROUNDING = 1e-12;

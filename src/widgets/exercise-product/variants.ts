@@ -9,6 +9,7 @@ import { E0, eMul, eNeg, eQuat, eqMul, eqToQuat, rational, sqrtOf } from "../../
 import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import { ANSWER_TOLERANCE, close, expansion, sumTerms } from "./checker";
+import { mulberry32 as random } from "../../math/random";
 
 /** The largest seed "try another" draws and the URL accepts: four digits are easy to read out. */
 export const MAX_VARIANT = 9999;
@@ -27,18 +28,6 @@ const PATTERNS: readonly (readonly number[])[] = [
   [2, 2, 0, 0],
   [3, 1, 0, 0],
 ];
-
-/** mulberry32: small, seeded, the same sequence on every machine. */
-export function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function pick<T>(next: () => number, items: readonly T[]): T {
   return items[Math.floor(next() * items.length)] ?? (items[0] as T);
