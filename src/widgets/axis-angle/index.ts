@@ -24,7 +24,6 @@ import { fromAxisAngle, rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { parseVec3 } from "../../math/parse";
-import { renderTex } from "../../shell/katex-lazy";
 import { buildAeroplane } from "../../scene/aeroplane";
 import {
   arcballTurn,
@@ -37,6 +36,7 @@ import {
 import { toThree } from "../../scene/convert";
 import { SceneView } from "../../scene/view";
 import { WidgetElement, defineWidget } from "../base";
+import { LiveTex } from "../live-tex";
 import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
 import { DEG, describeState, readoutLines, readoutTex, roundAxis, showAngle, stateOf } from "./readout";
 
@@ -45,7 +45,6 @@ const GRAB = 0.35;
 /** One arrow key turns the axis by this much: 5°, so 18 presses make a quarter turn. */
 const KEY_STEP = 5 * DEG;
 /** While dragging, KaTeX typesets at most this often: each render is a few ms. */
-const TEX_INTERVAL = 150;
 const ARC_POINTS = 97;
 
 class AxisAngle extends WidgetElement {
@@ -57,10 +56,7 @@ class AxisAngle extends WidgetElement {
   private readonly axisError = document.createElement("p");
   private readonly tex = document.createElement("div");
   private readonly textReadout = document.createElement("ul");
-  private prerendered: HTMLElement | undefined;
-  private texTimer: ReturnType<typeof setTimeout> | undefined;
-  private lastTex = 0;
-  private shownTex = "";
+  private liveTex: LiveTex | undefined;
 
   private viewQuat: Quat = START_VIEW;
   private drag:
@@ -101,7 +97,12 @@ class AxisAngle extends WidgetElement {
   }
 
   protected setup(): void {
-    this.prerendered = this.querySelector<HTMLElement>(":scope > .widget-prerendered") ?? undefined;
+    this.liveTex = new LiveTex(this.tex, this, () => ({
+      tex: readoutTex(stateOf(this.axis, this.angle)),
+      text: readoutLines(stateOf(this.axis, this.angle))
+        .map((l) => l.text)
+        .join("; "),
+    }));
     const id = this.widgetId;
 
     const controls = document.createElement("div");
@@ -325,31 +326,7 @@ class AxisAngle extends WidgetElement {
   }
 
   private scheduleTex(): void {
-    const s = stateOf(this.axis, this.angle);
-    const tex = readoutTex(s);
-    const pre = this.prerendered;
-    this.prerendered = undefined;
-    pre?.remove();
-    // The build typeset the starting state; KaTeX's script is fetched only once it changes.
-    if (pre?.dataset.tex === tex) {
-      this.tex.replaceChildren(...pre.childNodes);
-      this.shownTex = tex;
-      return;
-    }
-    if (tex === this.shownTex || this.texTimer !== undefined) return;
-    const wait = this.drag ? Math.max(0, this.lastTex + TEX_INTERVAL - Date.now()) : 0;
-    const render = (): void => {
-      this.texTimer = undefined;
-      this.lastTex = Date.now();
-      const now = stateOf(this.axis, this.angle);
-      this.shownTex = readoutTex(now);
-      const text = readoutLines(now)
-        .map((l) => l.text)
-        .join("; ");
-      void renderTex(this.tex, this.shownTex, true, text);
-    };
-    if (wait === 0) render();
-    else this.texTimer = setTimeout(render, wait);
+    this.liveTex?.update(this.drag !== undefined);
   }
 }
 

@@ -9,8 +9,8 @@ import "./complex-plane.css";
 import type { Complex } from "../../math/complex";
 import { complex } from "../../math/complex";
 import { vec3 } from "../../math/vec3";
-import { renderTex } from "../../shell/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
+import { LiveTex } from "../live-tex";
 import type { AttrValue } from "../schema";
 import type { Arc, Mode, PlaneState, ViewPoint } from "./plane";
 import {
@@ -48,7 +48,6 @@ const CLEAR_LABEL = 28;
 /** Below this length (as a part of the unit circle's radius) a cos θ or sin θ segment is too short to name. */
 const SHORT_SEGMENT = 0.12;
 /** While dragging, KaTeX typesets at most this often: each render is a few ms, a pointer move is 8. */
-const TEX_INTERVAL = 150;
 /** One turn of e^{iθ} takes this long when playing: slow enough to follow the projections. */
 const TURN_MS = 8000;
 /** With reduced motion, playing jumps by one 30° step this often instead of moving smoothly. */
@@ -125,10 +124,7 @@ class ComplexPlane extends WidgetElement {
 
   private extent = 2;
   private dragging: { handle: Handle; pointer: number } | undefined;
-  private prerendered: HTMLElement | undefined;
-  private texTimer: ReturnType<typeof setTimeout> | undefined;
-  private lastTex = 0;
-  private shownTex = "";
+  private liveTex: LiveTex | undefined;
   private playing = false;
   private frame: number | undefined;
   private stepTimer: ReturnType<typeof setInterval> | undefined;
@@ -214,7 +210,12 @@ class ComplexPlane extends WidgetElement {
   }
 
   protected setup(): void {
-    this.prerendered = this.querySelector<HTMLElement>(":scope > .widget-prerendered") ?? undefined;
+    this.liveTex = new LiveTex(this.tex, this, () => ({
+      tex: readoutTex(this.planeState),
+      text: readoutLines(this.planeState)
+        .map((l) => l.text)
+        .join("; "),
+    }));
     const id = this.widgetId;
 
     const controls = document.createElement("div");
@@ -284,11 +285,6 @@ class ComplexPlane extends WidgetElement {
     const readouts = document.createElement("div");
     readouts.className = "cp-readouts";
     readouts.append(this.tex, this.textReadout);
-    if (typeof ResizeObserver === "function") {
-      new ResizeObserver(() => {
-        this.fitTex();
-      }).observe(this.tex);
-    }
     layout.append(figure, readouts);
     this.body.append(controls, layout);
 
@@ -597,50 +593,7 @@ class ComplexPlane extends WidgetElement {
   }
 
   private scheduleTex(): void {
-    const tex = readoutTex(this.planeState);
-    const pre = this.prerendered;
-    this.prerendered = undefined;
-    pre?.remove();
-    // The build typeset the starting state; KaTeX's script is fetched only once it changes.
-    if (pre?.dataset.tex === tex) {
-      this.tex.replaceChildren(...pre.childNodes);
-      this.shownTex = tex;
-      this.fitTex();
-      return;
-    }
-    if (tex === this.shownTex) return;
-    if (this.texTimer !== undefined) return;
-    const busy = this.dragging !== undefined || this.playing;
-    const wait = busy ? Math.max(0, this.lastTex + TEX_INTERVAL - Date.now()) : 0;
-    const render = (): void => {
-      this.texTimer = undefined;
-      this.lastTex = Date.now();
-      const now = readoutTex(this.planeState);
-      this.shownTex = now;
-      const text = readoutLines(this.planeState)
-        .map((l) => l.text)
-        .join("; ");
-      void renderTex(this.tex, now, true, text).then(() => {
-        this.fitTex();
-      });
-    };
-    if (wait === 0) render();
-    else this.texTimer = setTimeout(render, wait);
-  }
-
-  /** The formula box is a tab stop (with a name) only while it has something to scroll to. */
-  private fitTex(): void {
-    if (this.tex.scrollWidth > this.tex.clientWidth + 1) {
-      this.tex.tabIndex = 0;
-      this.tex.setAttribute("role", "group");
-      this.tex.setAttribute("aria-label", "The values as formulas, scrolls sideways");
-      this.tex.removeAttribute("aria-hidden");
-    } else {
-      this.tex.removeAttribute("tabindex");
-      this.tex.removeAttribute("role");
-      this.tex.removeAttribute("aria-label");
-      this.tex.setAttribute("aria-hidden", "true");
-    }
+    this.liveTex?.update(this.dragging !== undefined || this.playing);
   }
 
   protected describe(): string {
