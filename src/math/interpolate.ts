@@ -8,7 +8,7 @@
  * `{ shortest: false }` takes the long way, for the lesson that shows it.
  *
  * Antipodal inputs on the long way (q = −p, shortest: false): p and −p are one rotation,
- * and every half great circle from p to −p is as long as any other, so "the long way" is
+ * and all half great circles from p to −p have the same length, so "the long way" is
  * not defined. slerp then returns p (cos πt + i sin πt), a full turn about p's own x axis;
  * nlerp and fastSlerp, whose chord passes through 0 there, return slerp's value wherever
  * that chord is too short to normalize, and ±p elsewhere. lerp returns the raw (1 − 2t) p.
