@@ -1,7 +1,8 @@
 /**
  * `npm run package:scorm`, after `vite build --mode scorm --outDir dist-scorm/site`: writes
  * dist-scorm/site/imsmanifest.xml and zips the folder as dist-scorm/rotations-in-3d.zip, a
- * single-SCO SCORM 1.2 package whose launch page is scorm.html. Then checks what it wrote:
+ * single-SCO SCORM 1.2 package whose launch page is scorm.html. With $SCORM_OUT, the same in
+ * that folder instead ($SCORM_OUT/site, $SCORM_OUT/rotations-in-3d.zip). Then checks what it wrote:
  * the manifest is well-formed XML with relative paths only, every file it lists is in the
  * zip, and every file in the zip (but the manifest itself) is listed. Any problem fails.
  */
@@ -10,7 +11,8 @@ import { join, relative, resolve, sep } from "node:path";
 import { readZip, writeZip } from "./zip.mjs";
 
 const ROOT = resolve(import.meta.dirname, "..");
-const OUT = resolve(ROOT, "dist-scorm");
+// SCORM_OUT builds elsewhere (a helper's own folder) without touching dist-scorm/.
+const OUT = resolve(ROOT, process.env.SCORM_OUT ?? "dist-scorm");
 const SITE = join(OUT, "site");
 const ZIP = join(OUT, "rotations-in-3d.zip");
 const LAUNCH = "scorm.html";
@@ -116,7 +118,7 @@ export function checkWellFormed(text) {
 function main() {
   if (!existsSync(join(SITE, LAUNCH))) {
     fail(
-      `no ${LAUNCH} in ${relative(ROOT, SITE)}: build it with vite build --mode scorm --outDir dist-scorm/site`,
+      `no ${LAUNCH} in ${relative(ROOT, SITE)}: build it with vite build --mode scorm --outDir ${relative(ROOT, SITE)}`,
     );
   }
   const pkg = JSON.parse(readFileSync(join(ROOT, "package.json"), "utf8"));
