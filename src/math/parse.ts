@@ -4,7 +4,14 @@
  * Accepted, for example:
  *   (√2/2, 0, 0, √2/2)      sqrt(2)/2 0 0 sqrt(2)/2      1/2, 1/2, 1/2, 1/2
  *   0.5 + 0.5i - 0.5j + 0.5k      cos(45°) + sin(45°)k      (1 + i)(1 + j)/2
- * Numbers may use − (U+2212), ·, ×, ÷, π or pi, °, ², √, sqrt, sin, cos and tan.
+ *   (0,5; 0,5; 0,5; 0,5)      −(√2/2, 1/2, 1/2, 0)      ½ + ½i + ½j + ½k      45º
+ * Numbers may use − (U+2212), ·, ×, ÷, π or pi, ° (or º, the key of Spanish keyboards), ²,
+ * √, sqrt, sin, cos, tan and ½ ⅓ ⅔ ¼ ¾.
+ *
+ * Decimal commas, as written in Catalonia and Spain: a comma between two digits is a decimal
+ * comma wherever it cannot separate anything (a single number or complex number: "20,0")
+ * and wherever ";" separates the components ("0,707; 0; 0; 0,707"). In a list without ";"
+ * the comma separates, and a refusal of such a list says how to write decimal commas.
  *
  * parseQuatExact and parseNumberExact evaluate the same tree in ./exact's field (rationals
  * and square roots of rationals) where every step stays in it, for display without rounding.
@@ -99,11 +106,25 @@ const OPERATORS: Readonly<Record<string, string>> = {
   "^": "^",
   "\u221a": "√",
   "\u00b0": "°",
+  "\u00ba": "°", // º, the ordinal indicator: the degree key of Spanish and Catalan keyboards
   "\u00b2": "²",
   "\u00b3": "³",
 };
 
 const FUNCTIONS = new Set(["sqrt", "sin", "cos", "tan"]);
+
+/** The vulgar fractions a keyboard or a copied text may give, as numerator and denominator. */
+const VULGAR: Readonly<Record<string, readonly [string, string]>> = {
+  "\u00bd": ["1", "2"], // ½
+  "\u2153": ["1", "3"], // ⅓
+  "\u2154": ["2", "3"], // ⅔
+  "\u00bc": ["1", "4"], // ¼
+  "\u00be": ["3", "4"], // ¾
+};
+
+/** Plain decimals, and with `decimalComma` also "0,707": the comma only between two digits. */
+const NUMBER = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+\-\u2212\u2013]?\d+)?/u;
+const NUMBER_OR_COMMA = /^(?:\d+(?:,\d+|\.\d*)?|\.\d+)(?:[eE][+\-\u2212\u2013]?\d+)?/u;
 
 function isSpace(c: string): boolean {
   return /\s/u.test(c);
@@ -146,7 +167,10 @@ function checkBrackets(
   }
 }
 
-function tokenize(text: string): Token[] {
+/**
+ * `decimalComma`: "0,5" is one number, and only ";" separates. Otherwise "," and ";" both do.
+ */
+function tokenize(text: string, decimalComma: boolean): Token[] {
   const raw: { kind: TokenKind; text: string; start: number; end: number }[] = [];
   let i = 0;
   while (i < text.length) {
@@ -156,10 +180,38 @@ function tokenize(text: string): Token[] {
       continue;
     }
     const start = i;
-    const number = /^(?:\d+\.?\d*|\.\d+)(?:[eE][+\-\u2212\u2013]?\d+)?/u.exec(text.slice(i));
+    const number = (decimalComma ? NUMBER_OR_COMMA : NUMBER).exec(text.slice(i));
     if (number) {
       i += number[0].length;
-      raw.push({ kind: "num", text: number[0].replace(/[\u2212\u2013]/u, "-"), start, end: i });
+      raw.push({
+        kind: "num",
+        text: number[0].replace(/[\u2212\u2013]/u, "-").replace(",", "."),
+        start,
+        end: i,
+      });
+      continue;
+    }
+    const vulgar = VULGAR[c];
+    if (vulgar) {
+      const before = raw[raw.length - 1];
+      // "2½" is 2.5 to a reader but would be 2·½ here: refused rather than read as 1.
+      if (before && before.kind === "num" && before.end === start) {
+        throw new InputSyntaxError(
+          `"${text.slice(before.start, start + 1)}" at character ${before.start + 1} mixes a whole number and a fraction: write ${before.text} + ${c}`,
+          before.start,
+          start + 1,
+        );
+      }
+      // ½ is read as the bracketed (1/2), every token spanning the one character.
+      i++;
+      const [n, d] = vulgar;
+      raw.push(
+        { kind: "open", text: "(", start, end: i },
+        { kind: "num", text: n, start, end: i },
+        { kind: "op", text: "/", start, end: i },
+        { kind: "num", text: d, start, end: i },
+        { kind: "close", text: ")", start, end: i },
+      );
       continue;
     }
     if (c === "π") {
@@ -196,9 +248,17 @@ function tokenize(text: string): Token[] {
       raw.push({ kind: "close", text: c, start, end: ++i });
       continue;
     }
-    if (c === "," || c === ";") {
+    const semicolons = decimalComma && text.includes(";");
+    if (c === ";" || (c === "," && !semicolons)) {
       raw.push({ kind: "comma", text: ",", start, end: ++i });
       continue;
+    }
+    if (c === ",") {
+      throw new InputSyntaxError(
+        `the "," at character ${start + 1} is not a decimal comma (one between two digits, as in 0,5): with ";" between the components, a comma can only be a decimal comma`,
+        start,
+        start + 1,
+      );
     }
     const op = OPERATORS[c];
     if (op !== undefined) {
@@ -721,7 +781,7 @@ function tryExact<T>(f: () => T): T | undefined {
 
 /* ---------------------------------------------------------------- entry points */
 
-function prepare(text: string): Token[] {
+function prepare(text: string, decimalComma: boolean): Token[] {
   if (typeof text !== "string") throw new InputSyntaxError("expected text", 0, 0);
   if (text.length > MAX_INPUT_LENGTH) {
     throw new InputRangeError(
@@ -730,7 +790,7 @@ function prepare(text: string): Token[] {
       text.length,
     );
   }
-  return tokenize(text);
+  return tokenize(text, decimalComma || text.includes(";"));
 }
 
 function hasTopLevel(tokens: Token[], pred: (t: Token) => boolean): boolean {
@@ -760,10 +820,29 @@ function unwrap(tokens: Token[]): Token[] {
   return tokens;
 }
 
+/**
+ * "−(a, b, c, d)": a minus before a bracket that holds the whole list, which negates each
+ * item. Returns the list inside and the minus, or undefined when the input is not so.
+ */
+function negatedList(tokens: Token[]): { inner: Token[]; minus: Token } | undefined {
+  const minus = tokens[0];
+  if (!minus || minus.kind !== "op" || minus.text !== "-" || tokens[1]?.kind !== "open") return undefined;
+  const rest = unwrap(tokens.slice(1));
+  if (rest.length === tokens.length - 1) return undefined;
+  // Only a list needs this: "−(1 + i)" is one negated expression, read as it always was.
+  return hasTopLevel(rest, (t) => t.kind === "comma") ? { inner: rest, minus } : undefined;
+}
+
+/** How a list is read: `single` for parsers that take one item, where a comma can only be a decimal comma. */
+interface ListOptions {
+  readonly single?: boolean;
+}
+
 /** The parsed items of a list of expressions, separated by commas or by whitespace. */
-export function parseList(text: string): Expr[] {
-  const all = prepare(text);
-  const inner = unwrap(all);
+export function parseList(text: string, options: ListOptions = {}): Expr[] {
+  const all = prepare(text, options.single === true);
+  const negated = negatedList(all);
+  const inner = negated ? negated.inner : unwrap(all);
   const commas = hasTopLevel(inner, (t) => t.kind === "comma");
   const algebraic = inner.some(
     (t) => t.kind === "name" && (t.text === "i" || t.text === "j" || t.text === "k"),
@@ -795,7 +874,34 @@ export function parseList(text: string): Expr[] {
       t.end,
     );
   }
-  return items;
+  if (!negated) return items;
+  const { minus } = negated;
+  return items.map((arg) => ({ type: "neg", arg, start: minus.start, end: arg.end }));
+}
+
+/** "0,707": a comma between two digits, which a reader may have meant as a decimal comma. */
+function hasDigitComma(text: string): boolean {
+  return /\d,\d/u.test(text) && !text.includes(";");
+}
+
+/** A list refused for its length, when a comma in it may have been a decimal comma: say how to write one. */
+function withCommaNote<T>(text: string, read: () => T): T {
+  try {
+    return read();
+  } catch (e) {
+    if (
+      e instanceof InputSyntaxError &&
+      hasDigitComma(text) &&
+      /components? \(|were given|was given/u.test(e.message)
+    ) {
+      throw new InputSyntaxError(
+        `${e.message}. If a comma is a decimal comma, separate the components with ";", as in (0,5; 0,5; 0,5; 0,5)`,
+        e.start,
+        e.end,
+      );
+    }
+    throw e;
+  }
 }
 
 /** Refuses a list of the wrong length, pointing at the extra items or after the last one. */
@@ -847,15 +953,18 @@ function mentionsUnit(e: Expr): boolean {
  * become radians), "cos(45°)", "1e-3".
  */
 export function parseNumber(text: string): number {
-  const items = parseList(text);
+  const items = parseList(text, { single: true });
   checkCount(items, 1, "expected one number");
   return plain(real(items[0]!, "the value"));
 }
 
 /** A vector: "x,y,z", "(1, 2, 3)", "1 0 -1", "√2/2, √2/2, 0". */
 export function parseVec3(text: string): Vec3 {
-  const items = parseList(text);
-  checkCount(items, 3, "a vector needs 3 components (x, y, z)");
+  const items = withCommaNote(text, () => {
+    const list = parseList(text);
+    checkCount(list, 3, "a vector needs 3 components (x, y, z)");
+    return list;
+  });
   const [x, y, z] = items.map((e, n) => plain(real(e, `component ${"xyz"[n]}`))) as [number, number, number];
   return vec3(x, y, z);
 }
@@ -874,9 +983,12 @@ export function parseQuat(text: string): Quat {
  * forms are not mixed: a component that mentions i, j or k is refused, even "0i".
  */
 export function parseQuatSyntax(text: string): Expr[] {
-  const items = parseList(text);
+  const items = withCommaNote(text, () => {
+    const list = parseList(text);
+    if (list.length !== 1) checkCount(list, 4, "a quaternion needs 4 components (w, x, y, z)");
+    return list;
+  });
   if (items.length === 1) return items;
-  checkCount(items, 4, "a quaternion needs 4 components (w, x, y, z)");
   items.forEach((e, n) => {
     if (mentionsUnit(e)) {
       throw new InputSyntaxError(
@@ -895,7 +1007,7 @@ export function parseQuatSyntax(text: string): Expr[] {
  * throws the same error as parseNumber.
  */
 export function parseNumberExact(text: string): Exact | undefined {
-  const items = parseList(text);
+  const items = parseList(text, { single: true });
   checkCount(items, 1, "expected one number");
   real(items[0]!, "the value");
   return tryExact(() => realExact(items[0]!));
@@ -950,7 +1062,7 @@ function quaternionUnitIn(e: Expr): (Located & { readonly name: "j" | "k" }) | u
  * j and k are refused, as is a list such as "0.5, 0.866", which is a point, not a number.
  */
 export function parseComplex(text: string): Complex {
-  const items = parseList(text);
+  const items = parseList(text, { single: true });
   checkCount(items, 1, "expected one complex number, such as 0.5 + 0.866i");
   const e = items[0]!;
   const unit = quaternionUnitIn(e);

@@ -415,8 +415,8 @@ export function parseAttr(spec: AttrSpec, text: string): AttrValue {
     }
     case "angle":
     case "number": {
-      // "90°" would be read as radians by parseNumber: an angle here is degrees already.
-      if (spec.type === "angle" && /°|deg/u.test(text)) text = text.replace(/°|deg/gu, "");
+      // "90°" (or "90º") would be read as radians by parseNumber: an angle here is degrees already.
+      if (spec.type === "angle" && /°|º|deg/u.test(text)) text = text.replace(/°|º|deg/gu, "");
       const n = parseNumber(text);
       const min = spec.min ?? -Infinity;
       const max = spec.max ?? Infinity;

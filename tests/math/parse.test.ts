@@ -6,6 +6,7 @@ import {
   InputSyntaxError,
   MAX_DEPTH,
   MAX_INPUT_LENGTH,
+  parseComplex,
   parseNumber,
   parseNumberExact,
   parseQuat,
@@ -214,6 +215,67 @@ describe("parseNumber reads one real number", () => {
       end: 3,
       message: /one number, but 2 were given.*character 3/,
     });
+  });
+});
+
+describe("decimal commas, ½ ⅓ ⅔ ¼ ¾, º and a minus before the whole list", () => {
+  test("with ; between the components, 0,707 is a decimal comma", () => {
+    expectQuat(parseQuat("(0,612; 0,354; 0,612; 0,354)"), 0.612, 0.354, 0.612, 0.354);
+    expectQuat(parseQuat("0,5; −0,5; 0,5; 0,5"), 0.5, -0.5, 0.5, 0.5);
+    expect(parseVec3("1,5; 2; −3,25")).toEqual({ x: 1.5, y: 2, z: -3.25 });
+  });
+
+  test("a single number or complex number reads a decimal comma: 20,0 is one number", () => {
+    expect(parseNumber("20,0")).toBe(20);
+    expect(parseNumber("−0,5")).toBe(-0.5);
+    expect(parseComplex("0,5 + 0,866i")).toEqual({ re: 0.5, im: 0.866 });
+    // Exactly, as the rationals they denote.
+    expect(eToText(parseNumberExact("0,25")!)).toBe("1/4");
+  });
+
+  test("without ;, commas separate, and a refused list says how to write decimal commas", () => {
+    expect(parseVec3("1,2,3")).toEqual({ x: 1, y: 2, z: 3 });
+    expectFault(() => parseQuat("0,5, 0,5, 0,5, 0,5"), {
+      type: InputSyntaxError,
+      start: 10,
+      end: 18,
+      message: /4 components.*8 were given.*decimal comma, separate the components with ";"/u,
+    });
+  });
+
+  test("with ;, a comma that is not between two digits is refused as ambiguous, at the comma", () => {
+    expectFault(() => parseQuat("(0,5, 1; 2; 3)"), {
+      type: InputSyntaxError,
+      start: 4,
+      end: 5,
+      message: /"," at character 5 is not a decimal comma/u,
+    });
+  });
+
+  test("½ ⅓ ⅔ ¼ ¾ are the fractions they show, exactly", () => {
+    expectQuat(parseQuat("½ + ½i + ½j + ½k"), 0.5, 0.5, 0.5, 0.5);
+    expectQuat(parseQuat("(½, −½, ¼, ¾)"), 0.5, -0.5, 0.25, 0.75);
+    expect(parseNumber("⅓")).toBe(1 / 3);
+    expect(parseNumber("⅔")).toBe(2 / 3);
+    expect(eToText(parseNumberExact("½√2")!)).toBe("√2/2");
+  });
+
+  test("2½ is refused rather than read as 2·½", () => {
+    expectFault(() => parseNumber("2½"), { type: InputSyntaxError, start: 0, end: 2, message: /2 \+ ½/u });
+  });
+
+  test("º, the degree key of Spanish and Catalan keyboards, is a degree sign", () => {
+    expect(parseNumber("45º")).toBe(parseNumber("45°"));
+    expect(parseNumber("cos(60º)")).toBe(parseNumber("cos(60°)"));
+  });
+
+  test("a minus before the bracketed list negates every component", () => {
+    expectQuat(parseQuat(`${MINUS}(√2/2, 1/2, 1/2, 0)`), -Math.SQRT1_2, -0.5, -0.5, 0);
+    expectQuat(parseQuat("-(0,5; 0; 0; 0,5)"), -0.5, 0, 0, -0.5);
+    expect(parseVec3("−(1, 2, 3)")).toEqual({ x: -1, y: -2, z: -3 });
+    expect(eqToText(parseQuatExact("−(1/2, 1/2, 1/2, 1/2)")!)).toBe("−1/2 − (1/2)i − (1/2)j − (1/2)k");
+    // One expression keeps its own reading: −(1 + i) is −1 − i.
+    expectQuat(parseQuat("−(1 + i)"), -1, -1, 0, 0);
   });
 });
 
@@ -503,7 +565,7 @@ describe("every refusal is a SyntaxError or RangeError that says what is wrong a
 
 describe("random input gives a finite value or a located SyntaxError/RangeError, nothing else", () => {
   // Every character here is one UTF-16 unit, so splitting by code point is exact.
-  const ALPHABET = Array.from("0123456789.+-−*/^()[],; √°²πpisqrtcosintajk e");
+  const ALPHABET = Array.from("0123456789.+-−*/^()[],; √°º²½⅓⅔¼¾πpisqrtcosintajk e");
   // Whole words and numbers as well as single characters, so that many strings come close
   // to valid input and reach the evaluator instead of failing in the tokenizer.
   const PIECES = [
@@ -519,6 +581,14 @@ describe("random input gives a finite value or a located SyntaxError/RangeError,
     "0.5",
     " -",
     ", ",
+    // The decimal-comma forms: "0,5" with ";" between components, "20,0" alone, −( … ).
+    "0,5",
+    "20,0",
+    "; ",
+    "−(",
+    "-(",
+    "45º",
+    "½",
   ];
   const nearValid = fc.oneof(
     fc.array(fc.constantFrom(...ALPHABET), { maxLength: 40 }).map((cs) => cs.join("")),
@@ -688,9 +758,9 @@ describe("parseQuatExact and parseNumberExact evaluate the same syntax exactly",
    * it; relative to the size of the result (at least 1) that allows 1e-9, far below any shown digit.
    */
   const AGREES_WITH_DOUBLES = 1e-9;
-  const EXACT_ALPHABET = Array.from("0123456789.+-−*/^()√²ijk ,");
+  const EXACT_ALPHABET = Array.from("0123456789.+-−*/^()√²ijk ,;½⅓⅔¼¾");
   const exactish = fc
-    .array(fc.constantFrom(...EXACT_ALPHABET, "sqrt", "1/2", "√2/2", "√3/2"), { maxLength: 16 })
+    .array(fc.constantFrom(...EXACT_ALPHABET, "sqrt", "1/2", "√2/2", "√3/2", "0,5", "−("), { maxLength: 16 })
     .map((ps) => ps.join(""));
 
   test("on random input, the exact value agrees with parseQuat, or both refuse it the same way", () => {

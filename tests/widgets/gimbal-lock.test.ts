@@ -246,7 +246,13 @@ describe("typing, the readout and the clicker", () => {
     expect(() => parseTypedAngle("yaw", "")).toThrow(/number of degrees/u);
     expect(() => parseTypedAngle("yaw", "π/2")).toThrow(/not radians/u);
     expect(() => parseTypedAngle("roll", "abc")).toThrow();
-    expect(() => parseTypedAngle("roll", "1,2")).toThrow();
+    expect(() => parseTypedAngle("roll", "1, 2")).toThrow();
+  });
+
+  it("reads a decimal comma and the º of Spanish keyboards, as a phone's number pad gives them", () => {
+    expect(parseTypedAngle("roll", "1,2")).toBe(1.2);
+    expect(parseTypedAngle("yaw", "20,0")).toBe(20);
+    expect(parseTypedAngle("pitch", "45º")).toBe(45);
   });
 
   it("reads out yaw, pitch, roll, q (w first) and the lock, four decimals and a true minus", () => {
