@@ -3,32 +3,44 @@
  * connection for the whole visit, hosts the course in a frame, and reports to the LMS what
  * the lesson pages report to it. The pages themselves never talk to the LMS.
  *
- * Without an LMS API it only shows the course. With one: LMSInitialize; on a resumed
- * attempt, restore the place and the progress (into localStorage, before the first page
- * loads, so that the course map shows it); then score, status and location as the student
- * works, LMSCommit after each exercise result, each visit and each change of page; and on
- * leaving, session time, exit and LMSFinish.
+ * Without an LMS API it only shows the course. With one: LMSInitialize; the progress store
+ * of this learner (cmi.core.student_id, src/lms/learner.ts) filled from what the LMS says
+ * about them (their suspend_data, nothing on a new attempt), before the first page loads so
+ * that the course map shows it; then status, location, suspend_data and exit "suspend" as the
+ * student works, each with LMSCommit after each exercise result, each visit and each change
+ * of page, so that a lost final commit loses nothing resume needs; and on leaving, session
+ * time, exit and LMSFinish. Restored from the back/forward cache, it connects again.
+ * Why the score waits until every exercise is tried: src/lms/README.md.
  */
 import "./launch.css";
 import { parseProgress, STORAGE_KEY } from "../shell/progress";
 import type { Progress } from "../shell/progress";
 import { LmsConnection } from "./connection";
 import { findApi } from "./find-api";
+import { KEY_ATTRIBUTE, learnerStorageKey } from "./learner";
 import { encodeLocation, locationOf, parseLocation } from "./location";
 import type { CourseLocation } from "./location";
 import { FRAME_NAME, parseReport } from "./messages";
+import type { FrameReport } from "./messages";
 import {
   exitOf,
+  finalScore,
   MASTERY_SCORE,
   masteryFrom,
   reportedScore,
   reportedStatus,
-  scoreOf,
   statusOf,
 } from "./rules";
 import type { Course, LessonStatus } from "./rules";
 import { formatSessionTime } from "./session-time";
-import { decodeSuspendData, encodeSuspendData, mergeStates, restrictTo, sameState } from "./suspend-data";
+import {
+  decodeSuspendData,
+  emptyState,
+  encodeSuspendData,
+  mergeStates,
+  restrictTo,
+  sameState,
+} from "./suspend-data";
 import type { CourseState } from "./suspend-data";
 
 interface LaunchData extends Course {
@@ -61,27 +73,16 @@ function stateOf(p: Progress): CourseState {
   };
 }
 
-function readLocal(): Progress {
-  try {
-    return parseProgress(localStorage.getItem(STORAGE_KEY));
-  } catch {
-    return parseProgress(null);
-  }
-}
-
-/** The resumed progress written where the lesson pages read it, keeping what is there already. */
-function writeLocal(saved: CourseState, now: Date): void {
-  const local = readLocal();
+/**
+ * The learner's store, made what the LMS says about them: the LMS is the source of truth, so
+ * whatever this browser kept under that key before (another attempt, a lost session) goes.
+ */
+function writeLocal(key: string, saved: CourseState, now: Date): void {
   const at = now.toISOString();
-  const visited: Record<string, string> = { ...local.visited };
-  for (const slug of saved.visited) visited[slug] ??= at;
-  const exercises: Record<string, { score: number; max: number; at: string }> = { ...local.exercises };
-  for (const [id, s] of saved.best) {
-    const mine = exercises[id];
-    if (!mine || s.score / s.max > mine.score / mine.max) exercises[id] = { ...s, at };
-  }
+  const visited = Object.fromEntries([...saved.visited].map((slug) => [slug, at]));
+  const exercises = Object.fromEntries([...saved.best].map(([id, s]) => [id, { ...s, at }]));
   try {
-    localStorage.setItem(STORAGE_KEY, JSON.stringify({ visited, exercises }));
+    localStorage.setItem(key, JSON.stringify({ visited, exercises }));
   } catch {
     // Blocked storage: the LMS still has it all, only the course map will not show it.
   }
@@ -93,7 +94,6 @@ const bar = document.getElementById("lms-status") as HTMLElement;
 const summary = document.getElementById("lms-summary") as HTMLElement;
 const problem = document.getElementById("lms-error") as HTMLElement;
 const root = new URL("./", location.href).href;
-const started = performance.now();
 
 /** Whether this browser keeps the progress store (a sandboxed or private frame may refuse). */
 function storageWorks(): boolean {
@@ -131,35 +131,98 @@ function open(loc: CourseLocation, reporting: boolean): void {
   document.body.prepend(frame);
 }
 
-const api = findApi(window);
-const lms = api ? new LmsConnection(api, showError) : undefined;
-
-if (!lms?.initialize()) {
-  // No LMS (or one that refused to start): the course, as the plain site.
-  open({ page: "index.html", section: "" }, false);
-} else {
-  connect(lms);
+/** One LMS session: from LMSInitialize to LMSFinish. */
+interface Session {
+  readonly lms: LmsConnection;
+  readonly learner: string;
+  /** The progress as reported, for a session that follows this one on the same page. */
+  state(): CourseState;
+  receive(msg: FrameReport): void;
+  end(): void;
 }
 
-function connect(lms: LmsConnection): void {
-  let state = restrictTo(stateOf(readLocal()), data.lessons, data.exercises);
-  let place: CourseLocation = { page: "index.html", section: "" };
-  if (lms.get("cmi.core.entry") === "resume") {
-    const saved = decodeSuspendData(lms.get("cmi.suspend_data"));
-    writeLocal(saved, new Date());
-    state = restrictTo(mergeStates(state, saved), data.lessons, data.exercises);
-    place = parseLocation(lms.get("cmi.core.lesson_location"), data.pages) ?? place;
+let session: Session | undefined;
+
+function start(): void {
+  const api = findApi(window);
+  const lms = api ? new LmsConnection(api, showError) : undefined;
+  if (!lms?.initialize()) {
+    // No LMS (or one that refused to start): the course, as the plain site.
+    open({ page: "index.html", section: "" }, false);
+    return;
   }
+  const s = connect(lms);
+  session = s.session;
+  open(s.place, true);
+}
+
+/** Where the frame is now, if it is a page of the course. */
+function frameLocation(): CourseLocation | undefined {
+  try {
+    const href = frame.contentWindow?.location.href;
+    const loc = href === undefined ? undefined : locationOf(href, root);
+    return loc && data.pages.includes(loc.page) ? loc : undefined;
+  } catch {
+    // A frame gone to another site cannot be read.
+    return undefined;
+  }
+}
+
+/**
+ * The session again, on a page the back/forward cache restored after its LMSFinish: the
+ * frame shows what it showed, the same learner carries on; another learner gets a fresh page.
+ */
+function reconnect(): void {
+  const before = session;
+  if (before === undefined || before.lms.connected) return;
+  const api = findApi(window);
+  const lms = api ? new LmsConnection(api, showError) : undefined;
+  if (!lms?.initialize()) return;
+  if (lms.get("cmi.core.student_id") !== before.learner) {
+    lms.finish();
+    location.reload();
+    return;
+  }
+  session = connect(lms, { state: before.state(), place: frameLocation() }).session;
+}
+
+/** What a reconnected session carries over from the one before on this page. */
+interface Carried {
+  readonly state: CourseState;
+  readonly place: CourseLocation | undefined;
+}
+
+function connect(lms: LmsConnection, carried?: Carried): { session: Session; place: CourseLocation } {
+  const started = performance.now();
+  const learner = lms.get("cmi.core.student_id");
+  const key = learnerStorageKey(learner);
+  // Anything but a new attempt ("resume", or "" after a session whose exit never arrived)
+  // continues the LMS's record of this attempt.
+  const fresh = lms.get("cmi.core.entry") === "ab-initio";
+  const saved = fresh ? emptyState() : decodeSuspendData(lms.get("cmi.suspend_data"));
+  const place = carried?.place ??
+    (fresh ? undefined : parseLocation(lms.get("cmi.core.lesson_location"), data.pages)) ?? {
+      page: "index.html",
+      section: "",
+    };
+  let state = restrictTo(
+    carried === undefined ? saved : mergeStates(saved, carried.state),
+    data.lessons,
+    data.exercises,
+  );
+  if (carried === undefined) writeLocal(key, state, new Date());
+  document.body.dataset[KEY_ATTRIBUTE] = key;
   const mastery = masteryFrom(lms.get("cmi.student_data.mastery_score", true), data.masteryScore);
   const previousStatus = lms.get("cmi.core.lesson_status");
   const previousScore = lms.get("cmi.core.score.raw");
   let status: LessonStatus = "incomplete";
   let sentLocation = "";
+  let sentExit: string | undefined;
   bar.hidden = false;
 
   const report = (): void => {
     status = reportedStatus(statusOf(data, state, mastery), previousStatus);
-    const score = reportedScore(scoreOf(data, state), previousScore);
+    const score = reportedScore(finalScore(data, state), previousScore);
     if (score !== undefined) {
       lms.set("cmi.core.score.min", "0");
       lms.set("cmi.core.score.max", "100");
@@ -167,6 +230,10 @@ function connect(lms: LmsConnection): void {
     }
     lms.set("cmi.core.lesson_status", status);
     lms.set("cmi.suspend_data", encodeSuspendData(state).text);
+    // With every commit, not only at unload: a finish commit the browser drops during page
+    // dismissal must not cost the student their resume.
+    const exit = exitOf(data, status);
+    if (exit !== sentExit && lms.set("cmi.core.exit", exit)) sentExit = exit;
     summary.textContent = `Connected to your LMS: ${
       score === undefined ? "" : `score ${score} of 100, `
     }${status}.`;
@@ -184,10 +251,8 @@ function connect(lms: LmsConnection): void {
   let page = place.page;
   let lastProgress: string | undefined;
 
-  window.addEventListener("message", (e: MessageEvent<unknown>) => {
-    if (e.origin !== location.origin || e.source !== frame.contentWindow) return;
-    const msg = parseReport(e.data);
-    if (!msg || !lms.connected) return;
+  const receive = (msg: FrameReport): void => {
+    if (!lms.connected) return;
     if (msg.title !== "") frame.title = msg.title;
     let commit = false;
     const loc = locationOf(msg.href, root);
@@ -215,25 +280,33 @@ function connect(lms: LmsConnection): void {
       if (!first) commit = true;
     }
     if (commit) lms.commit();
-  });
+  };
 
-  window.addEventListener(
-    "pagehide",
-    () => {
-      if (!lms.connected) return;
-      // The frame's own address is the latest word on where the student is.
-      try {
-        const href = frame.contentWindow?.location.href;
-        const loc = href === undefined ? undefined : locationOf(href, root);
-        if (loc && data.pages.includes(loc.page)) setLocation(loc);
-      } catch {
-        // A frame gone to another site cannot be read; the last report stands.
-      }
-      lms.set("cmi.core.session_time", formatSessionTime(performance.now() - started));
-      lms.set("cmi.core.exit", exitOf(data, status));
-      lms.finish();
-    },
-    { once: true },
-  );
-  open(place, true);
+  const end = (): void => {
+    if (!lms.connected) return;
+    // The frame's own address is the latest word on where the student is.
+    const here = frameLocation();
+    if (here) setLocation(here);
+    lms.set("cmi.core.session_time", formatSessionTime(performance.now() - started));
+    lms.set("cmi.core.exit", exitOf(data, status));
+    lms.finish();
+  };
+
+  return { session: { lms, learner, state: () => state, receive, end }, place };
 }
+
+window.addEventListener("message", (e: MessageEvent<unknown>) => {
+  if (e.origin !== location.origin || e.source !== frame.contentWindow) return;
+  const msg = parseReport(e.data);
+  if (msg) session?.receive(msg);
+});
+// Every pagehide ends the session, also one into the back/forward cache: a page kept there
+// may never come back, and then only LMSFinish had closed the attempt.
+window.addEventListener("pagehide", () => {
+  session?.end();
+});
+window.addEventListener("pageshow", (e) => {
+  if (e.persisted) reconnect();
+});
+
+start();

@@ -1,15 +1,19 @@
 /**
  * What the SCO tells the LMS about the student: the score and the lesson status, from the
  * lessons visited and the best result of each exercise. Pure, so that the rules are tested
- * without an LMS.
+ * without an LMS. Why these rules, and what each LMS then records: src/lms/README.md.
  *
  * - Score (cmi.core.score.raw on 0–100): the mean, over every checked exercise of the course
- *   (the build lists them), of the best result as a fraction of its maximum; an exercise not
- *   tried counts 0. No exercises, no score.
+ *   (the build lists them), of the best result as a fraction of its maximum. It is sent only
+ *   once every exercise has been tried (`finalScore`): an LMS that turns a score below the
+ *   mastery score into "failed" (Moodle's "Mastery score overrides status", on by default;
+ *   scorm-again's mastery_override) must never see a part-way score. No exercises, no score.
  * - Status: "passed" or "failed" (the score against the mastery score) once every exercise
- *   has been tried; before that "completed" once every lesson has been visited; else
- *   "incomplete". Never lower than what the LMS already has: a student who passed stays
- *   passed when a later session starts on a computer with no local progress.
+ *   has been tried; before that "incomplete", whatever was visited, because Moodle opens an
+ *   attempt that is "completed", "passed" or "failed" in review mode (no credit) on the next
+ *   launch. A course without exercises is "completed" once every lesson has been visited.
+ *   Never lower than what the LMS already has: a student who passed stays passed when a
+ *   later session starts on a computer with no local progress.
  */
 import type { CourseState } from "./suspend-data";
 
@@ -38,11 +42,20 @@ export function scoreOf(course: Course, state: CourseState): number | undefined 
   return round2((100 * sum) / course.exercises.length);
 }
 
+/** Every exercise of the course has a result (right or wrong): the score is final. */
+export function triedAll(course: Course, state: CourseState): boolean {
+  return course.exercises.length > 0 && course.exercises.every((id) => state.best.has(id));
+}
+
+/** The score to send: only once every exercise has been tried, else none at all. */
+export function finalScore(course: Course, state: CourseState): number | undefined {
+  return triedAll(course, state) ? scoreOf(course, state) : undefined;
+}
+
 export function statusOf(course: Course, state: CourseState, masteryScore: number): LessonStatus {
-  const score = scoreOf(course, state);
-  if (score !== undefined && course.exercises.every((id) => state.best.has(id))) {
-    return score >= masteryScore ? "passed" : "failed";
-  }
+  const score = finalScore(course, state);
+  if (score !== undefined) return score >= masteryScore ? "passed" : "failed";
+  if (course.exercises.length > 0) return "incomplete";
   return course.lessons.every((l) => state.visited.has(l)) ? "completed" : "incomplete";
 }
 
@@ -63,7 +76,10 @@ export function reportedStatus(computed: LessonStatus, previous: string): Lesson
   return previous as LessonStatus;
 }
 
-/** The score to report: never below one the LMS already records (a previous session's). */
+/**
+ * The score to report, given `finalScore`: never below one the LMS already records (a
+ * previous session's). A score the LMS has from before is kept as it is, never blanked.
+ */
 export function reportedScore(computed: number | undefined, previous: string): number | undefined {
   const before = previous.trim() === "" ? NaN : Number(previous);
   if (!Number.isFinite(before) || before < 0 || before > 100) return computed;

@@ -28,6 +28,8 @@ import {
 } from "./url-state";
 import { setupVisit } from "./visit";
 import { FRAME_NAME as SCORM_FRAME_NAME } from "../lms/messages";
+import { launchFrameStorageKey } from "../lms/learner";
+import { useStorageKey } from "./progress";
 
 function widgetIds(): string[] {
   return widgetNamesIn(document).flatMap((name) =>
@@ -44,6 +46,11 @@ function checkHash(): void {
 }
 
 function start(): void {
+  // In the SCORM launch page's frame the progress is the LMS learner's own, chosen before
+  // anything (the visit, the course map, an exercise) reads or writes it.
+  if (import.meta.env.MODE === "scorm" && window.name === SCORM_FRAME_NAME) {
+    useStorageKey(launchFrameStorageKey());
+  }
   const entries = currentEntries();
   const has = (key: string): boolean => shellParam(entries, key) !== undefined;
   const toolbar = document.getElementById("toolbar");

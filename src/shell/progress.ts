@@ -7,6 +7,17 @@
 
 export const STORAGE_KEY = "rotations.progress.v1";
 
+/**
+ * The key this page reads and writes: STORAGE_KEY, except in the SCORM launch page's frame,
+ * where the store is the LMS learner's own: page.ts sets it, before any read, to the key
+ * src/lms/learner.ts names.
+ */
+let storageKey = STORAGE_KEY;
+
+export function useStorageKey(key: string): void {
+  storageKey = key;
+}
+
 export interface ExerciseResult {
   readonly score: number;
   readonly max: number;
@@ -87,7 +98,7 @@ const listeners = new Set<Listener>();
 
 export function read(): Progress {
   try {
-    return parseProgress(storage()?.getItem(STORAGE_KEY) ?? null);
+    return parseProgress(storage()?.getItem(storageKey) ?? null);
   } catch {
     return emptyProgress();
   }
@@ -95,7 +106,7 @@ export function read(): Progress {
 
 function write(progress: Progress): void {
   try {
-    storage()?.setItem(STORAGE_KEY, JSON.stringify(progress));
+    storage()?.setItem(storageKey, JSON.stringify(progress));
   } catch {
     // A full or refused store: the page still works, only the record is lost.
   }
@@ -123,7 +134,7 @@ export function subscribe(listener: Listener): () => void {
   if (!listeningToOtherTabs && typeof window !== "undefined") {
     listeningToOtherTabs = true;
     window.addEventListener("storage", (e) => {
-      if (e.key !== STORAGE_KEY && e.key !== null) return;
+      if (e.key !== storageKey && e.key !== null) return;
       const p = read();
       for (const l of listeners) l(p);
     });

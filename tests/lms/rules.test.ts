@@ -1,5 +1,14 @@
 import { describe, expect, it } from "vitest";
-import { exitOf, masteryFrom, reportedScore, reportedStatus, scoreOf, statusOf } from "../../src/lms/rules";
+import {
+  exitOf,
+  finalScore,
+  masteryFrom,
+  reportedScore,
+  reportedStatus,
+  scoreOf,
+  statusOf,
+  triedAll,
+} from "../../src/lms/rules";
 import type { Course } from "../../src/lms/rules";
 import type { CourseState, Score } from "../../src/lms/suspend-data";
 
@@ -45,14 +54,39 @@ describe("the score: the mean of every exercise's best result, on 0–100", () =
   });
 });
 
-describe("the lesson status: incomplete, then completed, then passed or failed", () => {
+describe("the score sent: none until every exercise is tried", () => {
+  it("part-way, no score at all, however high the part", () => {
+    const part = state(["l1", "l2"], [["l1/e", { score: 2, max: 2 }]]);
+    expect(triedAll(COURSE, part)).toBe(false);
+    expect(finalScore(COURSE, part)).toBeUndefined();
+  });
+
+  it("every exercise tried, right or wrong: the mean", () => {
+    const done = state(
+      [],
+      [
+        ["l1/e", { score: 0, max: 2 }],
+        ["l2/e", { score: 1, max: 4 }],
+      ],
+    );
+    expect(triedAll(COURSE, done)).toBe(true);
+    expect(finalScore(COURSE, done)).toBe(12.5);
+  });
+
+  it("a course without exercises never has one", () => {
+    expect(triedAll(NO_EXERCISES, state(["l1", "l2"]))).toBe(false);
+    expect(finalScore(NO_EXERCISES, state(["l1", "l2"]))).toBeUndefined();
+  });
+});
+
+describe("the lesson status: incomplete, then passed or failed (completed without exercises)", () => {
   it("incomplete until every lesson is visited or every exercise tried", () => {
     expect(statusOf(COURSE, state(["l1"], [["l1/e", { score: 2, max: 2 }]]), MASTERY)).toBe("incomplete");
   });
 
-  it("completed once every lesson is visited, while an exercise is still untried", () => {
+  it("still incomplete with every lesson visited while an exercise is untried: Moodle would open a completed attempt in review mode", () => {
     expect(statusOf(COURSE, state(["l1", "l2"], [["l1/e", { score: 2, max: 2 }]]), MASTERY)).toBe(
-      "completed",
+      "incomplete",
     );
   });
 
