@@ -1,7 +1,10 @@
 /**
  * The SCORM 1.2 package in Chromium, under a real SCORM run-time: scorm-again's Scorm12API
- * on a host page (tests/e2e/scorm-lms/), with the package's launch page in a frame, served
- * from the zip itself, unpacked here. One session does exercises in two lessons and ends;
+ * on a host page (tests/e2e/scorm-lms/), set up as Moodle's player is by default (mastery
+ * score overrides status, the manifest's mastery score, commits lost during unload), with the
+ * package's launch page in a frame, served from the zip itself, unpacked here. What the LMS
+ * records is what the last successful commit sent; the next launch is made from it as
+ * Moodle makes it (`relaunch`). One session does exercises in two lessons and ends;
  * the test reads what the LMS recorded, then starts a second session in a fresh browser
  * (empty localStorage) from that record and checks that the student resumes where they
  * left off. Also: no API (the plain course, no error) and an LMS whose commits fail (said
@@ -94,10 +97,10 @@ interface Session {
   problems: string[];
 }
 
-async function openSession(query: string, start?: unknown): Promise<Session> {
+/** A browser profile: one lab computer. Requests that leave the test LMS are aborted. */
+async function openContext(problems: string[]): Promise<BrowserContext> {
   const browser = await getBrowser();
   const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
-  const problems: string[] = [];
   await context.route("**/*", async (route) => {
     const url = route.request().url();
     if (url.startsWith(site) || url === "about:blank") {
@@ -107,17 +110,34 @@ async function openSession(query: string, start?: unknown): Promise<Session> {
       await route.abort("blockedbyclient");
     }
   });
+  return context;
+}
+
+/** The LMS's page for one launch of the activity, handing over `start` as the learner's cmi. */
+async function launch(
+  context: BrowserContext,
+  query: string,
+  problems: string[],
+  start?: unknown,
+): Promise<Page> {
+  const page = await context.newPage();
   if (start !== undefined) {
-    await context.addInitScript((cmi) => {
+    await page.addInitScript((cmi) => {
       if (window === window.top) (window as unknown as { lmsStart: unknown }).lmsStart = cmi;
     }, start);
   }
-  const page = await context.newPage();
   page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
   page.on("console", (m) => {
     if (m.type() === "error") problems.push(`console error: ${m.text()}`);
   });
   await page.goto(`${site}host.html${query}`);
+  return page;
+}
+
+async function openSession(query: string, start?: unknown): Promise<Session> {
+  const problems: string[] = [];
+  const context = await openContext(problems);
+  const page = await launch(context, query, problems, start);
   return { context, page, problems };
 }
 
@@ -167,31 +187,89 @@ interface Recorded {
   min: string;
   max: string;
   lesson_location: string;
+  exit: string;
   suspend_data: string;
 }
 
-const recorded = (page: Page): Promise<Recorded> =>
-  page.evaluate(() => {
-    const api = (window as unknown as { API: { cmi: Record<string, Record<string, unknown>> } }).API;
-    const core = api.cmi.core as Record<string, unknown> & { score: Record<string, string> };
-    return {
-      lesson_status: core.lesson_status as string,
-      raw: core.score.raw!,
-      min: core.score.min!,
-      max: core.score.max!,
-      lesson_location: core.lesson_location as string,
-      suspend_data: api.cmi.suspend_data as unknown as string,
-    };
-  });
+/** The cmi as scorm-again serializes it (Scorm12API's cmi.toJSON). */
+interface CmiJson {
+  core: {
+    student_id: string;
+    lesson_status: string;
+    lesson_location: string;
+    exit: string;
+    score: { raw: string; min: string; max: string };
+  };
+  suspend_data: string;
+}
+
+/** What the LMS keeps: what the last successful commit sent (tests/e2e/scorm-lms/host.js). */
+const record = (page: Page): Promise<CmiJson> =>
+  page.evaluate(() => (window as unknown as { lmsRecord: CmiJson }).lmsRecord);
+
+const recorded = async (page: Page): Promise<Recorded> => {
+  const r = await record(page);
+  return {
+    lesson_status: r.core.lesson_status,
+    raw: r.core.score.raw,
+    min: r.core.score.min,
+    max: r.core.score.max,
+    lesson_location: r.core.lesson_location,
+    exit: r.core.exit,
+    suspend_data: r.suspend_data,
+  };
+};
+
+/**
+ * The cmi Moodle hands over on the next launch of the attempt (mod/scorm: scorm_12.js.php
+ * and scorm_check_mode, default settings): entry "resume" after exit "suspend", "" after any
+ * other exit, "ab-initio" when nothing is recorded; review mode, no credit, once the status
+ * is completed, passed or failed.
+ */
+function relaunch(r: CmiJson): Record<string, unknown> {
+  const status = r.core.lesson_status;
+  const started = status !== "" && status !== "not attempted";
+  const done = ["completed", "passed", "failed"].includes(status);
+  return {
+    core: {
+      student_id: r.core.student_id,
+      student_name: "Student, Test",
+      entry: !started ? "ab-initio" : r.core.exit === "suspend" ? "resume" : "",
+      credit: done ? "no-credit" : "credit",
+      lesson_mode: done ? "review" : "normal",
+      lesson_status: status,
+      lesson_location: r.core.lesson_location,
+      score: r.core.score,
+    },
+    suspend_data: r.suspend_data,
+  };
+}
+
+/** A first launch: a new attempt of learner `id`. */
+const firstLaunch = (id: string): Record<string, unknown> => ({
+  core: {
+    student_id: id,
+    student_name: "Student, Test",
+    entry: "ab-initio",
+    credit: "credit",
+    lesson_mode: "normal",
+  },
+});
 
 async function localProgress(frame: Frame): Promise<{
   visited: Record<string, string>;
   exercises: Record<string, { score: number; max: number }>;
 }> {
-  return frame.evaluate(
-    (k) => JSON.parse(localStorage.getItem(k) ?? '{"visited":{},"exercises":{}}') as never,
-    PROGRESS_KEY,
-  );
+  // The store this frame's pages use: the learner's, as the launch page names it.
+  return frame.evaluate((plain) => {
+    let k = plain;
+    try {
+      k = window.parent.document.body.dataset.progressKey ?? plain;
+    } catch {
+      // Not in our launch page: the plain store.
+    }
+    return JSON.parse(localStorage.getItem(k) ?? '{"visited":{},"exercises":{}}') as never;
+  }, PROGRESS_KEY);
 }
 
 /** Exercise 1 of lesson 2, both products right (tests/e2e/exercise-product.e2e.ts). */
@@ -320,7 +398,8 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     await expect.poll(() => commits(page)).toBeGreaterThan(before);
     // To the exercise by the table of contents, as a student would: the section is the place.
     await lesson2.locator('nav.toc a[href="#exercise-1"]').click();
-    await expect.poll(() => recorded(page).then((r) => r.lesson_location)).toBe(`${LESSON_2}#exercise-1`);
+    // Set at once, committed with the next commit (the exercise's result).
+    await expect.poll(() => lastSet(page, "cmi.core.lesson_location")).toBe(`${LESSON_2}#exercise-1`);
     before = await commits(page);
     await solveExercise1(lesson2);
     await expect
@@ -332,9 +411,14 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     await expect.poll(() => commits(page)).toBeGreaterThan(before);
     bestAfterSession = (await localProgress(lesson2)).exercises;
     const score = expectedScore(bestAfterSession);
-    await expect.poll(() => recorded(page).then((r) => Number(r.raw))).toBe(score);
+    // One exercise of eight tried: no score for the LMS yet (src/lms/README.md).
+    expect(score).toBeLessThan(launchData.masteryScore);
+    await expect
+      .poll(() => recorded(page).then((r) => decodeSuspendData(r.suspend_data).best.size))
+      .toBe(Object.keys(bestAfterSession).length);
+    expect((await recorded(page)).raw).toBe("");
     const summary = await launchFrame(page).locator("#lms-summary").textContent();
-    expect(summary).toBe(`Connected to your LMS: score ${score} of 100, incomplete.`);
+    expect(summary).toBe("Connected to your LMS: incomplete.");
     expect(await launchFrame(page).locator("#lms-error").textContent()).toBe("");
 
     // Leaving: the launch page unloads, the session ends.
@@ -343,8 +427,7 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     });
     await expect.poll(() => lmsLog(page).then((l) => l.at(-1)?.[0])).toBe("LMSFinish");
     const r = await recorded(page);
-    expect(r).toMatchObject({ lesson_status: "incomplete", min: "0", max: "100" });
-    expect(Number(r.raw)).toBe(score);
+    expect(r).toMatchObject({ lesson_status: "incomplete", raw: "", exit: "suspend" });
     expect(r.lesson_location).toBe(`${LESSON_2}#exercise-1`);
     expect(await lastSet(page, "cmi.core.exit")).toBe("suspend");
     expect(await lastSet(page, "cmi.core.session_time")).toMatch(CMI_TIMESPAN);
@@ -364,20 +447,9 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     expect(s.problems).toEqual([]);
     endedAt = r.lesson_location;
     // What an LMS hands back on the next launch after exit "suspend".
-    resumeFrom = {
-      core: {
-        student_id: "s-1",
-        student_name: "Student, Test",
-        entry: "resume",
-        credit: "credit",
-        lesson_mode: "normal",
-        lesson_status: r.lesson_status,
-        lesson_location: r.lesson_location,
-        score: { raw: r.raw, min: r.min, max: r.max },
-      },
-      suspend_data: r.suspend_data,
-      student_data: { mastery_score: "80" },
-    };
+    // What Moodle hands back on the next launch.
+    resumeFrom = relaunch(await record(page));
+    expect(resumeFrom).toMatchObject({ core: { entry: "resume", credit: "credit", lesson_mode: "normal" } });
     await s.context.close();
   });
 
@@ -396,13 +468,13 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     const local = await localProgress(lesson2);
     expect(local.exercises[EXERCISE_1]).toMatchObject({ score: 2, max: 2 });
     for (const id of Object.keys(bestAfterSession)) expect(local.exercises[id]).toBeDefined();
-    // The course map shows it, and the LMS keeps the score it had.
+    // The course map shows it, and the LMS still has no score: the exercises are not all tried.
     await lesson2.locator('a[href="../index.html"]').first().click();
     const map = await courseFrame(page, "index.html");
     await expect
       .poll(() => map.locator('[data-progress-for="02-quaternion-algebra"]').textContent())
       .toContain("xercise 1: 2 of 2");
-    expect(Number((await recorded(page)).raw)).toBe(expectedScore(bestAfterSession));
+    expect((await recorded(page)).raw).toBe("");
     expect(
       await lmsLog(page).then((l) => l.filter(([m, el]) => m === "LMSGetValue" && el === "cmi.suspend_data")),
     ).toHaveLength(1);
@@ -449,6 +521,233 @@ describe("the SCORM 1.2 package under scorm-again", () => {
       });
     mkdirSync(resolve(ROOT, "test-results", "screenshots"), { recursive: true });
     await s.page.screenshot({ path: resolve(ROOT, "test-results", "screenshots", "scorm-lms-error.png") });
+    expect(s.problems).toEqual([]);
+    await s.context.close();
+  });
+});
+
+/** Every localStorage entry of this browser profile that holds course progress, by key. */
+const progressStores = (page: Page): Promise<Record<string, string>> =>
+  page.evaluate((prefix) => {
+    const out: Record<string, string> = {};
+    for (let i = 0; i < localStorage.length; i++) {
+      const k = localStorage.key(i)!;
+      if (k.startsWith(prefix) && !k.endsWith(".probe")) out[k] = localStorage.getItem(k)!;
+    }
+    return out;
+  }, PROGRESS_KEY);
+
+/** The student closes the activity: the launch page unloads, the LMS's record is what it kept. */
+async function leave(page: Page): Promise<CmiJson> {
+  await page.evaluate(() => {
+    (window as unknown as { endSession: () => void }).endSession();
+  });
+  await expect.poll(() => lmsLog(page).then((l) => l.at(-1)?.[0])).toBe("LMSFinish");
+  return record(page);
+}
+
+/** Solved Exercise 1 on lesson 2 (the frame opened there), and the LMS has it recorded. */
+async function solveAndWait(page: Page, lesson2: Frame): Promise<void> {
+  await solveExercise1(lesson2);
+  await expect
+    .poll(() => recorded(page).then((r) => decodeSuspendData(r.suspend_data).best.get(EXERCISE_1)))
+    .toEqual({ score: 2, max: 2 });
+}
+
+async function toLesson2(page: Page): Promise<Frame> {
+  await launchFrame(page)
+    .locator("#course-frame")
+    .evaluate((f: HTMLIFrameElement) => {
+      f.contentWindow!.location.href = "lessons/02-quaternion-algebra.html#exercise-1";
+    });
+  return courseFrame(page, LESSON_2);
+}
+
+/**
+ * The LMS's record of an attempt whose earlier sessions ended without their exit reaching
+ * the LMS (entry ""), as today's package leaves it under Moodle: every exercise but Exercise 1
+ * tried, each at `fraction` of its maximum but one, at `last`.
+ */
+function earlierSessions(id: string, fraction: number, last: number): Record<string, unknown> {
+  const others = launchData.exercises.filter((e) => e !== EXERCISE_1);
+  const best = new Map(others.map((e, i) => [e, { score: i === 0 ? last : fraction, max: 1 }]));
+  return {
+    core: {
+      student_id: id,
+      student_name: "Student, Test",
+      entry: "",
+      credit: "credit",
+      lesson_mode: "normal",
+      lesson_status: "incomplete",
+      lesson_location: `${LESSON_2}#exercise-1`,
+    },
+    suspend_data: encodeSuspendData({ visited: new Set(launchData.lessons), best }).text,
+  };
+}
+
+/** Moodle's defaults, and the two settings of "Mastery score overrides status" with a delivered finish. */
+const SETTINGS = [
+  { name: "Moodle's defaults (override on, unload commits lost)", query: "" },
+  { name: "override on, finish delivered", query: "?unload=kept" },
+  { name: "override off, finish delivered", query: "?override=off&unload=kept" },
+] as const;
+
+/** For the closing note: what scorm-again recorded, per setting and story. */
+const table: string[] = [];
+
+describe("what the LMS records, played as Moodle by default", () => {
+  afterAll(() => {
+    if (table.length > 0) console.log(`scorm.e2e: recorded\n${table.join("\n")}`);
+  });
+
+  it("two students on one browser: the second starts from the LMS's word about them only, nothing of the first reaches their record", async () => {
+    const problems: string[] = [];
+    const context = await openContext(problems);
+    // Student A works and leaves.
+    const a = await launch(context, "", problems, firstLaunch("student-a"));
+    await courseFrame(a, "index.html");
+    await solveAndWait(a, await toLesson2(a));
+    const recordA = await leave(a);
+    expect(decodeSuspendData(recordA.suspend_data).best.has(EXERCISE_1)).toBe(true);
+    const storesAfterA = await progressStores(a);
+    await a.close();
+
+    // Student B, same browser, a new attempt.
+    const b = await launch(context, "", problems, firstLaunch("student-b"));
+    const mapB = await courseFrame(b, "index.html");
+    await expect
+      .poll(() => lmsLog(b).then((l) => l.filter(([m]) => m === "LMSCommit").length))
+      .toBeGreaterThan(0);
+    const first = await recorded(b);
+    expect(first.raw).toBe("");
+    expect(decodeSuspendData(first.suspend_data).best.size).toBe(0);
+    expect(decodeSuspendData(first.suspend_data).visited.size).toBe(0);
+    expect(await mapB.locator('[data-progress-for="02-quaternion-algebra"]').textContent()).not.toContain(
+      "2 of 2",
+    );
+    // B tries lesson 1's exercise: their record has that and nothing of A's.
+    const other = launchData.exercises.find((id) => id.startsWith("01-"))!;
+    await mapB.locator(`a[href="${LESSON_1}"]`).first().click();
+    await tryOtherExercise(await courseFrame(b, LESSON_1), other);
+    await expect
+      .poll(() => recorded(b).then((r) => [...decodeSuspendData(r.suspend_data).best.keys()]))
+      .toEqual([other]);
+    const recordB = await leave(b);
+    expect([...decodeSuspendData(recordB.suspend_data).best.keys()]).toEqual([other]);
+    expect(recordB.core.score.raw).toBe("");
+    // Nothing of B under A's key, or of either under the plain site's.
+    const stores = await progressStores(b);
+    for (const [k, v] of Object.entries(storesAfterA)) expect(stores[k], k).toBe(v);
+    expect(stores[PROGRESS_KEY]).toBeUndefined();
+    await b.close();
+
+    // A again, on a new attempt (ab-initio): clean, though this browser kept their last one.
+    const a2 = await launch(context, "", problems, firstLaunch("student-a"));
+    await courseFrame(a2, "index.html");
+    await expect.poll(() => lmsLog(a2).then((l) => l.some(([m]) => m === "LMSCommit"))).toBe(true);
+    expect(decodeSuspendData((await recorded(a2)).suspend_data).best.size).toBe(0);
+    await a2.close();
+    expect(problems).toEqual([]);
+    await context.close();
+  });
+
+  for (const setting of SETTINGS) {
+    it(`a partial first attempt stays incomplete, and re-entry is in normal mode, resumed (${setting.name})`, async () => {
+      const s = await openSession(setting.query, firstLaunch("s-partial"));
+      await courseFrame(s.page, "index.html");
+      const lesson2 = await toLesson2(s.page);
+      await solveAndWait(s.page, lesson2);
+      const r = await leave(s.page);
+      const next = relaunch(r) as { core: Record<string, string> };
+      table.push(
+        `| partial | ${setting.name} | ${r.core.lesson_status} | "${r.core.score.raw}" | ${next.core.entry} | ${next.core.lesson_mode} |`,
+      );
+      expect(r.core.lesson_status).toBe("incomplete");
+      expect(r.core.score.raw).toBe("");
+      expect(next.core).toMatchObject({ entry: "resume", lesson_mode: "normal", credit: "credit" });
+      await s.context.close();
+      // The next launch, on another computer: where the student was, with their progress.
+      const again = await openSession(setting.query, next);
+      const back = await courseFrame(again.page, LESSON_2);
+      expect(new URL(back.url()).hash).toBe("#exercise-1");
+      expect((await localProgress(back)).exercises[EXERCISE_1]).toMatchObject({ score: 2, max: 2 });
+      expect(s.problems.concat(again.problems)).toEqual([]);
+      await again.context.close();
+    });
+
+    for (const story of [
+      { name: "full pass", fraction: 1, last: 0.5, status: "passed", exit: "", entry: "" },
+      { name: "full fail", fraction: 0.5, last: 0, status: "failed", exit: "suspend", entry: "resume" },
+    ] as const) {
+      it(`a ${story.name}: every exercise tried, ${story.status} with the final score (${setting.name})`, async () => {
+        const s = await openSession(
+          setting.query,
+          earlierSessions(`s-${story.status}`, story.fraction, story.last),
+        );
+        const lesson2 = await courseFrame(s.page, LESSON_2);
+        await solveAndWait(s.page, lesson2);
+        const best = Object.fromEntries(
+          [...decodeSuspendData((await recorded(s.page)).suspend_data).best].map(([k, v]) => [k, v]),
+        );
+        const score = expectedScore(best);
+        await expect.poll(() => recorded(s.page).then((r) => r.lesson_status)).toBe(story.status);
+        const r = await leave(s.page);
+        const next = relaunch(r) as { core: Record<string, string> };
+        table.push(
+          `| ${story.name} | ${setting.name} | ${r.core.lesson_status} | "${r.core.score.raw}" | ${next.core.entry} | ${next.core.lesson_mode} |`,
+        );
+        expect(r.core.lesson_status).toBe(story.status);
+        expect(Number(r.core.score.raw)).toBe(score);
+        expect(score >= launchData.masteryScore).toBe(story.status === "passed");
+        expect(r.core.exit).toBe(story.exit);
+        expect(next.core.entry).toBe(story.entry);
+        expect(s.problems).toEqual([]);
+        await s.context.close();
+      });
+    }
+  }
+
+  it("a lost final commit: the next launch still resumes where the student was", async () => {
+    const s = await openSession("", firstLaunch("s-lost"));
+    await courseFrame(s.page, "index.html");
+    const lesson2 = await toLesson2(s.page);
+    await solveAndWait(s.page, lesson2);
+    // On to lesson 3 by the pager: a page change, committed while the student works.
+    await lesson2.locator("a.pager-next").click();
+    await courseFrame(s.page, "lessons/03-");
+    await expect.poll(() => recorded(s.page).then((r) => r.lesson_location)).toMatch(/^lessons\/03-/u);
+    const r = await leave(s.page);
+    // The finish (exit, session time) never reached the LMS.
+    expect(await s.page.evaluate(() => (window as unknown as { lmsLost: number }).lmsLost)).toBeGreaterThan(
+      0,
+    );
+    const next = relaunch(r) as { core: Record<string, string> };
+    expect(next.core.entry).toBe("resume");
+    await s.context.close();
+    const again = await openSession("", next);
+    const back = await courseFrame(again.page, "lessons/03-");
+    expect(back.url()).toContain(r.core.lesson_location.split("#")[0]);
+    expect((await localProgress(back)).exercises[EXERCISE_1]).toMatchObject({ score: 2, max: 2 });
+    expect(s.problems.concat(again.problems)).toEqual([]);
+    await again.context.close();
+  });
+
+  it("restored from the back/forward cache, the launch page connects again and goes on reporting", async () => {
+    const s = await openSession("", firstLaunch("s-bfcache"));
+    await courseFrame(s.page, "index.html");
+    const launchPage = launchFrame(s.page);
+    await launchPage.evaluate(() => {
+      window.dispatchEvent(new PageTransitionEvent("pagehide", { persisted: true }));
+      window.dispatchEvent(new PageTransitionEvent("pageshow", { persisted: true }));
+    });
+    const log = await lmsLog(s.page);
+    expect(log.map(([m]) => m).filter((m) => m === "LMSInitialize" || m === "LMSFinish")).toEqual([
+      "LMSInitialize",
+      "LMSFinish",
+      "LMSInitialize",
+    ]);
+    await solveAndWait(s.page, await toLesson2(s.page));
+    expect((await recorded(s.page)).exit).toBe("suspend");
     expect(s.problems).toEqual([]);
     await s.context.close();
   });
