@@ -8,13 +8,8 @@ import { describe, expect, it } from "vitest";
 import { eToNumber, eqToQuat } from "../../src/math/exact";
 import { mul, norm, quat } from "../../src/math/quat";
 import type { Quat } from "../../src/math/quat";
-import {
-  ANSWER_TOLERANCE,
-  checkExercise,
-  checkOne,
-  expansion,
-  sumTerms,
-} from "../../src/widgets/exercise-product/checker";
+import { CEILING, FLOOR } from "../../src/math/answer";
+import { checkExercise, checkOne, expansion, sumTerms } from "../../src/widgets/exercise-product/checker";
 import { feedback, solve, withExact } from "../../src/widgets/exercise-product/solution";
 import {
   MAX_VARIANT,
@@ -72,7 +67,8 @@ describe("Exercise 1's own pair", () => {
     expect(checkOne("pq", "0.8661, 0.5, 0, 0", p, q).verdict.kind).toBe("correct");
     expect(checkOne("pq", "0.866, 0.5, 0, 0", p, q).verdict.kind).toBe("correct");
     expect(checkOne("pq", "0.867, 0.5, 0, 0", p, q).verdict.kind).not.toBe("correct");
-    expect(ANSWER_TOLERANCE).toBeLessThanOrEqual(1e-4);
+    // No answer is held to more than four decimals: FLOOR lets them be cut off too.
+    expect(FLOOR).toBeLessThanOrEqual(1e-4);
   });
 
   it("both products swapped are each called the swap", () => {
@@ -177,7 +173,7 @@ describe("a sign error in one cross-product term of a variant", () => {
     for (let seed = 1; seed <= 200; seed++) {
       const p = variant(seed);
       const terms = expansion(p.q1, p.q2);
-      const cross = terms.filter((t) => t.origin === "cross" && Math.abs(t.value) > ANSWER_TOLERANCE);
+      const cross = terms.filter((t) => t.origin === "cross" && Math.abs(t.value) > CEILING);
       for (const wrong of cross) {
         const flipped = sumTerms(terms.map((t) => (t === wrong ? { ...t, value: -t.value } : t)));
         const text = [flipped.w, flipped.x, flipped.y, flipped.z].map((c) => c.toFixed(6)).join(", ");

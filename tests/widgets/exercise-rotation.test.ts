@@ -1,11 +1,11 @@
 import fc from "fast-check";
+import { CEILING } from "../../src/math/answer";
 import { describe, expect, test } from "vitest";
 import { eToNumber } from "../../src/math/exact";
 import { eqToQuat } from "../../src/math/exact";
 import { parseComplex, parseQuat, parseVec3 } from "../../src/math/parse";
 import type { Candidate } from "../../src/widgets/exercise-rotation/checker";
 import {
-  ANSWER_TOLERANCE,
   MAX_SCORE,
   MISTAKES,
   candidates,
@@ -225,7 +225,7 @@ describe("the checker, over every kind and random variants", () => {
         const p = drawn(kind, seed);
         const right = [...rightAnswer(p)];
         const n = at % right.length;
-        right[n] = (right[n] ?? 0) + (up ? 2 : -2) * ANSWER_TOLERANCE;
+        right[n] = (right[n] ?? 0) + (up ? 2 : -2) * CEILING;
         expect(check(p, typed(p, right)).score).toBe(0);
       }),
     );

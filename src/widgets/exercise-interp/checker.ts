@@ -3,21 +3,13 @@
  * it with the answer from src/math (problems.ts) and, when it is wrong, names the common
  * mistake it matches, so that each mistake gets its own hint (feedback.ts).
  */
-import { errorSpan, parseNumber, parseQuat } from "../../math/parse";
+import type { Agreement, TypedNumber } from "../../math/answer";
+import { CEILING, agrees, compare, readNumber, readQuat, values } from "../../math/answer";
+import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
-import { dot, maxAbsDiff, neg, norm } from "../../math/quat";
+import { dot, neg, norm, quat } from "../../math/quat";
 import type { GimbalProblem, Problem, QuatMistake } from "./problems";
-import {
-  ANSWER_TOLERANCE,
-  DEGREE_TOLERANCE,
-  angleDistance,
-  candidates,
-  gimbalAnswer,
-  proportional,
-  shortWayAnswer,
-  signFreeDistance,
-  unitPair,
-} from "./problems";
+import { candidates, gimbalAnswer, proportional, shortWayAnswer, unitPair } from "./problems";
 
 export type GimbalMistake =
   /** It is locked (pitch ±90°), and the answer says it is not. */
@@ -41,6 +33,13 @@ export type Verdict =
    * ("negated"); the slides' "take −p" keeps q and negates the whole path ("minus-p").
    */
   | { readonly kind: "right"; readonly note?: "negated" | "minus-p" }
+  /** Right (or −q) to the decimals typed, but too few of them: "right to 2 decimals: give 3". */
+  | {
+      readonly kind: "coarse";
+      readonly decimals: number;
+      readonly typed: number;
+      readonly cutOff: boolean;
+    }
   | { readonly kind: "mistake"; readonly id: Exclude<QuatMistake, "right"> | GimbalMistake }
   /** The right direction in 4D, but not a unit quaternion. */
   | { readonly kind: "not-normalized"; readonly norm: number }
@@ -56,10 +55,18 @@ export interface Result {
   readonly readable: boolean;
 }
 
-function readQuat(text: string): { value: Quat } | { verdict: Verdict } {
+/** A typed quaternion: its components with their precision (src/math/answer.ts), and their values. */
+interface Typed {
+  readonly typed: readonly TypedNumber[];
+  readonly value: Quat;
+}
+
+function read(text: string): Typed | { verdict: Verdict } {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
   try {
-    return { value: parseQuat(text) };
+    const typed = readQuat(text);
+    const [w, x, y, z] = values(typed) as [number, number, number, number];
+    return { typed, value: quat(w, x, y, z) };
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     const message = e instanceof Error ? e.message : "this is not a quaternion";
@@ -67,13 +74,14 @@ function readQuat(text: string): { value: Quat } | { verdict: Verdict } {
   }
 }
 
-/** A typed angle in degrees: "20", "20°", "-20 deg". */
-export function readDegrees(text: string): { value: number } | { verdict: Verdict } {
+/** A typed angle in degrees: "20", "20°", "20º", "-20 deg", "20,5". */
+export function readDegrees(text: string): { value: number; typed: TypedNumber } | { verdict: Verdict } {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
   // parseNumber reads "°" as a conversion to radians; here the number is degrees already.
-  const bare = text.replace(/°|deg/gu, "");
+  const bare = text.replace(/°|º|deg/gu, "");
   try {
-    return { value: parseNumber(bare) };
+    const typed = readNumber(bare);
+    return { value: typed.value, typed };
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     const message = e instanceof Error ? e.message : "this is not a number";
@@ -81,24 +89,42 @@ export function readDegrees(text: string): { value: number } | { verdict: Verdic
   }
 }
 
-function close(a: Quat, b: Quat): boolean {
-  return maxAbsDiff(a, b) < ANSWER_TOLERANCE;
+function four(q: Quat): number[] {
+  return [q.w, q.x, q.y, q.z];
 }
 
-/** One typed quaternion against the candidates: right (±), a known mistake (±), unnormalized, or wrong. */
-function judge(value: Quat, list: ReturnType<typeof candidates>): Verdict {
+/** Whether the typed answer is q, to the precision typed. */
+function is(t: Typed, q: Quat): boolean {
+  return agrees(t.typed, four(q));
+}
+
+/** Whether it is q or −q, the same rotation. */
+function isSignFree(t: Typed, q: Quat): boolean {
+  return is(t, q) || is(t, neg(q));
+}
+
+function coarse(a: Agreement): Verdict | undefined {
+  return a.kind === "coarse"
+    ? { kind: "coarse", decimals: a.decimals, typed: a.typed, cutOff: a.cutOff }
+    : undefined;
+}
+
+/** One typed quaternion against the candidates: right (±), roughly right, a known mistake (±), unnormalized, or wrong. */
+function judge(t: Typed, list: ReturnType<typeof candidates>): Verdict {
   const [right, ...mistakes] = list;
   if (!right) return { kind: "wrong" };
-  if (close(value, right.value)) return { kind: "right" };
-  if (close(value, neg(right.value))) return { kind: "right", note: "negated" };
+  if (is(t, right.value)) return { kind: "right" };
+  if (is(t, neg(right.value))) return { kind: "right", note: "negated" };
   for (const m of mistakes) {
-    if (signFreeDistance(value, m.value) < ANSWER_TOLERANCE) {
-      return { kind: "mistake", id: m.id as Exclude<QuatMistake, "right"> };
-    }
+    if (isSignFree(t, m.value)) return { kind: "mistake", id: m.id as Exclude<QuatMistake, "right"> };
   }
-  const n = norm(value);
-  if (proportional(value, right.value)) return { kind: "not-normalized", norm: n };
-  return Math.abs(n - 1) >= ANSWER_TOLERANCE ? { kind: "wrong", norm: n } : { kind: "wrong" };
+  // Before any judgement of the length: a right answer typed too roughly is said to be so.
+  const rough =
+    coarse(compare(t.typed, four(right.value))) ?? coarse(compare(t.typed, four(neg(right.value))));
+  if (rough) return rough;
+  const n = norm(t.value);
+  if (proportional(t.value, right.value)) return { kind: "not-normalized", norm: n };
+  return Math.abs(n - 1) >= CEILING ? { kind: "wrong", norm: n } : { kind: "wrong" };
 }
 
 /** The typed answers of a quaternion kind: `a1` (and `a2` for short-way). */
@@ -107,18 +133,18 @@ export function checkQuatAnswers(
   texts: { a1: string; a2?: string },
 ): Result {
   if (p.kind !== "short-way") {
-    const read = readQuat(texts.a1);
-    const verdict = "verdict" in read ? read.verdict : judge(read.value, candidates(p));
+    const one = read(texts.a1);
+    const verdict = "verdict" in one ? one.verdict : judge(one, candidates(p));
     return {
       fields: { a1: verdict },
       score: verdict.kind === "right" ? 1 : 0,
       max: 1,
-      readable: !("verdict" in read),
+      readable: !("verdict" in one),
     };
   }
-  const end = readQuat(texts.a1);
-  const at = readQuat(texts.a2 ?? "");
-  const atVerdict = "verdict" in at ? at.verdict : judge(at.value, candidates(p, "at"));
+  const end = read(texts.a1);
+  const at = read(texts.a2 ?? "");
+  const atVerdict = "verdict" in at ? at.verdict : judge(at, candidates(p, "at"));
   let endVerdict: Verdict;
   if ("verdict" in end) endVerdict = end.verdict;
   else {
@@ -126,19 +152,16 @@ export function checkQuatAnswers(
     // "same rotation" here; it is the long way (or a needless negation).
     const answer = shortWayAnswer(p);
     const { p: from, q } = unitPair(p);
-    if (close(end.value, answer.end)) endVerdict = { kind: "right" };
-    else if (close(end.value, neg(answer.end))) {
+    if (is(end, answer.end)) endVerdict = { kind: "right" };
+    else if (is(end, neg(answer.end))) {
       // q kept while p·q < 0, with the point at t the negative of slerp's: the slides'
       // "take −p", the same rotations along the same path.
       const minusP =
-        dot(from, q) < 0 &&
-        !("verdict" in at) &&
-        atVerdict.kind === "right" &&
-        close(at.value, neg(answer.at));
+        dot(from, q) < 0 && !("verdict" in at) && atVerdict.kind === "right" && is(at, neg(answer.at));
       endVerdict = minusP
         ? { kind: "right", note: "minus-p" }
         : { kind: "mistake", id: dot(from, q) < 0 ? "long-way" : "needless-negation" };
-    } else endVerdict = judge(end.value, [{ id: "right", value: answer.end }]);
+    } else endVerdict = judge(end, [{ id: "right", value: answer.end }]);
     if (endVerdict.kind === "right" && endVerdict.note === "negated") endVerdict = { kind: "wrong" };
   }
   const score = [endVerdict, atVerdict].filter((v) => v.kind === "right").length;
@@ -183,23 +206,27 @@ export function checkGimbal(p: GimbalProblem, answers: GimbalAnswers): Result {
   let value: Verdict;
   if ("verdict" in read) value = read.verdict;
   else if (locked.kind !== "right") value = { kind: "wrong" };
-  else if (answer.locked) {
-    const other = answer.combination === "difference" ? p.yaw + p.roll : p.yaw - p.roll;
-    if (answers.combination === "") value = { kind: "empty" };
-    else if (answers.combination !== answer.combination) value = { kind: "mistake", id: "combination" };
-    else if (angleDistance(read.value, answer.value) < DEGREE_TOLERANCE) value = { kind: "right" };
-    else if (angleDistance(read.value, other) < DEGREE_TOLERANCE)
+  else {
+    const typed = read.typed;
+    // An angle is the same a turn later: 380 for 20 is right, compared as the 20 it means.
+    const around = (a: number): number => (answer.locked ? a + 360 * Math.round((typed.value - a) / 360) : a);
+    const agreement = (a: number): Agreement => compare([typed], [around(a)]);
+    const isAngle = (a: number): boolean => agreement(a).kind === "right";
+    const right = agreement(answer.value);
+    if (answer.locked && answers.combination === "") value = { kind: "empty" };
+    else if (answer.locked && answers.combination !== answer.combination)
       value = { kind: "mistake", id: "combination" };
-    else if (angleDistance(read.value, -answer.value) < DEGREE_TOLERANCE)
-      value = { kind: "mistake", id: "sign" };
-    else value = { kind: "wrong" };
-  } else if (Math.abs(read.value - answer.value) < DEGREE_TOLERANCE) value = { kind: "right" };
-  else if (
-    Math.abs(read.value - (90 + Math.abs(p.pitch))) < DEGREE_TOLERANCE ||
-    Math.abs(read.value - (Math.abs(p.pitch) - 90)) < DEGREE_TOLERANCE
-  ) {
-    value = { kind: "mistake", id: "distance-sign" };
-  } else value = { kind: "wrong" };
+    else if (right.kind === "right") value = { kind: "right" };
+    else if (right.kind === "coarse") value = coarse(right) ?? { kind: "wrong" };
+    else if (answer.locked) {
+      const other = answer.combination === "difference" ? p.yaw + p.roll : p.yaw - p.roll;
+      if (isAngle(other)) value = { kind: "mistake", id: "combination" };
+      else if (isAngle(-answer.value)) value = { kind: "mistake", id: "sign" };
+      else value = { kind: "wrong" };
+    } else if (isAngle(90 + Math.abs(p.pitch)) || isAngle(Math.abs(p.pitch) - 90)) {
+      value = { kind: "mistake", id: "distance-sign" };
+    } else value = { kind: "wrong" };
+  }
   const readable =
     answers.locked !== "" &&
     !("verdict" in read) &&

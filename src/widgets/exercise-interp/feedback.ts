@@ -3,6 +3,7 @@
  * recognised mistake) and the hints, the last being the worked solution. Plain text with
  * Unicode math, so that nothing here needs KaTeX. Pure.
  */
+import { coarseText } from "../../math/answer";
 import type { Quat } from "../../math/quat";
 import { dot } from "../../math/quat";
 import * as V from "../../math/vec3";
@@ -119,6 +120,8 @@ export function message(v: Verdict, p: Problem, field: string): string {
       if (v.note === "minus-p")
         return "Right, the slides' way: you kept q and went from −p instead. −p is the same rotation as p, and the path is the same rotations as slerp from p to −q.";
       return "Right.";
+    case "coarse":
+      return coarseText(v);
     case "mistake":
       return (MISTAKES[v.id] ?? (() => "Not quite."))(p);
     case "not-normalized":

@@ -4,6 +4,7 @@
  * is the lesson's own case. Pure, no DOM. Every value the student is shown is what the
  * checker uses: drawn quaternions are rounded to the four decimals on screen first.
  */
+import { CEILING } from "../../math/answer";
 import { markleyMean, naiveMean } from "../../math/average";
 import { fromEuler, toEuler } from "../../math/euler";
 import { lerp, nlerp, slerp } from "../../math/interpolate";
@@ -32,17 +33,16 @@ export type Kind = (typeof KINDS)[number];
 export const MAX_VARIANT = 9999;
 
 /**
- * How far a typed component may be from the right value: three decimals, rounded or cut
- * off, must pass (0.707 for √2/2), since these answers are worked out by hand or on a
- * calculator. Every variant keeps each recognised mistake at least DISTINCT away from the
- * answer and from every other mistake, so nothing wrong passes and no hint is ambiguous.
+ * Whether a typed answer is right is src/math/answer.ts's to say, as for every checked
+ * exercise: to the precision typed, never looser than CEILING (three decimals). The draws
+ * keep what must be told apart at least MARGIN (1.5 CEILING) apart, and every recognised
+ * mistake at least DISTINCT away from the answer and from every other mistake, so that
+ * nothing wrong passes and no hint is ambiguous.
  */
-export const ANSWER_TOLERANCE = 1.5e-3;
-/** Degrees: a typed angle to within a tenth of a degree. */
-export const DEGREE_TOLERANCE = 0.1;
-/** How far apart the answer and every mistake must be (ten tolerances). */
-export const DISTINCT = 10 * ANSWER_TOLERANCE;
-export const DISTINCT_DEGREES = 10 * DEGREE_TOLERANCE;
+export const MARGIN = 1.5 * CEILING;
+export const DISTINCT = 10 * MARGIN;
+/** Degrees: the angles asked for are whole; their mistakes are a degree apart at least. */
+export const DISTINCT_DEGREES = 1;
 
 const RAD = Math.PI / 180;
 
@@ -370,7 +370,7 @@ export function usable(p: Problem): boolean {
       );
       return (
         c.length === 3 &&
-        signFreeDistance(aligned, m) < ANSWER_TOLERANCE / 5 &&
+        signFreeDistance(aligned, m) < MARGIN / 5 &&
         apartQuats(c) &&
         !proportional(c[1]!.value, m)
       );
@@ -378,10 +378,10 @@ export function usable(p: Problem): boolean {
   }
 }
 
-/** q is a multiple λ·p, λ ≠ 0 (so the normalized answer would be right). */
+/** q is a multiple λ·p, λ ≠ 0 (so the normalized answer would be right), to within MARGIN. */
 export function proportional(q: Quat, p: Quat): boolean {
   const n = norm(q);
-  return n > 0 && signFreeDistance(scale(q, 1 / n), normalize(p)) < ANSWER_TOLERANCE;
+  return n > 0 && signFreeDistance(scale(q, 1 / n), normalize(p)) < MARGIN;
 }
 
 function apartQuats(c: readonly Candidate[]): boolean {

@@ -6,17 +6,20 @@
  * is made of. The products come from src/math/quat.ts; the sixteen-term expansion below is
  * only a way of naming the terms, and a test checks that it sums to `mul`.
  */
-import { errorSpan, parseQuat } from "../../math/parse";
+import type { TypedNumber } from "../../math/answer";
+import { CEILING, agrees, compare, readQuat, values } from "../../math/answer";
+import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { mul, neg, quat, sub } from "../../math/quat";
 
-/**
- * How far a typed component may be from the exact value and still be right. Decimals to
- * four places, rounded (error ≤ 0.00005) or cut off (error < 0.0001), must pass: 0.7071 and
- * 0.8660 for √2/2 and √3/2. The components of these exercises are sums of quarters of
- * 1, √2, √3 and √6, so two different values are at least 0.01 apart: nothing wrong passes.
+/*
+ * Whether a typed component is right is src/math/answer.ts's to say, as for every checked
+ * exercise. The components of these exercises are sums of quarters of 1, √2, √3 and √6, so
+ * two different values are at least 0.01 apart, ten times CEILING: nothing wrong passes.
  */
-export const ANSWER_TOLERANCE = 1e-4;
+
+/** Below this a term is too small for a typed answer to show, so it is worth no hint. */
+const NEGLIGIBLE = CEILING;
 
 /** Component order, w first: the index into the four components. */
 export type Component = 0 | 1 | 2 | 3;
@@ -95,14 +98,23 @@ export function sumTerms(terms: readonly Term[]): Quat {
   return quat(c[0] ?? 0, c[1] ?? 0, c[2] ?? 0, c[3] ?? 0);
 }
 
-export function close(a: Quat, b: Quat, tolerance = ANSWER_TOLERANCE): boolean {
-  return COMPONENTS.every((n) => Math.abs(components(a)[n] - components(b)[n]) < tolerance);
+/**
+ * Whether two quaternions are one answer: closer than any typed answer could tell apart
+ * (twice CEILING, the loosest an answer is ever read). For comparing the products and the
+ * mistakes with each other; a typed answer is compared with `agrees`.
+ */
+export function close(a: Quat, b: Quat): boolean {
+  return COMPONENTS.every((n) => Math.abs(components(a)[n] - components(b)[n]) < 2 * CEILING);
 }
 
-function firstWrong(answer: Quat, expected: Quat): Component | undefined {
-  const a = components(answer);
-  const e = components(expected);
-  return COMPONENTS.find((n) => Math.abs(a[n] - e[n]) >= ANSWER_TOLERANCE);
+/** Whether the typed answer is `q`, to the precision it was typed with. */
+function is(answer: readonly TypedNumber[], q: Quat): boolean {
+  return agrees(answer, components(q));
+}
+
+function firstWrong(answer: readonly TypedNumber[], expected: Quat): Component | undefined {
+  const c = compare(answer, components(expected));
+  return c.kind === "right" ? undefined : (c.component as Component);
 }
 
 /** Which answer: "pq" is q1q2, "qp" is q2q1. */
@@ -112,6 +124,13 @@ export type Verdict =
   | { readonly kind: "empty" }
   | { readonly kind: "syntax"; readonly message: string; readonly start: number; readonly end: number }
   | { readonly kind: "correct" }
+  /** Right to the decimals typed, but too few of them: "right to 2 decimals: give 3". */
+  | {
+      readonly kind: "coarse";
+      readonly decimals: number;
+      readonly typed: number;
+      readonly cutOff: boolean;
+    }
   /** The other product: the order of the factors was reversed. */
   | { readonly kind: "swapped" }
   /** Every component has the wrong sign. */
@@ -140,17 +159,21 @@ export function factors(which: Which, q1: Quat, q2: Quat): [Quat, Quat] {
 }
 
 /** Which single-term mistake explains `answer`, preferring cross-product terms (the usual culprit). */
-function termMistake(answer: Quat, terms: readonly Term[], expected: Quat): Verdict | undefined {
+function termMistake(
+  answer: readonly TypedNumber[],
+  terms: readonly Term[],
+  expected: Quat,
+): Verdict | undefined {
   const order: Origin[] = ["cross", "dot", "scalar-vector", "scalars"];
   for (const origin of order) {
     for (const term of terms) {
-      if (term.origin !== origin || Math.abs(term.value) < ANSWER_TOLERANCE) continue;
+      if (term.origin !== origin || Math.abs(term.value) < NEGLIGIBLE) continue;
       const c = components(expected);
       for (const error of ["sign", "missing"] as const) {
         const shifted = [...c];
         shifted[term.component] = (shifted[term.component] ?? 0) - (error === "sign" ? 2 : 1) * term.value;
         const candidate = quat(shifted[0] ?? 0, shifted[1] ?? 0, shifted[2] ?? 0, shifted[3] ?? 0);
-        if (close(answer, candidate)) return { kind: "term", error, term, component: term.component };
+        if (is(answer, candidate)) return { kind: "term", error, term, component: term.component };
       }
     }
   }
@@ -163,11 +186,17 @@ function termMistake(answer: Quat, terms: readonly Term[], expected: Quat): Verd
  * same product, typed right — then both cannot be "the other one", and the single term that
  * differs is the better hint.
  */
-export function checkOne(which: Which, text: string, q1: Quat, q2: Quat, other?: Quat): Check {
+export function checkOne(
+  which: Which,
+  text: string,
+  q1: Quat,
+  q2: Quat,
+  other?: readonly TypedNumber[],
+): Check {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
-  let value: Quat;
+  let typed: TypedNumber[];
   try {
-    value = parseQuat(text);
+    typed = readQuat(text);
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     return {
@@ -183,26 +212,35 @@ export function checkOne(which: Which, text: string, q1: Quat, q2: Quat, other?:
   const expected = mul(p, q);
   const reversed = mul(q, p);
   const terms = expansion(p, q);
+  const [w, x, y, z] = values(typed) as [number, number, number, number];
+  const value = quat(w, x, y, z);
   const result = (verdict: Verdict): Check => ({ verdict, value });
-  if (close(value, expected)) return result({ kind: "correct" });
-  if (close(value, reversed)) {
-    const otherIsReversedToo = other !== undefined && close(other, reversed);
-    const single = otherIsReversedToo ? termMistake(value, terms, expected) : undefined;
+  const agreement = compare(typed, components(expected));
+  if (agreement.kind === "right") return result({ kind: "correct" });
+  if (is(typed, reversed)) {
+    const otherIsReversedToo = other !== undefined && is(other, reversed);
+    const single = otherIsReversedToo ? termMistake(typed, terms, expected) : undefined;
     return result(single ?? { kind: "swapped" });
   }
-  if (close(value, neg(expected))) return result({ kind: "negated" });
+  if (is(typed, neg(expected))) return result({ kind: "negated" });
   const cross = terms.filter((t) => t.origin === "cross");
   const withoutCross = sub(expected, sumTerms(cross));
-  if (close(value, withoutCross)) {
-    return result({ kind: "no-cross", component: firstWrong(value, expected) ?? 1 });
+  if (is(typed, withoutCross)) {
+    return result({ kind: "no-cross", component: firstWrong(typed, expected) ?? 1 });
   }
-  const single = termMistake(value, terms, expected);
+  const single = termMistake(typed, terms, expected);
   if (single) return result(single);
-  const component = firstWrong(value, expected) ?? 0;
+  // A mistake's answer is matched to the precision typed, as the right one is; what matches
+  // none of them but is the right answer, roughly, is rounding, never a wrong component.
+  if (agreement.kind === "coarse") {
+    const { decimals, typed: typedDecimals, cutOff } = agreement;
+    return result({ kind: "coarse", decimals, typed: typedDecimals, cutOff });
+  }
+  const component = firstWrong(typed, expected) ?? 0;
   return result({
     kind: "component",
     component,
-    terms: terms.filter((t) => t.component === component && Math.abs(t.value) >= ANSWER_TOLERANCE),
+    terms: terms.filter((t) => t.component === component && Math.abs(t.value) >= NEGLIGIBLE),
   });
 }
 
@@ -216,9 +254,9 @@ export interface ExerciseCheck {
 
 /** Both answers at once: the swap is a mistake of the pair as much as of either answer. */
 export function checkExercise(q1: Quat, q2: Quat, pqText: string, qpText: string): ExerciseCheck {
-  const parsed = (text: string): Quat | undefined => {
+  const parsed = (text: string): TypedNumber[] | undefined => {
     try {
-      return text.trim() === "" ? undefined : parseQuat(text);
+      return text.trim() === "" ? undefined : readQuat(text);
     } catch {
       return undefined;
     }

@@ -4,6 +4,7 @@
  * (src/math/exact.ts) whenever the factors are, so √2/2 · √2/2 shows as 1/2; otherwise they
  * are floating point, shown as the calculator shows them.
  */
+import { coarseText } from "../../math/answer";
 import type { Exact, ExactQuat } from "../../math/exact";
 import {
   E0,
@@ -334,6 +335,8 @@ export function feedback(verdict: Verdict, which: Which, problem: Problem): stri
       const s = solve(problem);
       return `Right: ${name} = ${(which === "pq" ? s.shownPq : s.shownQp).text}.`;
     }
+    case "coarse":
+      return coarseText(verdict);
     case "swapped":
       return `This is ${otherName}, not ${name}: the factors are in the wrong order. In ${name}, q${l} is on the left; swapping the factors flips the sign of the cross product v${l} × v${r}.`;
     case "negated":

@@ -8,7 +8,8 @@ import type { Exact, ExactQuat } from "../../math/exact";
 import { E0, eMul, eNeg, eQuat, eqMul, eqToQuat, rational, sqrtOf } from "../../math/exact";
 import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
-import { ANSWER_TOLERANCE, close, expansion, sumTerms } from "./checker";
+import { CEILING } from "../../math/answer";
+import { close, expansion, sumTerms } from "./checker";
 import { mulberry32 as random } from "../../math/random";
 
 /** The largest seed "try another" draws and the URL accepts: four digits are easy to read out. */
@@ -76,7 +77,7 @@ export function distinctMistakes(q1: Quat, q2: Quat): boolean {
     withoutCross,
   ];
   const apart = candidates.every((a, n) => candidates.every((b, m) => m <= n || !close(a, b)));
-  const crossTerms = cross.filter((t) => Math.abs(t.value) >= ANSWER_TOLERANCE);
+  const crossTerms = cross.filter((t) => Math.abs(t.value) >= CEILING);
   // A flipped cross term must not look like another mistake: e.g. when the cross product is
   // twice one term, flipping that term is the same as leaving the cross product out.
   const flipsApart = crossTerms.every((wrong) => {

@@ -7,7 +7,18 @@
  */
 import type { Complex } from "../../math/complex";
 import { add, complex, expi, mul as cmul } from "../../math/complex";
-import { errorSpan, parseComplex, parseQuat, parseVec3 } from "../../math/parse";
+import type { TypedNumber } from "../../math/answer";
+import {
+  CEILING,
+  agrees,
+  compare,
+  readComplex,
+  readQuat,
+  readVec3,
+  trigInDegrees,
+  values,
+} from "../../math/answer";
+import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { conj, fromAxisAngle, mul, pure, quat, rotate, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
@@ -15,16 +26,12 @@ import { length } from "../../math/vec3";
 import type { AxisAngleProblem, ComplexRotate, Compose, Problem, Turn } from "./problems";
 import { AXES, DEG } from "./problems";
 
-/**
- * How far a typed component may be from the exact value and still be right: 1e-3. An answer
- * typed to four places passes (error ≤ 5e-5), and so does one worked out from cosines
- * rounded to three places and multiplied by the small integers of these problems (|z| ≤ 3√2,
- * so at most about 5 × 5e-4 = 2.5e-3 in the worst case — such a student is told to use more
- * digits). No mistake passes: every variant's answers are DISTINCT apart (see `distinct`).
+/*
+ * Whether a typed answer is a value is src/math/answer.ts's to say, as for every checked
+ * exercise: to the precision typed, never looser than CEILING (three decimals).
  */
-export const ANSWER_TOLERANCE = 1e-3;
-/** How far apart the right answer and every mistake's answer must be, so that no hint is ambiguous: 20 tolerances. */
-export const DISTINCT = 20 * ANSWER_TOLERANCE;
+/** How far apart the right answer and every mistake's answer must be, so that no hint is ambiguous: 20 times CEILING. */
+export const DISTINCT = 20 * CEILING;
 
 export type Mistake =
   /* lesson 1 */
@@ -40,7 +47,9 @@ export type Mistake =
   /* lesson 4 */
   | "order"
   | "no-inverse"
-  | "angle-sign";
+  | "angle-sign"
+  /* lesson 3, read from the typed text: cos(45) for cos(45°) */
+  | "radians";
 
 /** The mistakes each kind recognises, in the order they are tried. */
 export const MISTAKES: Readonly<Record<Problem["kind"], readonly Mistake[]>> = {
@@ -163,7 +172,7 @@ function scaleOf(a: Answer, right: Answer): number | undefined {
   return maxDiff(
     a,
     right.map((v) => k * v),
-  ) < ANSWER_TOLERANCE
+  ) < CEILING
     ? k
     : undefined;
 }
@@ -192,6 +201,13 @@ export type Verdict =
   | { readonly kind: "empty" }
   | { readonly kind: "syntax"; readonly message: string; readonly start: number; readonly end: number }
   | { readonly kind: "correct" }
+  /** Right (or −q) to the decimals typed, but too few of them: "right to 2 decimals: give 3". */
+  | {
+      readonly kind: "coarse";
+      readonly decimals: number;
+      readonly typed: number;
+      readonly cutOff: boolean;
+    }
   /** −q: the same rotation as q, so right, with a note (lesson 3, "q and −q"). */
   | { readonly kind: "negated" }
   | { readonly kind: "mistake"; readonly mistake: Mistake }
@@ -211,16 +227,26 @@ export interface Check {
   readonly value?: Answer;
 }
 
-/** The typed text as an answer of the problem's kind; throws parse.ts's errors, with their positions. */
-export function parseAnswer(p: Problem, text: string): Answer {
+/** The typed text as an answer of the problem's kind, with its precision; throws parse.ts's errors, with their positions. */
+export function readAnswer(p: Problem, text: string): TypedNumber[] {
   switch (p.kind) {
     case "complex-rotate":
-      return ofComplex(parseComplex(text));
+      return readComplex(text);
     case "axis-angle":
-      return ofQuat(parseQuat(text));
+      return readQuat(text);
     case "compose":
-      return ofVec(parseVec3(text));
+      return readVec3(text);
   }
+}
+
+/** The typed text as an answer of the problem's kind; throws parse.ts's errors, with their positions. */
+export function parseAnswer(p: Problem, text: string): Answer {
+  return values(readAnswer(p, text));
+}
+
+/** Whether the typed answer is `a` (or, for a quaternion, −a), to the precision typed. */
+function matches(p: Problem, typed: readonly TypedNumber[], a: Answer): boolean {
+  return agrees(typed, a) || (upToSign(p) && agrees(typed, negated(a)));
 }
 
 function norm(a: Answer): number {
@@ -232,29 +258,53 @@ function expectedLength(p: Problem): number {
   return norm(rightAnswer(p));
 }
 
-/** Below this relative change a length counts as kept: typing 4 places changes it by < 1e-4. */
-const SAME_LENGTH = 2 * ANSWER_TOLERANCE;
+/** Below this relative change a length counts as kept: rounding to 3 places changes it by less. */
+const SAME_LENGTH = 2 * CEILING;
 
 export function check(p: Problem, text: string): Check {
   if (text.trim() === "") return { verdict: { kind: "empty" }, score: 0 };
-  let value: Answer;
+  let typed: TypedNumber[];
   try {
-    value = parseAnswer(p, text);
+    typed = readAnswer(p, text);
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     const message = e instanceof Error ? e.message : "this is not a number I can read";
     return { verdict: { kind: "syntax", message, start: span.start, end: span.end }, score: 0 };
   }
+  const value = values(typed);
   const result = (verdict: Verdict): Check => ({
     verdict,
     score: verdict.kind === "correct" || verdict.kind === "negated" ? MAX_SCORE : 0,
     value,
   });
   const right = rightAnswer(p);
-  if (maxDiff(value, right) < ANSWER_TOLERANCE) return result({ kind: "correct" });
-  if (upToSign(p) && maxDiff(value, negated(right)) < ANSWER_TOLERANCE) return result({ kind: "negated" });
+  const plus = compare(typed, right);
+  const minus = upToSign(p) ? compare(typed, negated(right)) : plus;
+  if (plus.kind === "right") return result({ kind: "correct" });
+  if (upToSign(p) && minus.kind === "right") return result({ kind: "negated" });
   for (const c of candidates(p)) {
-    if (!apart(p, value, c.value, ANSWER_TOLERANCE)) return result({ kind: "mistake", mistake: c.mistake });
+    if (matches(p, typed, c.value)) return result({ kind: "mistake", mistake: c.mistake });
+  }
+  // Before any judgement of the length or a component: a right answer typed too roughly is
+  // said to be so, never blamed on the axis or a sign.
+  const coarse = plus.kind === "coarse" ? plus : minus.kind === "coarse" ? minus : undefined;
+  if (coarse) {
+    const { decimals, typed: typedDecimals, cutOff } = coarse;
+    return result({ kind: "coarse", decimals, typed: typedDecimals, cutOff });
+  }
+  // cos(45) for cos(45°): the calculator's radians, read off what was typed.
+  if (p.kind !== "compose") {
+    const inDegrees = trigInDegrees(text, p.kind === "axis-angle" ? "quaternion" : "complex");
+    if (
+      inDegrees &&
+      matches(
+        p,
+        typed.map((t, n) => ({ ...t, value: inDegrees[n] ?? 0 })),
+        right,
+      )
+    ) {
+      return result({ kind: "mistake", mistake: p.kind === "axis-angle" ? "radians" : "wrong-unit" });
+    }
   }
   if (p.kind === "compose") {
     const k = scaleOf(value, right);
@@ -267,8 +317,8 @@ export function check(p: Problem, text: string): Check {
   // With q and −q alike, the component to point at is the one wrong for the nearer of the two.
   const target =
     upToSign(p) && maxDiff(value, negated(right)) < maxDiff(value, right) ? negated(right) : right;
-  const component = value.findIndex((v, n) => Math.abs(v - (target[n] ?? 0)) >= ANSWER_TOLERANCE);
-  return result({ kind: "wrong", component: component < 0 ? 0 : component });
+  const off = compare(typed, target);
+  return result({ kind: "wrong", component: off.kind === "right" ? 0 : off.component });
 }
 
 /** A quaternion of an answer list, for display. */

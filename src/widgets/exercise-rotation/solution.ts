@@ -20,6 +20,7 @@ import {
   rational,
   sqrtOf,
 } from "../../math/exact";
+import { coarseText } from "../../math/answer";
 import { showNumber } from "../quat-calculator/readout";
 import type { Mistake, Verdict } from "./checker";
 import { rightAnswer, rotationOf, turnQuat } from "./checker";
@@ -220,6 +221,8 @@ export function feedback(p: Problem, v: Verdict): string {
       return p.kind === "axis-angle"
         ? `Right: q = ${answerText(p)}. Its length is 1, as a rotation quaternion's must be.`
         : `Right: ${answerLabel(p)} ${answerText(p)}.`;
+    case "coarse":
+      return coarseText(v);
     case "negated":
       return `Right, with a note: this is −q, and −q is the same rotation as q = ${answerText(p)} (lesson 3, "q and −q"): both count.`;
     case "scaled":
@@ -250,6 +253,8 @@ function mistakeFeedback(p: Problem, m: Mistake): string {
       return "This turns z the wrong way: by −θ, clockwise. A positive angle turns anticlockwise, so multiply by e^(iθ) = cos θ + i sin θ, not by its conjugate cos θ − i sin θ.";
     case "wrong-unit":
       return "This looks like cos and sin of θ taken in radians: θ is in degrees here. Switch the calculator to degrees, or use θ·π/180.";
+    case "radians":
+      return "This reads cos and sin in radians: cos(45) is the cosine of 45 radians. The angles here are in degrees: write cos(45°), with the degree sign, or use θ·π/180.";
     case "added":
       return "This is z + e^(iθ): adding moves the point, it does not turn it. A rotation is a multiplication, z·e^(iθ).";
     case "swapped-parts":
