@@ -174,6 +174,56 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
   });
 });
 
+describe(`Exercise 1 with a pair set in the URL, on ${ALGEBRA_LESSON}`, () => {
+  // q1 = (√3/2, 1/2, 0, 0), q2 = (√2/2, 0, √2/2, 0): q1q2 = (√6/4, √2/4, √6/4, √2/4), every
+  // component irrational, and q2q1 the same with the k part negated.
+  const PAIR = [
+    `${ID}.q1=${encodeURIComponent("(√3/2, 1/2, 0, 0)")}`,
+    `${ID}.q2=${encodeURIComponent("(√2/2, 0, √2/2, 0)")}`,
+  ].join("&");
+
+  it("accepts the products typed to 3 decimals, and with decimal commas", async () => {
+    const page = await openLesson(PAIR);
+    expect(await widget(page).locator(".ep-given").textContent()).toBe(
+      "Given q1 = (√3/2, 1/2, 0, 0) and q2 = (√2/2, 0, √2/2, 0), compute q1q2 and q2q1.",
+    );
+    await answer(page, "q1q2").fill("(0.612, 0.354, 0.612, 0.354)");
+    await answer(page, "q2q1").fill("(0,612; 0,354; 0,612; −0,354)");
+    await widget(page).getByRole("button", { name: "Check" }).click();
+    expect(await message(page, "q1q2")).toMatch(/^Right: q1q2 = /u);
+    expect(await message(page, "q2q1")).toMatch(/^Right: q2q1 = /u);
+    await expect
+      .poll(() => widget(page).locator(".ep-summary").textContent())
+      .toBe("Both products are right.");
+
+    // Both decimal-comma answers, and the other product with points.
+    await answer(page, "q1q2").fill("(0,612; 0,354; 0,612; 0,354)");
+    await answer(page, "q2q1").fill("(0.612, 0.354, 0.612, -0.354)");
+    await widget(page).getByRole("button", { name: "Check" }).click();
+    expect(await message(page, "q1q2")).toMatch(/^Right: q1q2 = /u);
+    expect(await message(page, "q2q1")).toMatch(/^Right: q2q1 = /u);
+    const stored = (await progress(page)) as { exercises: Record<string, { score: number; max: number }> };
+    expect(stored.exercises[EXERCISE_ID]).toMatchObject({ score: 2, max: 2 });
+    mkdirSync(resolve("test-results", "screenshots"), { recursive: true });
+    await widget(page).screenshot({
+      path: resolve("test-results", "screenshots", "exercise-product-decimal-comma.png"),
+    });
+    expect(open?.errors()).toEqual([]);
+  });
+
+  it("says an answer to 2 decimals is right but too rough, and a comma list without ; how to write it", async () => {
+    const page = await openLesson(PAIR);
+    await answer(page, "q1q2").fill("(0.61, 0.35, 0.61, 0.35)");
+    await answer(page, "q2q1").fill("0,612, 0,354, 0,612, -0,354");
+    await widget(page).getByRole("button", { name: "Check" }).click();
+    expect(await message(page, "q1q2")).toBe("Right to 2 decimals: give 3.");
+    expect(await message(page, "q2q1")).toMatch(/separate the components with ";"/u);
+    // The heading says where the pair came from: not the lesson's, here.
+    expect(await widget(page).locator(".ep-variant").textContent()).not.toMatch(/lesson/u);
+    expect(open?.errors()).toEqual([]);
+  });
+});
+
 describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
   async function cycle(page: Page): Promise<{ kind: string; text: string; sign: string; on: string[] }> {
     return page.locator(`[id="${TABLE}"]`).evaluate((host) => ({

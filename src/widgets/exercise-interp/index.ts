@@ -125,7 +125,7 @@ class ExerciseInterp extends ExerciseElement {
           ["difference", "yaw − roll"],
           ["sum", "yaw + roll"],
         ]),
-        this.field("deg", "e.g. 20"),
+        this.field("deg", "degrees"),
       );
     } else {
       this.fieldsBox.append(this.field("a1", "(w, x, y, z), or w + xi + yj + zk"));
@@ -172,8 +172,10 @@ class ExerciseInterp extends ExerciseElement {
       attr,
     };
     f.input.placeholder = placeholder;
-    // The angle is a number: a phone shows its number pad (and the stylesheet lays the field out as a sentence).
-    if (attr === "deg") f.input.inputMode = "decimal";
+    // No inputmode="decimal" for the angle: iOS's decimal pad has no minus sign, and the
+    // angles asked for go negative (yaw − roll); a Spanish one offers only ",", which
+    // parse.ts reads as a decimal comma anyway. The stylesheet lays the field out as a sentence.
+    if (attr === "deg") f.wrap.classList.add("ei-angle");
     this.fields.push(f);
     return f.wrap;
   }

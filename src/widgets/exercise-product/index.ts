@@ -203,7 +203,11 @@ class ExerciseProduct extends ExerciseElement {
     const q2 = showTuple(this.problem.q2, this.problem.exact?.q2).text;
     this.given.textContent = `Given q1 = ${q1} and q2 = ${q2}, compute q1q2 and q2q1.`;
     this.variantLabel.textContent =
-      seed === 0 ? "The lesson's pair." : `Variant ${seed}: a new pair of unit quaternions.`;
+      seed !== 0
+        ? `Variant ${seed}: a new pair of unit quaternions.`
+        : this.pairFromLesson()
+          ? "The lesson's pair."
+          : "The pair from the link.";
     this.hintList.clear();
     this.summary.textContent = "";
     for (const f of this.fields) {
@@ -213,6 +217,14 @@ class ExerciseProduct extends ExerciseElement {
     }
     // Answers restored from a link are checked again, so the page shows what its sender saw.
     if (!fresh && this.fields.every((f) => f.input.value !== "")) this.check(false);
+  }
+
+  /** Whether q1 and q2 are the lesson's own, as its attributes give them, and not a link's. */
+  private pairFromLesson(): boolean {
+    const spec = WIDGETS["exercise-product"].attributes;
+    return (["q1", "q2"] as const).every(
+      (name) => this.text(name) === (this.getAttribute(name) ?? spec[name].default),
+    );
   }
 
   protected describe(): string {
