@@ -1,11 +1,13 @@
 /**
  * The embed guide's tables are written by hand for the reader, so they can fall behind the
  * schema: an LMS admin would then not learn of a key the widget reads. Every widget and
- * every attribute of src/widgets/schema.ts must have its row.
+ * every attribute of src/widgets/schema.ts must have its row, and every widget its iframe
+ * height (which tests/e2e/embed.e2e.ts checks against the widget in Chromium).
  */
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { WIDGETS } from "../../src/widgets/schema";
+import { guideHeights } from "./guide-heights";
 
 const guide = readFileSync(new URL("../../src/content/pages/embed-guide.md", import.meta.url), "utf8");
 
@@ -29,6 +31,17 @@ function rows(): Map<string, Set<string>> {
 }
 
 describe("the embed guide", () => {
+  it("gives an iframe height for every widget, and for nothing else", () => {
+    const heights = guideHeights(guide);
+    expect([...heights.keys()].sort()).toEqual(Object.keys(WIDGETS).sort());
+    for (const [name, h] of heights) expect(h, name).toBeGreaterThan(0);
+  });
+
+  it("says the SCORM package is there, not that it is planned", () => {
+    expect(guide).not.toMatch(/planned, not available yet/u);
+    expect(guide).toMatch(/npm run package:scorm/u);
+  });
+
   it("has a row for every attribute of every widget in the schema", () => {
     const table = rows();
     const missing: string[] = [];

@@ -2,10 +2,12 @@
  * Embed mode: how a lesson or a single widget sits inside an LMS's iframe, and the height
  * message that lets Canvas size that iframe.
  */
+import { readFileSync } from "node:fs";
 import { createServer } from "node:http";
 import type { AddressInfo } from "node:net";
 import { afterEach, describe, expect, it } from "vitest";
 import { WIDGETS } from "../../src/widgets/schema";
+import { guideHeights } from "../content/guide-heights";
 import { gotoSettled, openContext, site, undefinedElements, type Watched } from "./support/browser";
 import { ALGEBRA_LESSON, isBuilt, NOT_BUILT, requirePage, withQuery } from "./support/site";
 
@@ -128,6 +130,68 @@ describe("embed.html?widget=NAME", () => {
       } else {
         expect(await page.locator(name).innerText(), "an unbuilt widget says so").toMatch(NOT_BUILT);
       }
+      expect(open.errors()).toEqual([]);
+    },
+  );
+});
+
+describe("embed.html?widget=NAME in a frame of the embed guide's height", () => {
+  const guide = readFileSync(new URL("../../src/content/pages/embed-guide.md", import.meta.url), "utf8");
+  const heights = guideHeights(guide);
+
+  it.each([...heights].filter(([name]) => isBuilt(name)))(
+    "%s fits a frame 800 px wide and %i px tall: nothing scrolls inside, and the wheel moves the LMS page",
+    async (name, height) => {
+      open = await openContext();
+      const { page } = open;
+      const src = site(`${requirePage("embed.html")}?widget=${name}`);
+      // An LMS page much taller than the window, the frame at its top.
+      const html = `<!doctype html><title>LMS</title><body style="margin:0">
+<iframe id="f" title="widget" src="${src}" style="display:block;width:800px;height:${height}px;border:0"></iframe>
+<div style="height:4000px"></div></body>`;
+      const lms = createServer((_req, res) => {
+        res.writeHead(200, { "content-type": "text/html; charset=utf-8" });
+        res.end(html);
+      });
+      await new Promise<void>((resolve) => lms.listen(0, "127.0.0.1", resolve));
+      const parent = `http://127.0.0.1:${(lms.address() as AddressInfo).port}/course/view`;
+      lmsClose = () =>
+        new Promise<void>((resolve) =>
+          lms.close(() => {
+            resolve();
+          }),
+        );
+      await page.setViewportSize({ width: 1000, height: 700 });
+      await page.route(parent, (route) => route.continue());
+      await page.goto(parent);
+      const frame = page.frameLocator("#f");
+      await frame.locator(name).waitFor();
+      await expect
+        .poll(() => frame.locator(name).evaluate((e) => e.matches(":defined")), { timeout: 15_000 })
+        .toBe(true);
+      // Settled: the same height twice, half a second apart (a 3D view sizes itself once loaded).
+      const measure = (): Promise<number> =>
+        frame
+          .locator("html")
+          .evaluate(() => Math.max(document.documentElement.scrollHeight, document.body.scrollHeight));
+      let before = -1;
+      await expect
+        .poll(
+          async () => {
+            const now = await measure();
+            const same = now === before;
+            before = now;
+            return same;
+          },
+          { timeout: 15_000, intervals: [500] },
+        )
+        .toBe(true);
+      expect(before, `${name} needs ${before}px`).toBeLessThanOrEqual(height);
+      // The wheel over the frame, away from any 3D view's canvas, goes to the LMS page.
+      await page.mouse.move(790, 10);
+      await page.mouse.wheel(0, 300);
+      await expect.poll(() => page.evaluate(() => window.scrollY)).toBeGreaterThan(0);
+      expect(await frame.locator("html").evaluate(() => window.scrollY)).toBe(0);
       expect(open.errors()).toEqual([]);
     },
   );
