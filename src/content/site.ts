@@ -11,6 +11,7 @@ import type { Erratum } from "./errata";
 import { ContentError, escapeHtml, renderDoc } from "./markdown";
 import type { Doc, RenderOptions } from "./markdown";
 import * as T from "./templates";
+import { exerciseTitlesIn } from "../widgets/exercise-titles";
 import { WIDGETS } from "../widgets/schema";
 import type { WidgetName } from "../widgets/schema";
 
@@ -93,6 +94,7 @@ export function siteModel(lessons: readonly LessonEntry[], pages: readonly PageE
       summary: l.doc.meta.summary,
       goals: l.doc.meta.goals,
       wishes: l.doc.meta.wishes,
+      exercises: exerciseTitlesIn(l.doc.sections),
     })),
     pages: pages.map((p) => ({ slug: p.slug, title: p.doc.meta.title })),
   };

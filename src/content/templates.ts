@@ -16,6 +16,8 @@ export interface SiteModel {
     readonly summary: string;
     readonly goals: readonly string[];
     readonly wishes: readonly Wish[];
+    /** The lesson's checked exercises' titles, by section id. */
+    readonly exercises?: Readonly<Record<string, string>>;
   }[];
   readonly pages: readonly { readonly slug: string; readonly title: string }[];
 }
@@ -312,7 +314,7 @@ export function courseMap(model: SiteModel): string {
           <h3 class="lesson-card-title"><a href="lessons/${l.slug}.html"><span class="lesson-number">Lesson ${l.number}</span> ${esc(l.title)}</a></h3>
           <p class="lesson-summary">${esc(l.summary)}</p>
           ${l.goals.length > 0 ? `<details class="lesson-goals"><summary>Learning goals</summary><ul>${l.goals.map((g) => `<li>${renderInline(g)}</li>`).join("")}</ul></details>` : ""}
-          <p class="lesson-progress" data-progress-for="${l.slug}">Not visited yet</p>
+          <p class="lesson-progress" data-progress-for="${l.slug}" data-exercise-titles="${esc(JSON.stringify(l.exercises ?? {}))}">Not visited yet</p>
         </li>`,
     )
     .join("\n");

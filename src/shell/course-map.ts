@@ -27,22 +27,44 @@ export function visitedLabel(iso: string | undefined, locale?: string): string {
 }
 
 /**
- * The lesson's exercise results, from the ids exercises record under ("02-…/exercise-1"):
- * "exercise 1: 2 of 2". Empty when the lesson has none recorded.
+ * The lesson's exercise results, from the ids exercises record under ("02-…/exercise-1"),
+ * each by its exercise's title (`titles`, by section id; the section id in words where the
+ * build gave none): "Exercise 1: q1 q2 and q2 q1: 2 of 2". Empty when none is recorded.
  */
-export function exercisesLabel(slug: string, progress: Progress): string {
+export function exercisesLabel(
+  slug: string,
+  progress: Progress,
+  titles: Readonly<Record<string, string>> = {},
+): string {
   return Object.entries(progress.exercises)
     .filter(([id]) => id.startsWith(`${slug}/`))
-    .map(([id, r]) => `${id.slice(slug.length + 1).replace(/-/gu, " ")}: ${r.score} of ${r.max}`)
+    .map(([id, r]) => {
+      const section = id.slice(slug.length + 1);
+      const title = Object.hasOwn(titles, section) ? titles[section] : undefined;
+      return `${title ?? section.replace(/-/gu, " ")}: ${r.score} of ${r.max}`;
+    })
     .sort()
     .join("; ");
+}
+
+/** The titles the build wrote on a lesson card; none if the attribute is missing or not an object. */
+function titlesOf(el: HTMLElement): Record<string, string> {
+  try {
+    const parsed: unknown = JSON.parse(el.dataset.exerciseTitles ?? "{}");
+    if (typeof parsed !== "object" || parsed === null) return {};
+    return Object.fromEntries(
+      Object.entries(parsed).filter((e): e is [string, string] => typeof e[1] === "string"),
+    );
+  } catch {
+    return {};
+  }
 }
 
 function show(progress: Progress): void {
   for (const el of document.querySelectorAll<HTMLElement>("[data-progress-for]")) {
     const slug = el.dataset.progressFor ?? "";
     const iso = Object.hasOwn(progress.visited, slug) ? progress.visited[slug] : undefined;
-    const exercises = exercisesLabel(slug, progress);
+    const exercises = exercisesLabel(slug, progress, titlesOf(el));
     el.textContent =
       visitedLabel(iso) + (exercises === "" ? "" : `. ${exercises[0]!.toUpperCase()}${exercises.slice(1)}.`);
     el.closest(".lesson-card")?.toggleAttribute("data-visited", iso !== undefined);

@@ -293,10 +293,11 @@ describe("the course map", () => {
   it("shows each lesson's exercise result from the progress store", async () => {
     await load("index.html");
     const label = (slug: string) => page.locator(`[data-progress-for="${slug}"]`).textContent();
-    expect(await label("05-shortest-arc")).toMatch(/Melax: 1 of 1\.$/u);
-    expect(await label("06-gimbal-lock")).toMatch(/Lock: 2 of 2\.$/u);
-    expect(await label("07-interpolation")).toMatch(/Short way: 2 of 2\.$/u);
-    expect(await label("08-conclusions")).toMatch(/: 1 of 1\.$/u);
+    // By the exercise's title, not its section's id.
+    expect(await label("05-shortest-arc")).toMatch(/\. The shortest arc from a to b: 1 of 1\.$/u);
+    expect(await label("06-gimbal-lock")).toMatch(/\. Gimbal lock or not: 2 of 2\.$/u);
+    expect(await label("07-interpolation")).toMatch(/\. Slerp's short way: 2 of 2\.$/u);
+    expect(await label("08-conclusions")).toMatch(/\. The mean of three rotations: 1 of 1\.$/u);
     expect(open.errors()).toEqual([]);
   });
 });

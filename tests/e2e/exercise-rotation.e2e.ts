@@ -197,9 +197,10 @@ describe("the rotation exercises of lessons 1, 3 and 4", () => {
     open.clear();
     await gotoSettled(page, "index.html");
     const expected: Record<string, string> = {
-      "01-complex-numbers": "Conclusion: 1 of 1.",
-      "03-rotation-quaternions": "Axis angle: 1 of 1.",
-      "04-rotating-vectors": "Composition: 1 of 1.",
+      // By the exercise's title, not its section's id ("Axis angle").
+      "01-complex-numbers": "Rotate a point by θ: 1 of 1.",
+      "03-rotation-quaternions": "The quaternion of an axis and an angle: 1 of 1.",
+      "04-rotating-vectors": "Where q2q1 sends p: 1 of 1.",
     };
     for (const [slug, label] of Object.entries(expected)) {
       const text = (await page.locator(`[data-progress-for="${slug}"]`).textContent()) ?? "";

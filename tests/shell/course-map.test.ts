@@ -1,5 +1,7 @@
 import { describe, expect, it } from "vitest";
+import { loadSite } from "../../src/content/site";
 import { exercisesLabel, visitedLabel, wishState } from "../../src/shell/course-map";
+import { exerciseTitle, exerciseTitlesIn } from "../../src/widgets/exercise-titles";
 import { emptyProgress } from "../../src/shell/progress";
 
 const visited = (...slugs: string[]) => ({
@@ -54,5 +56,34 @@ describe("the lesson cards' exercise results", () => {
     };
     expect(exercisesLabel("02-quaternion-algebra", progress)).toBe("exercise 1: 2 of 2");
     expect(exercisesLabel("01-complex-numbers", progress)).toBe("");
+  });
+
+  it("name each result by its exercise's title when the build gave one", () => {
+    const progress = {
+      ...emptyProgress(),
+      exercises: {
+        "03-rotation-quaternions/axis-angle": { score: 1, max: 1, at: "2026-12-14T10:00:00.000Z" },
+      },
+    };
+    const titles = { "axis-angle": "The quaternion of an axis and an angle" };
+    expect(exercisesLabel("03-rotation-quaternions", progress, titles)).toBe(
+      "The quaternion of an axis and an angle: 1 of 1",
+    );
+  });
+});
+
+describe("the exercises' titles, found in the lessons at build time", () => {
+  it("title every checked exercise of the course by its widget and kind, in its section", () => {
+    const site = loadSite(process.cwd());
+    const all = Object.fromEntries(site.lessons.map((l) => [l.slug, exerciseTitlesIn(l.doc.sections)]));
+    expect(all["02-quaternion-algebra"]).toEqual({ "exercise-1": "Exercise 1: q1 q2 and q2 q1" });
+    expect(all["03-rotation-quaternions"]).toEqual({
+      "axis-angle": "The quaternion of an axis and an angle",
+    });
+    expect(Object.values(all["06-gimbal-lock"] ?? {})).toEqual(["Gimbal lock or not"]);
+    // Every lesson with an exercise has its title: none falls back to a section id.
+    const count = Object.values(all).reduce((n, t) => n + Object.keys(t).length, 0);
+    expect(count).toBe(8);
+    expect(exerciseTitle("quat-calculator")).toBeUndefined();
   });
 });
