@@ -183,7 +183,7 @@ describe("embed.html?widget=NAME in a frame of the embed guide's height", () => 
             before = now;
             return same;
           },
-          { timeout: 15_000, intervals: [500] },
+          { timeout: 15_000, interval: 500 },
         )
         .toBe(true);
       expect(before, `${name} needs ${before}px`).toBeLessThanOrEqual(height);
