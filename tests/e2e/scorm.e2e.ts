@@ -473,7 +473,8 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     const map = await courseFrame(page, "index.html");
     await expect
       .poll(() => map.locator('[data-progress-for="02-quaternion-algebra"]').textContent())
-      .toContain("xercise 1: 2 of 2");
+      // "Exercise 1: 2 of 2", or with the exercise's own title after its number.
+      .toMatch(/Exercise 1(?:: [^:]+)?: 2 of 2/u);
     expect((await recorded(page)).raw).toBe("");
     expect(
       await lmsLog(page).then((l) => l.filter(([m, el]) => m === "LMSGetValue" && el === "cmi.suspend_data")),
