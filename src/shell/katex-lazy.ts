@@ -35,3 +35,29 @@ export async function renderTex(
     if (el.dataset.texTicket === ticket) el.textContent = fallback ?? tex;
   }
 }
+
+/**
+ * Prose with inline math, "Turning by $\theta$ multiplies by $e^{i\theta}$": the words as
+ * text, each $…$ typeset by KaTeX, so that a hint wraps like prose on a phone. Until KaTeX
+ * has loaded (and if it cannot), `el` shows `fallback`, the same in plain Unicode.
+ */
+export async function renderProse(el: HTMLElement, prose: string, fallback: string): Promise<void> {
+  el.textContent = fallback;
+  const ticket = String(Number(el.dataset.texTicket ?? "0") + 1);
+  el.dataset.texTicket = ticket;
+  let render: Render;
+  try {
+    render = await load();
+  } catch {
+    return;
+  }
+  if (el.dataset.texTicket !== ticket) return;
+  const parts = prose.split("$");
+  const nodes = parts.map((part, n) => {
+    if (n % 2 === 0) return document.createTextNode(part);
+    const span = document.createElement("span");
+    render(part, span, { displayMode: false, throwOnError: false, output: "htmlAndMathml" });
+    return span;
+  });
+  el.replaceChildren(...nodes);
+}

@@ -8,6 +8,7 @@
  * Every part gets two classes: `ex-<part>`, styled once in exercise.css, and the widget's own
  * `<prefix>-<part>` (ep-, er-, ei-), which its tests and its own stylesheet read.
  */
+import { renderProse } from "../shell/katex-lazy";
 import { recordExercise, read as readProgress } from "../shell/progress";
 import { WidgetElement } from "./base";
 
@@ -263,9 +264,17 @@ export class HintList<S extends HintStep> {
   }
 }
 
-/** A plain-text step: its title in bold, then its words. */
-export function plainStep(step: HintStep, li: HTMLLIElement): void {
+/** A step whose words carry inline math: `tex` is the same as `text`, with $…$ for KaTeX. */
+export interface TexStep extends HintStep {
+  readonly tex: string;
+}
+
+/** A typeset step: its title in bold, then its words with the math set by KaTeX (loaded when the first hint is shown). */
+export function texStep(step: TexStep, li: HTMLLIElement): void {
   const title = document.createElement("strong");
   title.textContent = `${step.title}. `;
-  li.append(title, step.text);
+  const body = document.createElement("span");
+  body.className = "ex-tex";
+  li.append(title, body);
+  void renderProse(body, step.tex, step.text);
 }

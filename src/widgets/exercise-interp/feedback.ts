@@ -1,7 +1,7 @@
 /**
  * What <exercise-interp> says: the question, the message on each verdict (one hint per
- * recognised mistake) and the hints, the last being the worked solution. Plain text with
- * Unicode math, so that nothing here needs KaTeX. Pure.
+ * recognised mistake) and the hints, the last being the worked solution. Messages are plain
+ * text with Unicode math; each hint also has a TeX form ($…$ inline), typeset when shown. Pure.
  */
 import { coarseText } from "../../math/answer";
 import type { Quat } from "../../math/quat";
@@ -136,6 +136,43 @@ export function message(v: Verdict, p: Problem, field: string): string {
 export interface Step {
   readonly title: string;
   readonly text: string;
+  /** The same as `text`, with its math between $…$ for KaTeX. */
+  readonly tex: string;
+}
+
+/* TeX of the shown numbers: the same four decimals, with TeX's minus. */
+
+function numTex(v: number, decimals = 4): string {
+  return num(v, decimals).replace("−", "-");
+}
+
+function tupleTex(c: readonly number[]): string {
+  return `\\left(${c.map((v) => numTex(v)).join(",\\ ")}\\right)`;
+}
+
+function quatTex(q: Quat): string {
+  return tupleTex([q.w, q.x, q.y, q.z]);
+}
+
+function vecTex(v: Vec3): string {
+  return tupleTex([v.x, v.y, v.z]);
+}
+
+function degTex(v: number): string {
+  return `${numTex(v, 1)}^\\circ`;
+}
+
+const T_TEX: Record<string, string> = {
+  "¼": "\\tfrac14",
+  "½": "\\tfrac12",
+  "¾": "\\tfrac34",
+  "⅓": "\\tfrac13",
+  "⅔": "\\tfrac23",
+};
+
+function tTex(t: number): string {
+  const shown = showT(t);
+  return T_TEX[shown] ?? shown;
 }
 
 /** The hints, one at a time; the last is the worked solution. */
@@ -148,36 +185,53 @@ export function hints(p: Problem): Step[] {
       const d = V.dot(ah, bh);
       const q = shortestArcAnswer(p);
       const theta = Math.atan2(V.length(c), d);
+      const thetaDeg = (theta * 180) / Math.PI;
       return [
-        { title: "Normalize first", text: `â = ${showVec(ah)}, b̂ = ${showVec(bh)}.` },
+        {
+          title: "Normalize first",
+          text: `â = ${showVec(ah)}, b̂ = ${showVec(bh)}.`,
+          tex: `$\\hat a = ${vecTex(ah)}$, $\\hat b = ${vecTex(bh)}$.`,
+        },
         {
           title: "Axis and angle",
-          text: `The axis is â × b̂ = ${showVec(c)}, normalized; cos θ = â·b̂ = ${num(d)}, so θ = ${deg((theta * 180) / Math.PI)}. Or Melax: s = √(2(1 + â·b̂)), q = (s/2, (â × b̂)/s).`,
+          text: `The axis is â × b̂ = ${showVec(c)}, normalized; cos θ = â·b̂ = ${num(d)}, so θ = ${deg(thetaDeg)}. Or Melax: s = √(2(1 + â·b̂)), q = (s/2, (â × b̂)/s).`,
+          tex: `The axis is $\\hat a \\times \\hat b = ${vecTex(c)}$, normalized; $\\cos\\theta = \\hat a\\cdot\\hat b = ${numTex(d)}$, so $\\theta = ${degTex(thetaDeg)}$. Or Melax: $s = \\sqrt{2(1 + \\hat a\\cdot\\hat b)}$, $q = \\left(\\tfrac{s}{2},\\ \\tfrac{\\hat a \\times \\hat b}{s}\\right)$.`,
         },
         {
           title: "Solution",
           text: `q = (cos θ/2, sin θ/2 · r̂) = ${showQuat(q)}. −q is the same rotation.`,
+          tex: `$q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat r\\right) = ${quatTex(q)}$. $-q$ is the same rotation.`,
         },
       ];
     }
     case "gimbal": {
       const a = gimbalAnswer(p);
+      const combination = a.combination === "difference" ? "yaw − roll" : "yaw + roll";
       return [
         {
           title: "When is it locked?",
           text: "Exactly when pitch is ±90°: the roll axis (the nose) then lies along the yaw axis.",
+          tex: "Exactly when pitch is $\\pm 90^\\circ$: the roll axis (the nose) then lies along the yaw axis.",
         },
         a.locked
           ? {
               title: "Which combination",
               text: "At pitch +90° roll turns the other way round the yaw axis: only yaw − roll matters. At −90° it is yaw + roll.",
+              tex: "At pitch $+90^\\circ$ roll turns the other way round the yaw axis: only $\\text{yaw} - \\text{roll}$ matters. At $-90^\\circ$ it is $\\text{yaw} + \\text{roll}$.",
             }
-          : { title: "How far", text: "The nearest lock is +90° or −90°: the distance is 90° − |pitch|." },
+          : {
+              title: "How far",
+              text: "The nearest lock is +90° or −90°: the distance is 90° − |pitch|.",
+              tex: "The nearest lock is $+90^\\circ$ or $-90^\\circ$: the distance is $90^\\circ - |\\text{pitch}|$.",
+            },
         {
           title: "Solution",
           text: a.locked
-            ? `Locked. ${a.combination === "difference" ? "yaw − roll" : "yaw + roll"} = ${deg(a.value)}; toEuler reads it back as yaw ${deg(a.value)}, roll 0°.`
+            ? `Locked. ${combination} = ${deg(a.value)}; toEuler reads it back as yaw ${deg(a.value)}, roll 0°.`
             : `Not locked. Pitch is ${deg(a.value)} from the nearest lock.`,
+          tex: a.locked
+            ? `Locked. $\\text{${combination.replace("−", "-")}} = ${degTex(a.value)}$; toEuler reads it back as yaw $${degTex(a.value)}$, roll $0^\\circ$.`
+            : `Not locked. Pitch is $${degTex(a.value)}$ from the nearest lock.`,
         },
       ];
     }
@@ -186,18 +240,22 @@ export function hints(p: Problem): Step[] {
       const a = shortWayAnswer(p);
       const d = dot(from, q);
       const alpha = Math.acos(Math.min(1, Math.abs(d)));
+      const alphaDeg = (alpha * 180) / Math.PI;
       return [
         {
           title: "Which end",
           text: `p·q = ${num(d)}. When it is negative, q is more than 90° away on the sphere and −q, the same rotation, is nearer.`,
+          tex: `$p\\cdot q = ${numTex(d)}$. When it is negative, $q$ is more than $90^\\circ$ away on the sphere and $-q$, the same rotation, is nearer.`,
         },
         {
           title: "slerp",
-          text: `With the near end q′, cos α = |p·q| = ${num(Math.abs(d))}, α = ${deg((alpha * 180) / Math.PI)}; slerp = sin((1 − t)α)/sin α · p + sin(tα)/sin α · q′.`,
+          text: `With the near end q′, cos α = |p·q| = ${num(Math.abs(d))}, α = ${deg(alphaDeg)}; slerp = sin((1 − t)α)/sin α · p + sin(tα)/sin α · q′.`,
+          tex: `With the near end $q'$, $\\cos\\alpha = |p\\cdot q| = ${numTex(Math.abs(d))}$, $\\alpha = ${degTex(alphaDeg)}$; $\\operatorname{slerp} = \\frac{\\sin((1 - t)\\alpha)}{\\sin\\alpha}\\, p + \\frac{\\sin(t\\alpha)}{\\sin\\alpha}\\, q'$.`,
         },
         {
           title: "Solution",
           text: `slerp heads for ${showQuat(a.end)} (${d < 0 ? "−q" : "q"}); at t = ${showT(p.t)} it is ${showQuat(a.at)}.`,
+          tex: `slerp heads for $${quatTex(a.end)}$ ($${d < 0 ? "-q" : "q"}$); at $t = ${tTex(p.t)}$ it is $${quatTex(a.at)}$.`,
         },
       ];
     }
@@ -207,12 +265,18 @@ export function hints(p: Problem): Step[] {
         {
           title: "Signs first",
           text: "q and −q are one rotation. Flip the members whose dot product with q1 is negative, so that all lie in one hemisphere.",
+          tex: "$q$ and $-q$ are one rotation. Flip the members whose dot product with $q_1$ is negative, so that all lie in one hemisphere.",
         },
         {
           title: "Then average",
           text: "For a tight cluster, the sum of the aligned members, normalized, is the mean; Markley's method (the top eigenvector of Σ q qᵀ) gives it without choosing signs.",
+          tex: "For a tight cluster, the sum of the aligned members, normalized, is the mean; Markley's method (the top eigenvector of $\\sum q\\, q^{\\mathsf T}$) gives it without choosing signs.",
         },
-        { title: "Solution", text: `The mean is ${showQuat(m)} (or its negative).` },
+        {
+          title: "Solution",
+          text: `The mean is ${showQuat(m)} (or its negative).`,
+          tex: `The mean is $${quatTex(m)}$ (or its negative).`,
+        },
       ];
     }
   }

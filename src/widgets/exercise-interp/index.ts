@@ -22,7 +22,7 @@ import {
   exerciseForm,
   messageClass,
   partClass,
-  plainStep,
+  texStep,
   showVerdict,
 } from "../exercise-kit";
 import { WIDGETS } from "../schema";
@@ -62,7 +62,7 @@ class ExerciseInterp extends ExerciseElement {
     prefix: P,
     solutionLabel: "Show the solution",
     steps: () => hints(this.problem),
-    item: plainStep,
+    item: texStep,
   });
   private shownKey: string | undefined;
   private builtKind: Kind | undefined;

@@ -6,7 +6,8 @@
  * "New numbers" draws a seeded variant (problems.ts), kept in the URL as `variant`; the
  * answer goes in the URL (`answer` or `vector`) once the student leaves the field or checks,
  * and a link with an answer is checked again on load. Each Check is recorded in the progress
- * store, keeping the best score. Everything is plain text: no KaTeX, nothing to prerender.
+ * store, keeping the best score. Messages are plain text; the hints are typeset with
+ * KaTeX, loaded when the first hint is shown.
  */
 import "../exercise.css";
 import "./exercise-rotation.css";
@@ -19,7 +20,7 @@ import {
   exerciseActions,
   exerciseForm,
   partClass,
-  plainStep,
+  texStep,
   showVerdict,
 } from "../exercise-kit";
 import type { AttrValue } from "../schema";
@@ -45,7 +46,7 @@ class ExerciseRotation extends ExerciseElement {
     prefix: P,
     solutionLabel: "Show the worked solution",
     steps: () => steps(this.problem),
-    item: plainStep,
+    item: texStep,
   });
   private shown: { kind: Kind; seed: number } | undefined;
   private problem: Problem = LESSON_PROBLEMS["complex-rotate"];

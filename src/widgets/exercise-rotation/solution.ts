@@ -14,8 +14,10 @@ import {
   eNeg,
   eQuat,
   eSub,
+  eToTex,
   eToText,
   eqMul,
+  eqToTex,
   eqToText,
   rational,
   sqrtOf,
@@ -283,6 +285,8 @@ function mistakeFeedback(p: Problem, m: Mistake): string {
 export interface Step {
   readonly title: string;
   readonly text: string;
+  /** The same as `text`, with its math between $…$ for KaTeX. */
+  readonly tex: string;
 }
 
 export function steps(p: Problem): Step[] {
@@ -296,26 +300,57 @@ export function steps(p: Problem): Step[] {
   }
 }
 
+/* TeX of the shown values, the same values as the text forms above. */
+
+function complexTex(re: Exact, im: Exact): string {
+  return eqToTex(eQuat(re, im, E0, E0));
+}
+
+function tupleTex(parts: readonly Exact[]): string {
+  return `\\left(${parts.map(eToTex).join(",\\ ")}\\right)`;
+}
+
+function qTupleTex(q: ExactQuat): string {
+  return tupleTex([q.w, q.x, q.y, q.z]);
+}
+
+function vecTex(v: { readonly x: number; readonly y: number; readonly z: number }): string {
+  return `\\left(${[v.x, v.y, v.z].map((c) => showNumber(c).tex).join(",\\ ")}\\right)`;
+}
+
+function degreesTex(d: number): string {
+  return `${d < 0 ? "-" : ""}${Math.abs(d)}^\\circ`;
+}
+
+function turnTex(t: Turn): string {
+  return `$${degreesTex(t.degrees)}$ about the $${t.axis}$ axis`;
+}
+
 function complexSteps(p: ComplexRotate): Step[] {
   const c = cosOf(p.degrees);
   const s = sinOf(p.degrees);
   const d = showDegrees(p.degrees);
+  const dt = degreesTex(p.degrees);
   const { re, im } = exactComplexAnswer(p);
+  const approx = `${fixed(rightAnswer(p)[0] ?? 0)} + ${fixed(rightAnswer(p)[1] ?? 0)}i`.replace(
+    /\+ −/gu,
+    "− ",
+  );
   return [
     {
       title: "Rotating is multiplying",
       text: `Turning by θ multiplies by the unit complex number e^(iθ) = cos θ + i sin θ. With θ = ${d} (degrees): cos ${d} = ${eToText(c)}, sin ${d} = ${eToText(s)}, so e^(iθ) = ${complexText(c, s)}.`,
+      tex: `Turning by $\\theta$ multiplies by the unit complex number $e^{i\\theta} = \\cos\\theta + i\\sin\\theta$. With $\\theta = ${dt}$ (degrees): $\\cos ${dt} = ${eToTex(c)}$, $\\sin ${dt} = ${eToTex(s)}$, so $e^{i\\theta} = ${complexTex(c, s)}$.`,
     },
     {
       title: "Multiply out",
       text: `(a + bi)(c + di) = (ac − bd) + (ad + bc)i with a = ${p.re}, b = ${p.im}, c = ${eToText(c)}, d = ${eToText(s)}.`,
+      tex: `$(a + bi)(c + di) = (ac - bd) + (ad + bc)i$ with $a = ${p.re}$, $b = ${p.im}$, $c = ${eToTex(c)}$, $d = ${eToTex(s)}$.`,
     },
     {
       title: "Worked solution",
-      text: `z·e^(iθ) = (${givenComplex(p)})(${complexText(c, s)}) = ${complexText(re, im)} ≈ ${fixed(rightAnswer(p)[0] ?? 0)} + ${fixed(rightAnswer(p)[1] ?? 0)}i.`.replace(
-        /\+ −/gu,
-        "− ",
-      ),
+      text: `z·e^(iθ) = (${givenComplex(p)})(${complexText(c, s)}) = ${complexText(re, im)} ≈ ${approx}.`,
+      tex: `$z\\,e^{i\\theta} = \\left(${complexTex(rational(p.re), rational(p.im))}\\right)\\left(${complexTex(c, s)}\\right) = ${complexTex(re, im)} \\approx ${approx.replace(/−/gu, "-")}$.`,
     },
   ];
 }
@@ -324,6 +359,11 @@ function complexSteps(p: ComplexRotate): Step[] {
 function lengthText(lengthSq: number, length: Exact): string {
   const simple = eToText(length);
   return simple === `√${lengthSq}` ? simple : `√${lengthSq} = ${simple}`;
+}
+
+function lengthTex(lengthSq: number, length: Exact): string {
+  const simple = eToTex(length);
+  return simple === `\\sqrt{${lengthSq}}` ? simple : `\\sqrt{${lengthSq}} = ${simple}`;
 }
 
 function axisAngleSteps(p: AxisAngleProblem): Step[] {
@@ -335,15 +375,23 @@ function axisAngleSteps(p: AxisAngleProblem): Step[] {
     lengthSq === 1
       ? `The axis r = ${axisText(p.axis)} already has length 1: r̂ = r.`
       : `Normalize the axis: |r| = ${lengthText(lengthSq, length)}, so r̂ = r/|r| = ${tuple(unit)}.`;
+  const normalizeTex =
+    lengthSq === 1
+      ? `The axis $r = ${vecTex(p.axis)}$ already has length 1: $\\hat r = r$.`
+      : `Normalize the axis: $|r| = ${lengthTex(lengthSq, length)}$, so $\\hat r = r/|r| = ${tupleTex(unit)}$.`;
+  const h = showDegrees(half);
+  const ht = degreesTex(half);
   return [
-    { title: "The unit axis", text: normalize },
+    { title: "The unit axis", text: normalize, tex: normalizeTex },
     {
       title: "Half the angle",
-      text: `q = (cos(θ/2), sin(θ/2) · r̂) with θ/2 = ${showDegrees(half)}: cos ${showDegrees(half)} = ${eToText(cosOf(half))}, sin ${showDegrees(half)} = ${eToText(sinOf(half))}.`,
+      text: `q = (cos(θ/2), sin(θ/2) · r̂) with θ/2 = ${h}: cos ${h} = ${eToText(cosOf(half))}, sin ${h} = ${eToText(sinOf(half))}.`,
+      tex: `$q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat r\\right)$ with $\\tfrac{\\theta}{2} = ${ht}$: $\\cos ${ht} = ${eToTex(cosOf(half))}$, $\\sin ${ht} = ${eToTex(sinOf(half))}$.`,
     },
     {
       title: "Worked solution",
       text: `q = ${qTuple(q)}, w first. −q = ${qTuple(minus)} is the same rotation and counts too.`,
+      tex: `$q = ${qTupleTex(q)}$, $w$ first. $-q = ${qTupleTex(minus)}$ is the same rotation and counts too.`,
     },
   ];
 }
@@ -357,14 +405,17 @@ function composeSteps(p: Compose): Step[] {
     {
       title: "The two quaternions",
       text: `q = (cos(θ/2), sin(θ/2) · axis): q1 = ${qTuple(q1)} (${turnText(p.q1)}), q2 = ${qTuple(q2)} (${turnText(p.q2)}).`,
+      tex: `$q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\cdot\\text{axis}\\right)$: $q_1 = ${qTupleTex(q1)}$ (${turnTex(p.q1)}), $q_2 = ${qTupleTex(q2)}$ (${turnTex(p.q2)}).`,
     },
     {
       title: "Right to left",
       text: `q2q1 applies q1 first: p′ = q2 (q1 p q1*) q2*. First q1 p q1* = ${showVec(after1)}.`,
+      tex: `$q_2 q_1$ applies $q_1$ first: $p' = q_2\\,(q_1\\, p\\, q_1^*)\\, q_2^*$. First $q_1\\, p\\, q_1^* = ${vecTex(after1)}$.`,
     },
     {
       title: "Worked solution",
       text: `Then q2 turns ${showVec(after1)} to ${showVec(after2)}. In one step: q2q1 = ${qTuple(exactComposite(p))}, and (q2q1) p (q2q1)* = ${showVec(after2)}.`,
+      tex: `Then $q_2$ turns $${vecTex(after1)}$ to $${vecTex(after2)}$. In one step: $q_2 q_1 = ${qTupleTex(exactComposite(p))}$, and $(q_2 q_1)\\, p\\, (q_2 q_1)^* = ${vecTex(after2)}$.`,
     },
   ];
 }
