@@ -52,7 +52,16 @@ function notFound(res: import("node:http").ServerResponse, why: string): void {
 }
 
 /** Serves `root` at `mount` (which must start and end with "/") on 127.0.0.1, on a free port. */
-export async function serveStatic(root: string, mount: string): Promise<StaticServer> {
+/**
+ * `cacheControl` is "no-store" unless given: every run must see the build just made. A test
+ * of the back/forward cache passes "no-cache" (revalidate each time), since Chromium keeps no
+ * "no-store" page in that cache.
+ */
+export async function serveStatic(
+  root: string,
+  mount: string,
+  cacheControl = "no-store",
+): Promise<StaticServer> {
   if (!mount.startsWith("/") || !mount.endsWith("/")) throw new Error(`mount must be /…/, got ${mount}`);
   const rootDir = normalize(root);
 
@@ -103,7 +112,7 @@ export async function serveStatic(root: string, mount: string): Promise<StaticSe
         "content-type": mimeType(file),
         "content-length": size,
         // Every run must see the build just made, never a cached one.
-        "cache-control": "no-store",
+        "cache-control": cacheControl,
         "x-content-type-options": "nosniff",
       });
       if (req.method === "HEAD") {
