@@ -27,12 +27,13 @@ import {
 } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
+import { chromium } from "playwright-core";
 import type { BrowserContext, Frame, Page } from "playwright-core";
-import { afterAll, beforeAll, describe, expect, it } from "vitest";
+import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { readZip } from "../../scripts/zip.mjs";
 import { decodeSuspendData, encodeSuspendData } from "../../src/lms/suspend-data";
 import { serveStatic, type StaticServer } from "./setup/server";
-import { getBrowser } from "./support/browser";
+import { getBrowser, LAUNCH_ARGS } from "./support/browser";
 
 const ROOT = resolve(import.meta.dirname, "../..");
 const ZIP = resolve(ROOT, process.env.E2E_SCORM_ZIP ?? "dist-scorm/rotations-in-3d.zip");
@@ -54,6 +55,8 @@ interface LaunchData {
 }
 
 let server: StaticServer | undefined;
+/** The unpacked package and the test LMS, as served. */
+let servedDir = "";
 let site = "";
 let launchData: LaunchData;
 let fileCount = 0;
@@ -64,6 +67,7 @@ beforeAll(() => {
     execFileSync("npm", ["run", "package:scorm"], { cwd: ROOT, stdio: "inherit", timeout: 300_000 });
   }
   const dir = mkdtempSync(join(tmpdir(), "scorm-lms-"));
+  servedDir = dir;
   for (const { name, data } of readZip(readFileSync(ZIP))) {
     const to = join(dir, "course", name);
     mkdirSync(dirname(to), { recursive: true });
@@ -734,22 +738,68 @@ describe("what the LMS records, played as Moodle by default", () => {
   });
 
   it("restored from the back/forward cache, the launch page connects again and goes on reporting", async () => {
-    const s = await openSession("", firstLaunch("s-bfcache"));
-    await courseFrame(s.page, "index.html");
-    const launchPage = launchFrame(s.page);
-    await launchPage.evaluate(() => {
-      window.dispatchEvent(new PageTransitionEvent("pagehide", { persisted: true }));
-      window.dispatchEvent(new PageTransitionEvent("pageshow", { persisted: true }));
+    // Playwright turns the back/forward cache off by default: a browser of its own with it on.
+    const browser = await chromium.launch({
+      executablePath: inject("chromePath"),
+      args: LAUNCH_ARGS,
+      ignoreDefaultArgs: ["--disable-back-forward-cache"],
+      timeout: 60_000,
     });
-    const log = await lmsLog(s.page);
-    expect(log.map(([m]) => m).filter((m) => m === "LMSInitialize" || m === "LMSFinish")).toEqual([
-      "LMSInitialize",
-      "LMSFinish",
-      "LMSInitialize",
-    ]);
-    await solveAndWait(s.page, await toLesson2(s.page));
-    expect((await recorded(s.page)).exit).toBe("suspend");
-    expect(s.problems).toEqual([]);
-    await s.context.close();
+    // Served again, cacheable: Chromium keeps no "no-store" page in the back/forward cache.
+    const cacheable = await serveStatic(servedDir, MOUNT, "no-cache");
+    const lms = cacheable.baseURL;
+    try {
+      // No request routing here: a page whose requests are intercepted is not cached.
+      const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+      const page = await context.newPage();
+      const problems: string[] = [];
+      page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+      page.on("request", (r) => {
+        if (!r.url().startsWith(lms) && r.url() !== "about:blank")
+          problems.push(`request outside the LMS: ${r.url()}`);
+      });
+      await page.addInitScript((cmi) => {
+        if (window === window.top) (window as unknown as { lmsStart: unknown }).lmsStart = cmi;
+      }, firstLaunch("s-bfcache"));
+      await page.goto(`${lms}host.html`);
+      await courseFrame(page, "index.html");
+      await page.evaluate(() => {
+        (window as unknown as { kept: boolean }).kept = true;
+      });
+      // Away to another page of the LMS, and back.
+      await page.goto(`${lms}course/imsmanifest.xml`);
+      await page.goBack({ waitUntil: "commit" });
+      await expect
+        .poll(() => page.evaluate(() => (window as unknown as { kept?: boolean }).kept === true), {
+          timeout: 10_000,
+        })
+        .toBe(true);
+      await expect
+        .poll(() =>
+          lmsLog(page).then((l) =>
+            l.map(([m]) => m).filter((m) => m === "LMSInitialize" || m === "LMSFinish"),
+          ),
+        )
+        .toEqual(["LMSInitialize", "LMSFinish", "LMSInitialize"]);
+      // Playwright loses track of frames restored from the cache: through the DOM instead.
+      // Another lesson in the course's frame: reported, and committed, to the new session.
+      await page.evaluate(() => {
+        const sco = (document.getElementById("sco") as HTMLIFrameElement).contentWindow!;
+        const course = (sco.document.getElementById("course-frame") as HTMLIFrameElement).contentWindow!;
+        course.location.href = new URL(
+          "lessons/02-quaternion-algebra.html#exercise-1",
+          course.location.href,
+        ).href;
+      });
+      await expect.poll(() => recorded(page).then((r) => r.lesson_location)).toBe(`${LESSON_2}#exercise-1`);
+      const log = await lmsLog(page);
+      const reinit = log.map(([m]) => m).lastIndexOf("LMSInitialize");
+      expect(log.slice(reinit).filter(([m]) => m === "LMSCommit").length).toBeGreaterThan(0);
+      expect(await recorded(page)).toMatchObject({ exit: "suspend", lesson_status: "incomplete" });
+      expect(problems).toEqual([]);
+    } finally {
+      await browser.close();
+      await cacheable.close();
+    }
   });
 });
