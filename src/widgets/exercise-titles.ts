@@ -10,6 +10,7 @@ const BY_KIND: Readonly<Record<string, Readonly<Record<string, string>>>> = {
     "complex-rotate": "Rotate a point by θ",
     "axis-angle": "The quaternion of an axis and an angle",
     compose: "Where q2q1 sends p",
+    cross: "The cross product a × b",
   },
   "exercise-interp": {
     "shortest-arc": "The shortest arc from a to b",

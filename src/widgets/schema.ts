@@ -115,14 +115,14 @@ export const WIDGETS = {
   "exercise-rotation": {
     title: "Exercise: a rotation, checked",
     description:
-      "A checked exercise: rotate a point by multiplying by a unit complex number (lesson 1), build the unit quaternion of an axis and an angle (lesson 3), or say where a composition of two rotations sends a vector (lesson 4). Type the answer, check it, and get a hint for each common mistake.",
+      "A checked exercise: rotate a point by multiplying by a unit complex number (lesson 1), build the unit quaternion of an axis and an angle (lesson 3), say where a composition of two rotations sends a vector (lesson 4), or compute a cross product (the review in lesson 2). Type the answer, check it, and get a hint for each common mistake.",
     needs3d: false,
     attributes: {
       kind: {
         type: "enum",
-        values: ["complex-rotate", "axis-angle", "compose"],
+        values: ["complex-rotate", "axis-angle", "compose", "cross"],
         default: "complex-rotate",
-        doc: "the exercise: rotate z = a + bi by θ (complex-rotate); the quaternion of θ about an axis (axis-angle); where q2q1 sends p (compose)",
+        doc: "the exercise: rotate z = a + bi by θ (complex-rotate); the quaternion of θ about an axis (axis-angle); where q2q1 sends p (compose); the cross product a × b (cross)",
       },
       variant: {
         type: "number",

@@ -44,6 +44,7 @@ function typed(p: Problem, value: readonly number[]): string {
       return `${d[0]} + ${d[1]}i`.replace("+ -", "- ");
     case "axis-angle":
     case "compose":
+    case "cross":
       return `(${d.join(", ")})`;
   }
 }
@@ -74,6 +75,23 @@ describe("the lessons' own problems", () => {
     expect(check(p, "(0, 0, 4)").verdict).toEqual({ kind: "scaled", factor: 4 });
   });
 
+  test("lesson 2's review: (1, 2, 0) × (0, 1, 3) = (6, −3, 1); b × a, the y sign, the pairwise products each have their hint", () => {
+    const p = LESSON_PROBLEMS.cross;
+    expect(answerText(p)).toBe("(6, −3, 1)");
+    expect(check(p, "(6, -3, 1)").verdict).toEqual({ kind: "correct" });
+    expect(check(p, "(6; −3; 1)").verdict).toEqual({ kind: "correct" });
+    expect(check(p, "(-6, 3, -1)").verdict).toEqual({ kind: "mistake", mistake: "reversed" });
+    expect(check(p, "(6, 3, 1)").verdict).toEqual({ kind: "mistake", mistake: "middle-sign" });
+    expect(check(p, "(0, 2, 0)").verdict).toEqual({ kind: "mistake", mistake: "componentwise" });
+    // |a × b|² = |a|²|b|² − (a·b)² = 5·10 − 4 = 46: a wrong length is said so.
+    const v = check(p, "(6, 3, 3)").verdict;
+    expect(v.kind).toBe("length");
+    if (v.kind === "length") expect(v.expected).toBeCloseTo(Math.sqrt(46), 12);
+    const texts = steps(p).map((s) => s.text);
+    expect(texts[1]).toContain("= 46");
+    expect(texts[2]).toContain("= (6, −3, 1)");
+  });
+
   test("every lesson problem tells all of its mistakes apart", () => {
     for (const kind of KINDS) expect(distinct(LESSON_PROBLEMS[kind])).toBe(true);
   });
@@ -88,7 +106,7 @@ describe("variants", () => {
     );
   });
 
-  test("every seed of every kind tells all of its mistakes apart (all 3 × 9999 variants)", () => {
+  test("every seed of every kind tells all of its mistakes apart (all 4 × 9999 variants)", () => {
     for (const kind of KINDS) {
       for (let seed = 1; seed <= MAX_VARIANT; seed++) {
         const p = drawn(kind, seed);
@@ -123,6 +141,13 @@ describe("the checker, over every kind and random variants", () => {
         } else if (p.kind === "axis-angle") {
           const q = eqToQuat(exactAxisAngle(p));
           exact = [q.w, q.x, q.y, q.z];
+        } else if (p.kind === "cross") {
+          // Integer vectors: the math's cross product is exact.
+          exact = [
+            p.a.y * p.b.z - p.a.z * p.b.y,
+            p.a.z * p.b.x - p.a.x * p.b.z,
+            p.a.x * p.b.y - p.a.y * p.b.x,
+          ];
         } else {
           const q = eqToQuat(exactComposite(p));
           const r = rotationOf(p);

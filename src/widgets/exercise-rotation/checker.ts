@@ -22,8 +22,8 @@ import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { conj, fromAxisAngle, mul, pure, quat, rotate, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
-import { length } from "../../math/vec3";
-import type { AxisAngleProblem, ComplexRotate, Compose, Problem, Turn } from "./problems";
+import { cross, length } from "../../math/vec3";
+import type { AxisAngleProblem, ComplexRotate, Compose, Cross, Problem, Turn } from "./problems";
 import { AXES, DEG } from "./problems";
 
 /*
@@ -49,13 +49,18 @@ export type Mistake =
   | "no-inverse"
   | "angle-sign"
   /* lesson 3, read from the typed text: cos(45) for cos(45°) */
-  | "radians";
+  | "radians"
+  /* lesson 2's review of the cross product */
+  | "reversed"
+  | "middle-sign"
+  | "componentwise";
 
 /** The mistakes each kind recognises, in the order they are tried. */
 export const MISTAKES: Readonly<Record<Problem["kind"], readonly Mistake[]>> = {
   "complex-rotate": ["wrong-way", "wrong-unit", "added", "swapped-parts"],
   "axis-angle": ["full-angle", "unnormalized", "xyzw", "conjugate"],
   compose: ["order", "no-inverse", "angle-sign"],
+  cross: ["reversed", "middle-sign", "componentwise"],
 };
 
 export type Answer = readonly number[];
@@ -88,7 +93,21 @@ export function rightAnswer(p: Problem): Answer {
       return ofQuat(rotationOf(p));
     case "compose":
       return ofVec(rotate(rotationOf(p), p.p));
+    case "cross":
+      return ofVec(cross(p.a, p.b));
   }
+}
+
+function crossMistakes(p: Cross): Candidate[] {
+  const c = cross(p.a, p.b);
+  return [
+    // b × a: the factors swapped, or the left hand used.
+    { mistake: "reversed", value: ofVec(cross(p.b, p.a)) },
+    // a1b3 − a3b1 for the y component: the pattern of x and z carried over, out of the cycle.
+    { mistake: "middle-sign", value: [c.x, -c.y, c.z] },
+    // The dot product's pairs, not summed: (a1b1, a2b2, a3b3).
+    { mistake: "componentwise", value: [p.a.x * p.b.x, p.a.y * p.b.y, p.a.z * p.b.z] },
+  ];
 }
 
 function complexMistakes(p: ComplexRotate): Candidate[] {
@@ -158,7 +177,9 @@ export function candidates(p: Problem): Candidate[] {
       ? complexMistakes(p)
       : p.kind === "axis-angle"
         ? axisAngleMistakes(p)
-        : composeMistakes(p);
+        : p.kind === "compose"
+          ? composeMistakes(p)
+          : crossMistakes(p);
   const right = rightAnswer(p);
   return all.filter((c) => apart(p, c.value, right, DISTINCT));
 }
@@ -235,6 +256,7 @@ export function readAnswer(p: Problem, text: string): TypedNumber[] {
     case "axis-angle":
       return readQuat(text);
     case "compose":
+    case "cross":
       return readVec3(text);
   }
 }

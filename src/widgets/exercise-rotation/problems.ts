@@ -12,8 +12,9 @@ import { mulberry32 as random } from "../../math/random";
 import type { Vec3 } from "../../math/vec3";
 import { vec3 } from "../../math/vec3";
 
-export type Kind = "complex-rotate" | "axis-angle" | "compose";
-export const KINDS: readonly Kind[] = ["complex-rotate", "axis-angle", "compose"];
+export type Kind = "complex-rotate" | "axis-angle" | "compose" | "cross";
+/** Appended, never reordered: a kind's place seeds its variants. */
+export const KINDS: readonly Kind[] = ["complex-rotate", "axis-angle", "compose", "cross"];
 
 /** The largest seed "New numbers" draws and the URL accepts: four digits are easy to read out. */
 export const MAX_VARIANT = 9999;
@@ -49,7 +50,14 @@ export interface Compose {
   readonly p: Vec3;
 }
 
-export type Problem = ComplexRotate | AxisAngleProblem | Compose;
+/** Lesson 2's review: the cross product a × b of two integer vectors. */
+export interface Cross {
+  readonly kind: "cross";
+  readonly a: Vec3;
+  readonly b: Vec3;
+}
+
+export type Problem = ComplexRotate | AxisAngleProblem | Compose | Cross;
 
 export const AXES: Readonly<Record<AxisName, Vec3>> = {
   x: vec3(1, 0, 0),
@@ -67,6 +75,8 @@ export const LESSON_PROBLEMS: Readonly<Record<Kind, Problem>> = {
     q2: { axis: "x", degrees: 90 },
     p: vec3(1, 0, 0),
   },
+  // The review's worked example is x × (1, 1, 0) = z: this one has every component non-zero.
+  cross: { kind: "cross", a: vec3(1, 2, 0), b: vec3(0, 1, 3) },
 };
 
 export const DEG = Math.PI / 180;
@@ -144,8 +154,15 @@ function draw(kind: Kind, next: () => number): Problem {
         p: withSigns(next, pick(next, POINTS)),
       };
     }
+    case "cross": {
+      const v = (): Vec3 => vec3(pick(next, DIGITS), pick(next, DIGITS), pick(next, DIGITS));
+      return { kind, a: v(), b: v() };
+    }
   }
 }
+
+/** Components of the cross-product exercise: small, so that the products are done in one's head. */
+const DIGITS = [-3, -2, -1, 0, 1, 2, 3];
 
 /** Draws are retried until every mistake is told apart; this many always suffice in practice (a test sweeps every seed). */
 const MAX_DRAWS = 200;

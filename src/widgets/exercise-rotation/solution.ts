@@ -26,8 +26,9 @@ import { coarseText } from "../../math/answer";
 import { showNumber } from "../quat-calculator/readout";
 import type { Mistake, Verdict } from "./checker";
 import { rightAnswer, rotationOf, turnQuat } from "./checker";
-import type { AxisAngleProblem, ComplexRotate, Compose, Problem, Turn } from "./problems";
+import type { AxisAngleProblem, ComplexRotate, Compose, Cross, Problem, Turn } from "./problems";
 import { rotate } from "../../math/quat";
+import { cross, dot } from "../../math/vec3";
 
 /* ---------------------------------------------------------------- exact values */
 
@@ -140,7 +141,8 @@ export function answerText(p: Problem): string {
     }
     case "axis-angle":
       return qTuple(exactAxisAngle(p));
-    case "compose": {
+    case "compose":
+    case "cross": {
       const [x, y, z] = rightAnswer(p) as [number, number, number];
       return showVec({ x, y, z });
     }
@@ -174,6 +176,8 @@ function questionText(p: Problem): string {
       return `Build the unit quaternion q for a rotation by θ = ${showDegrees(p.degrees)} about the axis r = ${axisText(p.axis)}. Type q = (w, x, y, z), w first, or w + xi + yj + zk.`;
     case "compose":
       return `q1 is the rotation by ${turnText(p.q1)}, q2 the rotation by ${turnText(p.q2)}. Where does the composite q2q1 send p = ${showVec(p.p)}? Type the vector (x, y, z).`;
+    case "cross":
+      return `a = ${showVec(p.a)} and b = ${showVec(p.b)}. Compute the cross product a × b. Type the vector (x, y, z).`;
   }
 }
 
@@ -185,6 +189,7 @@ export function placeholder(p: Problem): string {
     case "axis-angle":
       return "(w, x, y, z) or w + xi + yj + zk";
     case "compose":
+    case "cross":
       return "(x, y, z)";
   }
 }
@@ -197,6 +202,8 @@ export function answerLabel(p: Problem): string {
       return "q =";
     case "compose":
       return "p′ =";
+    case "cross":
+      return "a × b =";
   }
 }
 
@@ -206,6 +213,7 @@ const PART_NAMES: Readonly<Record<Problem["kind"], readonly string[]>> = {
   "complex-rotate": ["real part", "imaginary part"],
   "axis-angle": ["w (the real part)", "x (the i part)", "y (the j part)", "z (the k part)"],
   compose: ["x component", "y component", "z component"],
+  cross: ["x component", "y component", "z component"],
 };
 
 function fixed(v: number): string {
@@ -246,6 +254,8 @@ function lengthFeedback(p: Problem, got: number, expected: number): string {
       return `Your q has length ${fixed(got)}: a rotation quaternion has length 1. Check cos²(θ/2) + sin²(θ/2)|r̂|² = 1 — is the axis normalized?`;
     case "compose":
       return `Your vector has length ${fixed(got)}, but p has length ${fixed(expected)}: a rotation keeps lengths.`;
+    case "cross":
+      return `Your vector has length ${fixed(got)}, but |a × b| = |a| |b| sin θ = ${fixed(expected)}, the area of the parallelogram of a and b. Check each component: a × b = (a₂b₃ − a₃b₂, a₃b₁ − a₁b₃, a₁b₂ − a₂b₁).`;
   }
 }
 
@@ -275,6 +285,12 @@ function mistakeFeedback(p: Problem, m: Mistake): string {
       return "This is where q1q2 sends p: the wrong order. q2q1 applies q1 first, then q2 — read the product from right to left.";
     case "no-inverse":
       return "This is the vector part of q p alone. The rotated vector is q p q*: without the q* on the right the result is not even a pure quaternion.";
+    case "reversed":
+      return "This is b × a = −(a × b): the factors are the other way round. Right hand: the fingers turn from a to b, the thumb points along a × b; swap a and b and it points the other way.";
+    case "middle-sign":
+      return "The y component has the wrong sign: it is a₃b₁ − a₁b₃, not a₁b₃ − a₃b₁. Each component follows the cycle x → y → z → x: the x component is a₂b₃ − a₃b₂, the y component a₃b₁ − a₁b₃, the z component a₁b₂ − a₂b₁.";
+    case "componentwise":
+      return "This multiplies the components pair by pair, (a₁b₁, a₂b₂, a₃b₃): those are the terms of the dot product a·b, which sums them to one number. The cross product pairs each component with the other two: (a₂b₃ − a₃b₂, a₃b₁ − a₁b₃, a₁b₂ − a₂b₁).";
     case "angle-sign":
       return "An angle has the wrong sign: this turns at least one of the two rotations the other way. A rotation by +θ about an axis is (cos(θ/2), +sin(θ/2) · axis), counterclockwise seen from the tip of the axis.";
   }
@@ -297,6 +313,8 @@ export function steps(p: Problem): Step[] {
       return axisAngleSteps(p);
     case "compose":
       return composeSteps(p);
+    case "cross":
+      return crossSteps(p);
   }
 }
 
@@ -418,4 +436,38 @@ function composeSteps(p: Compose): Step[] {
       tex: `Then $q_2$ turns $${vecTex(after1)}$ to $${vecTex(after2)}$. In one step: $q_2 q_1 = ${qTupleTex(exactComposite(p))}$, and $(q_2 q_1)\\, p\\, (q_2 q_1)^* = ${vecTex(after2)}$.`,
     },
   ];
+}
+
+function crossSteps(p: Cross): Step[] {
+  const { a, b } = p;
+  const c = cross(a, b);
+  const d = dot(a, b);
+  const lengths = `|a| = √${dot(a, a)}, |b| = √${dot(b, b)}`;
+  const lengthsTex = `$|a| = \\sqrt{${dot(a, a)}}$, $|b| = \\sqrt{${dot(b, b)}}$`;
+  const area = dot(a, a) * dot(b, b) - d * d;
+  return [
+    {
+      title: "Component by component",
+      text: `a × b = (a₂b₃ − a₃b₂, a₃b₁ − a₁b₃, a₁b₂ − a₂b₁), with a = ${showVec(a)} and b = ${showVec(b)}: each component is made of the other two, in the cycle x → y → z → x.`,
+      tex: `$a \\times b = (a_2 b_3 - a_3 b_2,\\ a_3 b_1 - a_1 b_3,\\ a_1 b_2 - a_2 b_1)$, with $a = ${vecTex(a)}$ and $b = ${vecTex(b)}$: each component is made of the other two, in the cycle $x \\to y \\to z \\to x$.`,
+    },
+    {
+      title: "Check it",
+      text: `a × b is perpendicular to a and to b, so (a × b)·a = (a × b)·b = 0. Its length is |a| |b| sin θ: with a·b = ${d} = |a| |b| cos θ and ${lengths}, |a × b|² = |a|²|b|² − (a·b)² = ${area}. Its direction is the right hand's thumb, the fingers turning from a to b.`,
+      tex: `$a \\times b$ is perpendicular to $a$ and to $b$, so $(a \\times b)\\cdot a = (a \\times b)\\cdot b = 0$. Its length is $|a|\\,|b| \\sin\\theta$: with $a \\cdot b = ${d} = |a|\\,|b| \\cos\\theta$ and ${lengthsTex}, $|a \\times b|^2 = |a|^2 |b|^2 - (a \\cdot b)^2 = ${area}$. Its direction is the right hand's thumb, the fingers turning from $a$ to $b$.`,
+    },
+    {
+      title: "Worked solution",
+      text: `a × b = (${a.y}·${b.z} − ${a.z}·${b.y}, ${a.z}·${b.x} − ${a.x}·${b.z}, ${a.x}·${b.y} − ${a.y}·${b.x}) = ${showVec(c)}, and b × a = −(a × b).`.replace(
+        /-/gu,
+        "−",
+      ),
+      tex: `$a \\times b = (${a.y}\\cdot${paren(b.z)} - ${paren(a.z)}\\cdot${paren(b.y)},\\ ${a.z}\\cdot${paren(b.x)} - ${paren(a.x)}\\cdot${paren(b.z)},\\ ${a.x}\\cdot${paren(b.y)} - ${paren(a.y)}\\cdot${paren(b.x)}) = ${vecTex(c)}$, and $b \\times a = -(a \\times b)$.`,
+    },
+  ];
+}
+
+/** A negative factor in brackets, as in 2·(−3). */
+function paren(v: number): string {
+  return v < 0 ? `(${v})` : String(v);
 }
