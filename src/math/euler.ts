@@ -2,7 +2,10 @@
  * Yaw–pitch–roll, in radians: yaw about Y (up), pitch about X, roll about Z (the nose),
  * intrinsic, so q = qYaw · qPitch · qRoll. This is three.js's order 'YXZ', and a gimbal
  * whose outermost ring is yaw. With the aeroplane of the 3D lessons (nose along +Z,
- * wings along X, up along Y) the angles mean what a pilot means.
+ * wings along X, up along Y) they turn about a pilot's axes, but are right-handed about
+ * them, which is not a pilot's sign for all three: a positive pitch lowers the nose and a
+ * positive yaw turns it to the left (+X), where a pilot's positive pitch raises the nose
+ * and positive yaw turns it right; a positive roll dips the right wing, as a pilot's does.
  */
 import type { Quat } from "./quat";
 import { conj, mul, quat } from "./quat";

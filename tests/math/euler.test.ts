@@ -31,13 +31,14 @@ describe("yaw–pitch–roll (intrinsic Y, X, Z)", () => {
     );
   });
 
-  it("means what a pilot means for a nose along +Z, wings along X and up along Y", () => {
+  it("turns about a pilot's axes for a nose along +Z, wings along X and up along Y, right-handed", () => {
     // Yaw turns the nose to the left (towards +X when seen from above, right-handed about up).
     expectClose(Q.rotate(fromEuler({ yaw: 90 * deg, pitch: 0, roll: 0 }), V.Z_AXIS), V.X_AXIS, 1e-15);
     // Pitch about X turns the nose from +Z towards −Y: a positive pitch is nose down.
     expectClose(Q.rotate(fromEuler({ yaw: 0, pitch: 90 * deg, roll: 0 }), V.Z_AXIS), V.neg(V.Y_AXIS), 1e-15);
-    // Roll leaves the nose where it is.
+    // Roll leaves the nose where it is, and a positive roll lifts the left wing (+X) up: right wing down.
     expectClose(Q.rotate(fromEuler({ yaw: 0, pitch: 0, roll: 1 }), V.Z_AXIS), V.Z_AXIS, 1e-15);
+    expectClose(Q.rotate(fromEuler({ yaw: 0, pitch: 0, roll: 90 * deg }), V.X_AXIS), V.Y_AXIS, 1e-15);
   });
 
   it("fromEuler(toEuler(q)) = ±q for random rotations", () => {
