@@ -791,7 +791,10 @@ describe("what the LMS records, played as Moodle by default", () => {
           course.location.href,
         ).href;
       });
-      await expect.poll(() => recorded(page).then((r) => r.lesson_location)).toBe(`${LESSON_2}#exercise-1`);
+      // A lesson page loads as slowly as courseFrame allows for.
+      await expect
+        .poll(() => recorded(page).then((r) => r.lesson_location), { timeout: 15_000 })
+        .toBe(`${LESSON_2}#exercise-1`);
       const log = await lmsLog(page);
       const reinit = log.map(([m]) => m).lastIndexOf("LMSInitialize");
       expect(log.slice(reinit).filter(([m]) => m === "LMSCommit").length).toBeGreaterThan(0);
