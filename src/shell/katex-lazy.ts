@@ -53,6 +53,15 @@ export async function renderProse(el: HTMLElement, prose: string, fallback: stri
   }
   if (el.dataset.texTicket !== ticket) return;
   const parts = prose.split("$");
+  // The "." or "," after a formula is set inside it: a line break could otherwise fall
+  // between KaTeX's box and the stop, and leave the stop alone at the start of a line.
+  for (let n = 2; n < parts.length; n += 2) {
+    const stop = /^[.,]/u.exec(parts[n] ?? "");
+    if (stop) {
+      parts[n - 1] = `${parts[n - 1] ?? ""}${stop[0]}`;
+      parts[n] = (parts[n] ?? "").slice(1);
+    }
+  }
   const nodes = parts.map((part, n) => {
     if (n % 2 === 0) return document.createTextNode(part);
     const span = document.createElement("span");
