@@ -139,7 +139,7 @@ export const WIDGETS = {
       vector: {
         type: "vec3",
         default: "0,0,0",
-        doc: "the answer typed for compose, x,y,z, checked on load (0,0,0: none yet)",
+        doc: "the answer typed for compose or cross, x,y,z, checked on load (0,0,0: none yet)",
       },
     },
   },

@@ -57,6 +57,14 @@ const LESSONS: readonly Lesson[] = [
     exercise: "04-rotating-vectors/composition",
     attr: "vector",
   },
+  {
+    kind: "cross",
+    path: "lessons/02-quaternion-algebra.html",
+    id: "exercise-cross",
+    section: "dot-cross",
+    exercise: "02-quaternion-algebra/dot-cross",
+    attr: "vector",
+  },
 ];
 
 /** An answer as a student types it: four decimals, in the kind's own syntax. */
@@ -96,7 +104,7 @@ async function answer(page: Page, l: Lesson, text: string): Promise<string> {
 const param = (page: Page, key: string) =>
   page.evaluate((k) => new URLSearchParams(location.search).get(k), key);
 
-describe("the rotation exercises of lessons 1, 3 and 4", () => {
+describe("the rotation exercises of lessons 1, 3 and 4, and lesson 2's cross product", () => {
   for (const l of LESSONS) {
     it(`${l.path}: each mistake its hint, bad input kept, the right answer recorded, the URL restored`, async () => {
       const page = open.page;
@@ -107,9 +115,11 @@ describe("the rotation exercises of lessons 1, 3 and 4", () => {
       expect(await widget(page, l).locator(".er-given").textContent()).toContain(
         l.kind === "compose"
           ? "p = (1,\u00a00,\u00a00)"
-          : l.kind === "axis-angle"
-            ? "r = (1,\u00a01,\u00a00)"
-            : "z = 1 + 2i",
+          : l.kind === "cross"
+            ? "a = (1,\u00a02,\u00a00) and b = (0,\u00a01,\u00a03)"
+            : l.kind === "axis-angle"
+              ? "r = (1,\u00a01,\u00a00)"
+              : "z = 1 + 2i",
       );
 
       // Every mistake this problem recognises, typed to four decimals: its own hint, 0 of 1.
@@ -136,6 +146,13 @@ describe("the rotation exercises of lessons 1, 3 and 4", () => {
             ),
           ),
         ).toMatch(/^Right, with a note: this is −q/u);
+        // Rounded too far: said so, not blamed on the axis; cos(45) in radians: said so.
+        expect(await answer(page, l, "0.71, 0.5, 0.5, 0")).toBe("Right to 2 decimals: give 3.");
+        expect(await answer(page, l, "0,707; 0,5; 0,5; 0")).toMatch(/^Right: q = /u);
+        expect(await answer(page, l, "(cos(45), sin(45)/√2, sin(45)/√2, 0)")).toMatch(
+          /^This reads cos and sin in radians/u,
+        );
+        expect(await answer(page, l, "(cos(45º), ½√2·sin(45º), ½√2·sin(45º), 0)")).toMatch(/^Right: q = /u);
       }
 
       // The right answer, in its exact form: success, 1 of 1 in the store, and in the URL.
@@ -148,7 +165,7 @@ describe("the rotation exercises of lessons 1, 3 and 4", () => {
       await expect.poll(() => param(page, `${l.id}.${l.attr}`), { timeout: 5000 }).toBe(right);
 
       // Bad input: a message in words at the place of the fault; the text, the URL and the best score kept.
-      const bad = l.kind === "compose" ? "(0, 0, 1q)" : "1 + 2q";
+      const bad = l.attr === "vector" ? "(0, 0, 1q)" : "1 + 2q";
       expect(await answer(page, l, bad)).toMatch(/^I cannot read this: /u);
       expect(await input(page, l).inputValue()).toBe(bad);
       expect(await input(page, l).getAttribute("aria-invalid")).toBe("true");
@@ -201,6 +218,7 @@ describe("the rotation exercises of lessons 1, 3 and 4", () => {
       "01-complex-numbers": "Rotate a point by θ: 1 of 1.",
       "03-rotation-quaternions": "The quaternion of an axis and an angle: 1 of 1.",
       "04-rotating-vectors": "Where q2q1 sends p: 1 of 1.",
+      "02-quaternion-algebra": "The cross product a × b: 1 of 1.",
     };
     for (const [slug, label] of Object.entries(expected)) {
       const text = (await page.locator(`[data-progress-for="${slug}"]`).textContent()) ?? "";

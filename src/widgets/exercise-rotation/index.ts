@@ -32,7 +32,7 @@ import { KINDS, LESSON_PROBLEMS, MAX_VARIANT, nextSeed, variant } from "./proble
 import { answerLabel, feedback, placeholder, question, steps } from "./solution";
 
 const SPEC = WIDGETS["exercise-rotation"].attributes;
-/** The answer attributes' "nothing typed" values: 0 is never a rotated point or a rotation quaternion, (0, 0, 0) never a rotated non-zero p. */
+/** The answer attributes' "nothing typed" values: 0 is never a rotated point or a rotation quaternion, (0, 0, 0) never a rotated non-zero p, nor a × b here (a and b are never parallel: b × a would be no mistake). */
 const NO_ANSWER = SPEC.answer.default;
 const NO_VECTOR = SPEC.vector.default;
 const P = "er";
@@ -66,7 +66,7 @@ class ExerciseRotation extends ExerciseElement {
 
   /** The attribute this kind's answer is kept in. */
   private get answerAttr(): "answer" | "vector" {
-    return this.kind === "compose" ? "vector" : "answer";
+    return this.kind === "compose" || this.kind === "cross" ? "vector" : "answer";
   }
 
   protected setup(): void {
