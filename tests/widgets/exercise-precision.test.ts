@@ -6,7 +6,7 @@
  */
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
-import { mul, neg } from "../../src/math/quat";
+import { dot, mul, neg, normalize, quat } from "../../src/math/quat";
 import type { Quat } from "../../src/math/quat";
 import { checkExercise, checkOne, expansion, sumTerms } from "../../src/widgets/exercise-product/checker";
 import { MAX_VARIANT as PRODUCT_VARIANTS, variant } from "../../src/widgets/exercise-product/variants";
@@ -200,6 +200,24 @@ describe("the exercises of lessons 5 to 8 (exercise-interp)", () => {
             const v = checkQuatAnswers(p, texts).fields[p.kind === "short-way" ? "a2" : "a1"];
             expect(v).toEqual({ kind: "mistake", id: m.id });
           }
+        }),
+        { numRuns: RUNS },
+      );
+    });
+
+    test(`average: the mean by hand (signs aligned with q1, summed, normalized), to ${d} decimals, is right too`, () => {
+      fc.assert(
+        fc.property(seeds, (seed) => {
+          const p = problemFor("average", seed) as Extract<InterpProblem, { kind: "average" }>;
+          const q1 = p.qs[0];
+          const sum = p.qs.reduce(
+            (acc, q) => {
+              const r = dot(q, q1) < 0 ? neg(q) : q;
+              return quat(acc.w + r.w, acc.x + r.x, acc.y + r.y, acc.z + r.z);
+            },
+            quat(0, 0, 0, 0),
+          );
+          expect(checkQuatAnswers(p, { a1: tuple(four(normalize(sum)), d) }).score).toBe(1);
         }),
         { numRuns: RUNS },
       );

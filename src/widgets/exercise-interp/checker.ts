@@ -9,7 +9,7 @@ import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { dot, neg, norm, quat } from "../../math/quat";
 import type { GimbalProblem, Problem, QuatMistake } from "./problems";
-import { candidates, gimbalAnswer, proportional, shortWayAnswer, unitPair } from "./problems";
+import { alignedMean, candidates, gimbalAnswer, proportional, shortWayAnswer, unitPair } from "./problems";
 
 export type GimbalMistake =
   /** It is locked (pitch ±90°), and the answer says it is not. */
@@ -109,12 +109,15 @@ function coarse(a: Agreement): Verdict | undefined {
     : undefined;
 }
 
-/** One typed quaternion against the candidates: right (±), roughly right, a known mistake (±), unnormalized, or wrong. */
-function judge(t: Typed, list: ReturnType<typeof candidates>): Verdict {
+/**
+ * One typed quaternion against the candidates: right (±), roughly right, a known mistake
+ * (±), unnormalized, or wrong. `also` are other forms of the right answer (the mean by hand).
+ */
+function judge(t: Typed, list: ReturnType<typeof candidates>, also: readonly Quat[] = []): Verdict {
   const [right, ...mistakes] = list;
   if (!right) return { kind: "wrong" };
-  if (is(t, right.value)) return { kind: "right" };
-  if (is(t, neg(right.value))) return { kind: "right", note: "negated" };
+  if (is(t, right.value) || also.some((q) => is(t, q))) return { kind: "right" };
+  if (is(t, neg(right.value)) || also.some((q) => is(t, neg(q)))) return { kind: "right", note: "negated" };
   for (const m of mistakes) {
     if (isSignFree(t, m.value)) return { kind: "mistake", id: m.id as Exclude<QuatMistake, "right"> };
   }
@@ -134,7 +137,8 @@ export function checkQuatAnswers(
 ): Result {
   if (p.kind !== "short-way") {
     const one = read(texts.a1);
-    const verdict = "verdict" in one ? one.verdict : judge(one, candidates(p));
+    const also = p.kind === "average" ? [alignedMean(p)] : [];
+    const verdict = "verdict" in one ? one.verdict : judge(one, candidates(p), also);
     return {
       fields: { a1: verdict },
       score: verdict.kind === "right" ? 1 : 0,

@@ -158,6 +158,24 @@ export function averageAnswer(p: AverageProblem): Quat {
   return markleyMean(p.qs);
 }
 
+/**
+ * The mean the way by hand, as the hints teach it: the members' signs made to agree with
+ * Markley's mean, summed and normalized. Within MARGIN / 5 of Markley's for every variant
+ * (see `usable`), yet not the same to four decimals: the checker accepts both.
+ */
+export function alignedMean(p: AverageProblem): Quat {
+  const m = averageAnswer(p);
+  return normalize(
+    p.qs.reduce(
+      (acc, q) => {
+        const r = dot(q, m) < 0 ? neg(q) : q;
+        return quat(acc.w + r.w, acc.x + r.x, acc.y + r.y, acc.z + r.z);
+      },
+      quat(0, 0, 0, 0),
+    ),
+  );
+}
+
 /* ---------------------------------------------------------------- drawing */
 
 function drawShortestArc(next: () => number): ShortestArcProblem {
@@ -358,19 +376,10 @@ export function usable(p: Problem): boolean {
       const c = candidates(p);
       const m = c[0]!.value;
       // Aligning the signs, summing and normalizing (the way by hand) must give Markley's
-      // mean to within the tolerance, else the hand method would be marked wrong.
-      const aligned = normalize(
-        p.qs.reduce(
-          (acc, q) => {
-            const r = dot(q, m) < 0 ? neg(q) : q;
-            return quat(acc.w + r.w, acc.x + r.x, acc.y + r.y, acc.z + r.z);
-          },
-          quat(0, 0, 0, 0),
-        ),
-      );
+      // mean closely, so that both are one answer and no mistake lies between them.
       return (
         c.length === 3 &&
-        signFreeDistance(aligned, m) < MARGIN / 5 &&
+        signFreeDistance(alignedMean(p), m) < MARGIN / 5 &&
         apartQuats(c) &&
         !proportional(c[1]!.value, m)
       );
