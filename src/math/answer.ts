@@ -159,7 +159,7 @@ export function coarseText(a: {
 }): string {
   const plural = (n: number): string => `${n} decimal${n === 1 ? "" : "s"}`;
   return a.cutOff
-    ? `Right to ${plural(a.decimals)}, not to the ${plural(a.typed)} typed: round the last one rather than cut it off.`
+    ? `Right to ${plural(a.decimals)}, not to the ${plural(a.typed)} typed: keep more digits while working, and round the last one, not cut it off.`
     : `Right to ${plural(a.decimals)}: give ${NEEDED_DECIMALS}.`;
 }
 

@@ -94,7 +94,10 @@ describe("right to the precision typed, within FLOOR and CEILING", () => {
     // √2/4 = 0.35355…: 0.353 is right to 2 decimals only.
     const c = compare([readNumber("0.353")], [S2 / 2]);
     expect(c).toEqual({ kind: "coarse", decimals: 2, typed: 3, cutOff: true, component: 0 });
-    if (c.kind === "coarse") expect(coarseText(c)).toMatch(/not to the 3 decimals typed: round/u);
+    if (c.kind === "coarse")
+      expect(coarseText(c)).toMatch(
+        /not to the 3 decimals typed: keep more digits.*round the last one, not cut it off/u,
+      );
   });
 
   test("a whole number is held to CEILING, like 0.000", () => {
