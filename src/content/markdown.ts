@@ -12,7 +12,9 @@ import katex from "katex";
 import MarkdownIt from "markdown-it";
 import type { StateBlock, StateInline, Token } from "markdown-it";
 import { parse as parseYaml } from "yaml";
-import { PRERENDER } from "../widgets/prerender";
+import { PRERENDER, PRERENDER_HINTS } from "../widgets/prerender";
+import type { HintsTex } from "../widgets/prerender";
+import { splitProse } from "../shell/katex-lazy";
 import { isWidgetName, parseAttr, WIDGETS } from "../widgets/schema";
 import type { AttrSpec, WidgetSpec } from "../widgets/schema";
 
@@ -481,9 +483,26 @@ function checkWidgets(html: string, env: Env, line: number): string {
         const tex = prerender(attrs);
         readout = `<div class="widget-prerendered" data-tex="${escapeHtml(tex)}" aria-hidden="true">${typeset(tex, true, env.file, tagLine)}</div>`;
       }
+      const hints = PRERENDER_HINTS[name as keyof typeof WIDGETS];
+      if (hints) readout += hintsHtml(hints(attrs), env.file, tagLine);
       return `<${name}${idAttr}${attrText}>${fallback(spec)}${readout}`;
     },
   );
+}
+
+/** A checked exercise's hints for its starting problem, typeset, hidden until the widget shows one. */
+function hintsHtml(hints: HintsTex, file: string, line: number): string {
+  const steps = hints.steps.map((tex) => {
+    const html =
+      hints.mode === "display"
+        ? typeset(tex, true, file, line)
+        : splitProse(tex)
+            .map((part) => (part.math ? typeset(part.text, false, file, line) : escapeHtml(part.text)))
+            .join("");
+    // "$" as a character reference: no formula delimiter is left in the page's text.
+    return `<div data-tex="${escapeHtml(tex).replace(/\$/gu, "&#36;")}">${html}</div>`;
+  });
+  return `<div class="widget-prerendered-hints" hidden>${steps.join("")}</div>`;
 }
 
 /** What a reader gets before the widget's script runs, or without it. */

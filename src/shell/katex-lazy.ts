@@ -36,22 +36,8 @@ export async function renderTex(
   }
 }
 
-/**
- * Prose with inline math, "Turning by $\theta$ multiplies by $e^{i\theta}$": the words as
- * text, each $…$ typeset by KaTeX, so that a hint wraps like prose on a phone. Until KaTeX
- * has loaded (and if it cannot), `el` shows `fallback`, the same in plain Unicode.
- */
-export async function renderProse(el: HTMLElement, prose: string, fallback: string): Promise<void> {
-  el.textContent = fallback;
-  const ticket = String(Number(el.dataset.texTicket ?? "0") + 1);
-  el.dataset.texTicket = ticket;
-  let render: Render;
-  try {
-    render = await load();
-  } catch {
-    return;
-  }
-  if (el.dataset.texTicket !== ticket) return;
+/** Prose with inline math cut into its words and its formulas ($…$), as the build and the page both set it. */
+export function splitProse(prose: string): { readonly math: boolean; readonly text: string }[] {
   const parts = prose.split("$");
   // The "." or "," after a formula is set inside it: a line break could otherwise fall
   // between KaTeX's box and the stop, and leave the stop alone at the start of a line.
@@ -62,10 +48,39 @@ export async function renderProse(el: HTMLElement, prose: string, fallback: stri
       parts[n] = (parts[n] ?? "").slice(1);
     }
   }
-  const nodes = parts.map((part, n) => {
-    if (n % 2 === 0) return document.createTextNode(part);
+  return parts.map((text, n) => ({ math: n % 2 === 1, text }));
+}
+
+/**
+ * Prose with inline math, "Turning by $\theta$ multiplies by $e^{i\theta}$": the words as
+ * text, each $…$ typeset by KaTeX, so that a hint wraps like prose on a phone. Until KaTeX
+ * has loaded (and if it cannot), `el` shows `fallback`, the same in plain Unicode. With
+ * `prerendered`, the build's typesetting of the same prose, KaTeX is not loaded at all.
+ */
+export async function renderProse(
+  el: HTMLElement,
+  prose: string,
+  fallback: string,
+  prerendered?: DocumentFragment,
+): Promise<void> {
+  const ticket = String(Number(el.dataset.texTicket ?? "0") + 1);
+  el.dataset.texTicket = ticket;
+  if (prerendered) {
+    el.replaceChildren(prerendered);
+    return;
+  }
+  el.textContent = fallback;
+  let render: Render;
+  try {
+    render = await load();
+  } catch {
+    return;
+  }
+  if (el.dataset.texTicket !== ticket) return;
+  const nodes = splitProse(prose).map((part) => {
+    if (!part.math) return document.createTextNode(part.text);
     const span = document.createElement("span");
-    render(part, span, { displayMode: false, throwOnError: false, output: "htmlAndMathml" });
+    render(part.text, span, { displayMode: false, throwOnError: false, output: "htmlAndMathml" });
     return span;
   });
   el.replaceChildren(...nodes);

@@ -43,10 +43,32 @@ export abstract class ExerciseElement extends WidgetElement {
   protected hintsFor<S extends HintStep>(o: Omit<HintOptions<S>, "announce">): HintList<S> {
     return new HintList({
       ...o,
+      item: (step, li) => {
+        o.item(
+          step,
+          li,
+          "tex" in step && typeof step.tex === "string" ? this.prerenderedHint(step.tex) : undefined,
+        );
+      },
       announce: (text) => {
         this.announce(text);
       },
     });
+  }
+
+  /**
+   * The build's typesetting of a hint (src/widgets/prerender.ts), when the step is one the
+   * build set: the starting problem's. Another variant's steps differ and get undefined.
+   */
+  private prerenderedHint(tex: string): DocumentFragment | undefined {
+    const box = this.querySelector(":scope > .widget-prerendered-hints");
+    const match = [...(box?.children ?? [])].find(
+      (el) => el instanceof HTMLElement && el.dataset.tex === tex,
+    );
+    if (!match) return undefined;
+    const fragment = document.createDocumentFragment();
+    for (const node of match.childNodes) fragment.append(node.cloneNode(true));
+    return fragment;
   }
 
   /** Where the score is kept: "02-quaternion-algebra/exercise-1" (the lesson, then the section). */
@@ -200,8 +222,8 @@ export interface HintOptions<S extends HintStep> {
   readonly solutionLabel: string;
   /** Read afresh each time: the problem changes with the seed. */
   readonly steps: () => readonly S[];
-  /** Draws one step into its list item (KaTeX or plain text). */
-  readonly item: (step: S, li: HTMLLIElement) => void;
+  /** Draws one step into its list item, from the build's typesetting when there is one. */
+  readonly item: (step: S, li: HTMLLIElement, prerendered?: DocumentFragment) => void;
   /** The widget's throttled announcement, so a screen reader hears the step that appeared. */
   readonly announce: (text: string) => void;
 }
@@ -269,12 +291,15 @@ export interface TexStep extends HintStep {
   readonly tex: string;
 }
 
-/** A typeset step: its title in bold, then its words with the math set by KaTeX (loaded when the first hint is shown). */
-export function texStep(step: TexStep, li: HTMLLIElement): void {
+/**
+ * A typeset step: its title in bold, then its words with the math set by KaTeX, as the
+ * build set it (`prerendered`) or else loaded when the first hint is shown.
+ */
+export function texStep(step: TexStep, li: HTMLLIElement, prerendered?: DocumentFragment): void {
   const title = document.createElement("strong");
   title.textContent = `${step.title}. `;
   const body = document.createElement("span");
   body.className = "ex-tex";
   li.append(title, body);
-  void renderProse(body, step.tex, step.text);
+  void renderProse(body, step.tex, step.text, prerendered);
 }

@@ -21,6 +21,21 @@ import {
 } from "./rotate-vector/readout";
 import { readoutTex as shortestArcTex, stateOf as shortestArcState } from "./shortest-arc/readout";
 
+import { parseQuatExact } from "../math/parse";
+import { solve, withExact } from "./exercise-product/solution";
+import { variant as productVariant } from "./exercise-product/variants";
+import { distinct as rotationDistinct } from "./exercise-rotation/checker";
+import type { Kind as RotationKind } from "./exercise-rotation/problems";
+import {
+  KINDS as ROTATION_KINDS,
+  LESSON_PROBLEMS,
+  variant as rotationVariant,
+} from "./exercise-rotation/problems";
+import { steps as rotationSteps } from "./exercise-rotation/solution";
+import { hints as interpHints } from "./exercise-interp/feedback";
+import type { Kind as InterpKind } from "./exercise-interp/problems";
+import { KINDS as INTERP_KINDS, problemFor as interpProblem } from "./exercise-interp/problems";
+
 type Attrs = ReadonlyMap<string, string>;
 
 function attr(name: WidgetName, attrs: Attrs, key: string): unknown {
@@ -87,5 +102,54 @@ export const PRERENDER: Partial<Record<WidgetName, (attrs: Attrs) => string>> = 
       op,
       exactOperands(text("p"), text("q")),
     ).tex;
+  },
+};
+
+/** How a hint's TeX is set: prose with $…$ inline (rotation, interp), or one display formula (Exercise 1). */
+export interface HintsTex {
+  readonly mode: "prose" | "display";
+  readonly steps: readonly string[];
+}
+
+function seedOf(name: WidgetName, attrs: Attrs): number {
+  return Math.floor(attr(name, attrs, "variant") as number);
+}
+
+/**
+ * The hints of a checked exercise's starting problem, typeset at build time: the build puts
+ * them in the page (`.widget-prerendered-hints`, each with its TeX in data-tex), and the
+ * widget adopts a step whose TeX still matches, so the lesson's own hints need no KaTeX script.
+ */
+export const PRERENDER_HINTS: Partial<Record<WidgetName, (attrs: Attrs) => HintsTex>> = {
+  "exercise-rotation": (attrs) => {
+    const k = String(attr("exercise-rotation", attrs, "kind"));
+    const kind = (ROTATION_KINDS as readonly string[]).includes(k) ? (k as RotationKind) : "complex-rotate";
+    const seed = seedOf("exercise-rotation", attrs);
+    const p = seed === 0 ? LESSON_PROBLEMS[kind] : rotationVariant(kind, seed, rotationDistinct);
+    return { mode: "prose", steps: rotationSteps(p).map((step) => step.tex) };
+  },
+  "exercise-interp": (attrs) => {
+    const k = String(attr("exercise-interp", attrs, "kind"));
+    const kind = (INTERP_KINDS as readonly string[]).includes(k) ? (k as InterpKind) : "shortest-arc";
+    return {
+      mode: "prose",
+      steps: interpHints(interpProblem(kind, seedOf("exercise-interp", attrs))).map((step) => step.tex),
+    };
+  },
+  // As the widget builds its problem: exact when q1 and q2 are written exactly.
+  "exercise-product": (attrs) => {
+    const seed = seedOf("exercise-product", attrs);
+    const spec = WIDGETS["exercise-product"].attributes;
+    const text = (key: "q1" | "q2"): string => attrs.get(key) ?? spec[key].default;
+    let problem;
+    if (seed !== 0) problem = productVariant(seed);
+    else {
+      const q1 = attr("exercise-product", attrs, "q1") as Quat;
+      const q2 = attr("exercise-product", attrs, "q2") as Quat;
+      const e1 = parseQuatExact(text("q1"));
+      const e2 = parseQuatExact(text("q2"));
+      problem = e1 && e2 ? { q1, q2, exact: { q1: e1, q2: e2 } } : withExact({ q1, q2 });
+    }
+    return { mode: "display", steps: solve(problem).steps.map((step) => step.tex) };
   },
 };

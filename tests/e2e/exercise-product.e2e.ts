@@ -115,6 +115,24 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
     expect(open?.errors()).toEqual([]);
   });
 
+  it("the lesson's hints were typeset by the build: showing them all fetches no KaTeX script", async () => {
+    const page = await openLesson();
+    const scripts: string[] = [];
+    page.on("request", (r) => {
+      if (r.resourceType() === "script") scripts.push(r.url());
+    });
+    const hint = widget(page).locator("button.ep-hint");
+    for (let n = 0; n < 5; n++) await hint.click();
+    expect(await widget(page).locator(".ep-step .katex").count()).toBe(5);
+    expect(scripts.filter((u) => /katex/iu.test(u))).toEqual([]);
+    // Another pair's hints are not the build's: KaTeX is fetched then, and sets them.
+    await widget(page).getByRole("button", { name: "Try another" }).click();
+    for (let n = 0; n < 5; n++) await hint.click();
+    await expect.poll(() => widget(page).locator(".ep-step .katex").count()).toBe(5);
+    expect(scripts.filter((u) => /katex/iu.test(u)).length).toBe(1);
+    expect(open?.errors()).toEqual([]);
+  });
+
   it("try another puts a seeded variant in the URL, and the URL restores it with the typed answers", async () => {
     const page = await openLesson();
     await widget(page).getByRole("button", { name: "Try another" }).click();

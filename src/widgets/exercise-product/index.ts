@@ -50,13 +50,15 @@ class ExerciseProduct extends ExerciseElement {
     prefix: P,
     solutionLabel: "Show the worked solution",
     steps: () => solve(this.problem).steps,
-    item: (step, li) => {
+    item: (step, li, prerendered) => {
       const title = document.createElement("strong");
       title.textContent = step.title;
       const math = document.createElement("div");
       math.className = "ep-tex";
       li.append(title, math);
-      void renderTex(math, step.tex, true, step.text).then(() => {
+      // The lesson's own pair was typeset by the build: then KaTeX is not even loaded.
+      if (prerendered) math.append(prerendered);
+      void (prerendered ? Promise.resolve() : renderTex(math, step.tex, true, step.text)).then(() => {
         // A formula wider than the widget scrolls: then it must be reachable by keyboard too.
         if (math.scrollWidth > math.clientWidth + 1) {
           math.tabIndex = 0;
