@@ -195,6 +195,14 @@ describe("lesson 6: gimbal lock", () => {
     expect(await deg().inputValue()).toBe("2o");
     expect(await radio("yaw − roll").isChecked()).toBe(true);
 
+    // What a Spanish phone keyboard gives: a decimal comma, and º for the degree sign.
+    expect(await deg().getAttribute("inputmode")).toBeNull();
+    expect(await deg().getAttribute("placeholder")).not.toMatch(/\d/u);
+    for (const typed of ["20,0", "20º"]) {
+      await deg().fill(typed);
+      await check(ID);
+      expect(await messageOf(deg()), typed).toBe("Right.");
+    }
     await deg().fill("20°");
     await check(ID);
     expect(await messageOf(deg())).toBe("Right.");
