@@ -11,7 +11,8 @@
  * - Status: "passed" or "failed" (the score against the mastery score) once every exercise
  *   has been tried; before that "incomplete", whatever was visited, because Moodle opens an
  *   attempt that is "completed", "passed" or "failed" in review mode (no credit) on the next
- *   launch. A course without exercises is "completed" once every lesson has been visited.
+ *   launch. A course without exercises is "completed" once every lesson has been visited;
+ *   one without lessons too (a broken list) stays "incomplete".
  *   Never lower than what the LMS already has: a student who passed stays passed when a
  *   later session starts on a computer with no local progress.
  */
@@ -56,6 +57,9 @@ export function statusOf(course: Course, state: CourseState, masteryScore: numbe
   const score = finalScore(course, state);
   if (score !== undefined) return score >= masteryScore ? "passed" : "failed";
   if (course.exercises.length > 0) return "incomplete";
+  // No lessons either means the build's list is missing or broken, not a course done: an
+  // empty list's every() is true, and "completed" would close the attempt at the first report.
+  if (course.lessons.length === 0) return "incomplete";
   return course.lessons.every((l) => state.visited.has(l)) ? "completed" : "incomplete";
 }
 

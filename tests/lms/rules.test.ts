@@ -117,6 +117,13 @@ describe("the lesson status: incomplete, then passed or failed (completed withou
     expect(statusOf(NO_EXERCISES, state(["l1", "l2"]), MASTERY)).toBe("completed");
   });
 
+  it("a course with no lessons either (a broken or missing scorm-data) stays incomplete, so the attempt stays open", () => {
+    const none: Course = { lessons: [], exercises: [] };
+    expect(statusOf(none, state([]), MASTERY)).toBe("incomplete");
+    expect(statusOf(none, state(["l1"]), MASTERY)).toBe("incomplete");
+    expect(exitOf(none, statusOf(none, state([]), MASTERY))).toBe("suspend");
+  });
+
   it("never goes below what the LMS already records", () => {
     expect(reportedStatus("incomplete", "passed")).toBe("passed");
     expect(reportedStatus("failed", "passed")).toBe("passed");
