@@ -8,6 +8,7 @@
  * Registration is not injected: src/shell/offline.ts registers from the page entry, after
  * load, and only in the plain site build (never in embed mode, the SCORM build or dev).
  */
+import { readFileSync } from "node:fs";
 import type { Plugin } from "vite";
 import { VitePWA } from "vite-plugin-pwa";
 import { APP_ICONS, ICON_ACCENT, ICON_BACKGROUND, drawIcon } from "./icons";
@@ -50,6 +51,32 @@ function manifestLinkPlugin(): Plugin {
         const depth = ctx.path.replace(/^\/+/u, "").split("/").length - 1;
         const root = "../".repeat(depth);
         return html.replace(/(<link rel="manifest" href=")[^"]*(")/u, `$1${root}${MANIFEST_FILE}$2`);
+      },
+    },
+  };
+}
+
+/**
+ * The favicon goes into every page as a data: URL. Chromium fetches a page's icon again after
+ * each history.replaceState (every widget writes its state that way), and such a fetch through
+ * the old service worker could hold the new one's skipWaiting() for many seconds: the update
+ * notice's Reload then did nothing (issue 17). An icon that is part of the page is never
+ * fetched at all. public/favicon.svg stays for anyone who links to it.
+ */
+function inlineFaviconPlugin(): Plugin {
+  let icon = "";
+  return {
+    name: "course-pwa-inline-favicon",
+    apply: "build",
+    enforce: "post",
+    buildStart() {
+      const svg = readFileSync(new URL("../../public/favicon.svg", import.meta.url), "utf8").trim();
+      icon = `data:image/svg+xml,${encodeURIComponent(svg)}`;
+    },
+    transformIndexHtml: {
+      order: "post",
+      handler(html) {
+        return html.replace(/(<link rel="icon" href=")[^"]*favicon\.svg(")/u, `$1${icon}$2`);
       },
     },
   };
@@ -102,5 +129,6 @@ export function offlinePlugins(): Plugin[] {
       },
     }),
     manifestLinkPlugin(),
+    inlineFaviconPlugin(),
   ];
 }

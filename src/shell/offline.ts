@@ -8,15 +8,25 @@
  * not in embed mode (a frame inside someone else's page should not install the whole course).
  */
 import { notify } from "./notice";
+import { FLUSH_URL_EVENT } from "./url-state";
 
 /** The worker's file, at the site's root (vite-plugin-pwa's default name). */
 const SW_FILE = "sw.js";
+
+/**
+ * After Reload, the new worker gets this long to take control before the page reloads
+ * anyway: "a few seconds" to a reader, and far more than an unhindered takeover needs
+ * (a few hundred ms here).
+ */
+const TAKEOVER_TIMEOUT_MS = 3000;
 
 /** Registration waits for an idle moment after load, at most this long. */
 const IDLE_TIMEOUT_MS = 5000;
 
 export const OFFLINE_TEXT = "This course works offline on this device.";
 export const UPDATE_TEXT = "A new version of the course is ready.";
+export const UPDATE_SLOW_TEXT =
+  "The new version is taking longer to start. This page reloads by itself as soon as it is ready, and keeps what you typed.";
 
 /** Every build with the worker: `vite build` without `--mode scorm`. */
 const WITH_WORKER = import.meta.env.PROD && import.meta.env.MODE !== "scorm";
@@ -63,11 +73,22 @@ async function register(): Promise<void> {
       action: {
         label: "Reload",
         run: () => {
-          // Reload only once the new worker controls the page, or the old files come back.
-          wb.addEventListener("controlling", () => {
+          // What was just typed reaches the address now, not after a widget's throttle.
+          window.dispatchEvent(new Event(FLUSH_URL_EVENT));
+          let reloading = false;
+          const reload = (): void => {
+            if (reloading) return;
+            reloading = true;
             location.reload();
-          });
+          };
+          // Reload once the new worker controls the page, or the old files come back. Not
+          // "reload anyway" after a timeout: while the new worker is activating, Chromium holds
+          // a navigation until it is done, so a forced reload can leave a blank, stuck tab.
+          wb.addEventListener("controlling", reload);
           wb.messageSkipWaiting();
+          setTimeout(() => {
+            if (!reloading) notify(UPDATE_SLOW_TEXT);
+          }, TAKEOVER_TIMEOUT_MS);
         },
       },
     });

@@ -206,6 +206,13 @@ export function currentEntries(): QueryEntry[] {
 }
 
 /** Replaces the query (and keeps the hash) without a new history entry or a reload. */
+/**
+ * Dispatched on window just before the page reloads itself (the update notice's Reload): every
+ * widget writes its URL state at once instead of after its throttle, so that a reload never
+ * throws away what was just typed.
+ */
+export const FLUSH_URL_EVENT = "rotations:flush-url";
+
 export function replaceSearch(search: string): void {
   const url = `${location.pathname}${search}${location.hash}`;
   try {

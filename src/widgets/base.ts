@@ -7,6 +7,7 @@
  */
 import { notify } from "../shell/notice";
 import {
+  FLUSH_URL_EVENT,
   currentEntries,
   formatValue,
   quoteForNotice,
@@ -29,6 +30,18 @@ interface Entry {
   readonly value: AttrValue;
   /** The text the value came from (or will be written as): kept so "√2/2" stays "√2/2". */
   readonly text: string;
+}
+
+/** Widgets with a URL write waiting on its throttle: one window listener serves them all. */
+const pendingUrlWrites = new Set<WidgetElement>();
+let flushListening = false;
+
+function listenForFlush(): void {
+  if (flushListening) return;
+  flushListening = true;
+  window.addEventListener(FLUSH_URL_EVENT, () => {
+    for (const widget of [...pendingUrlWrites]) widget.flushUrl();
+  });
 }
 
 function messageOf(e: unknown): string {
@@ -87,11 +100,16 @@ export abstract class WidgetElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
-    if (this.urlTimer !== undefined) {
-      clearTimeout(this.urlTimer);
-      this.urlTimer = undefined;
-      this.writeUrl();
-    }
+    this.flushUrl();
+  }
+
+  /** Writes a URL update still waiting on its throttle now. */
+  flushUrl(): void {
+    if (this.urlTimer === undefined) return;
+    clearTimeout(this.urlTimer);
+    this.urlTimer = undefined;
+    pendingUrlWrites.delete(this);
+    this.writeUrl();
   }
 
   /** Builds the view into `this.body` (and controls into `this.bar`), once. */
@@ -181,6 +199,7 @@ export abstract class WidgetElement extends HTMLElement {
     this.committed = new Map([...this.initial].map(([name, entry]) => [name, entry.text]));
     if (this.urlTimer !== undefined) clearTimeout(this.urlTimer);
     this.urlTimer = undefined;
+    pendingUrlWrites.delete(this);
     replaceSearch(withoutPrefix(location.search, this.urlPrefix));
     this.update();
     this.announce(`Reset. ${this.describe()}`);
@@ -258,8 +277,11 @@ export abstract class WidgetElement extends HTMLElement {
   private scheduleUrlWrite(): void {
     if (this.urlTimer !== undefined) return;
     const wait = Math.max(0, this.lastUrlWrite + URL_WRITE_INTERVAL - Date.now());
+    listenForFlush();
+    pendingUrlWrites.add(this);
     this.urlTimer = setTimeout(() => {
       this.urlTimer = undefined;
+      pendingUrlWrites.delete(this);
       this.writeUrl();
     }, wait);
   }

@@ -8,7 +8,7 @@
  * And a new version: a notice offers the reload, which brings the new worker in. And the
  * other side: embed mode and embed.html register no worker.
  */
-import { appendFileSync, cpSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { appendFileSync, cpSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { BrowserContext, Page } from "playwright-core";
@@ -278,5 +278,136 @@ describe("a new version of the course", () => {
     expect(after).toEqual({ waiting: false, controlled: true });
     expect(first).toBe(new URL("sw.js", server.baseURL).href);
     expect(await page.locator(".notice", { hasText: UPDATE_TEXT }).count()).toBe(0);
+  });
+});
+
+/**
+ * Issue 17: Reload in the update notice must apply the new version whatever the page was
+ * doing. The failing case was a student who had just typed an answer: the change it commits
+ * rewrites the address (history.replaceState), Chromium fetches the favicon again for the
+ * "new" address through the old worker, and the new worker's skipWaiting() then waited
+ * behind that fetch with the page never reloading. One page, ATTEMPTS deployments in a row.
+ */
+describe("a new version, while the reader types", () => {
+  const ATTEMPTS = 10;
+  /** What a reader would accept as "at once": Reload has a few seconds to show the new version. */
+  const APPLIES_WITHIN_MS = 6000;
+  let copy: string;
+  let server: StaticServer;
+  let context: BrowserContext;
+  let page: Page;
+
+  beforeAll(async () => {
+    copy = mkdtempSync(join(tmpdir(), "rotations-update-"));
+    cpSync(distDir, copy, { recursive: true });
+    server = await serveStatic(copy, MOUNT);
+    context = await (await getBrowser()).newContext({ serviceWorkers: "allow" });
+    page = await context.newPage();
+  });
+  afterAll(async () => {
+    await context.close();
+    await server.close();
+    rmSync(copy, { recursive: true, force: true });
+  });
+
+  it(`Reload, pressed straight after typing an answer, brings the new version in ${ATTEMPTS} times of ${ATTEMPTS}, keeping the answer and the progress`, async () => {
+    const lesson = new URL(requirePage("lessons/02-quaternion-algebra.html"), server.baseURL).href;
+    await page.goto(lesson, { waitUntil: "load" });
+    await page.locator(".offline-status").waitFor({ timeout: 60_000 });
+    // Some progress to keep: an exercise result, as the store writes it.
+    await page.evaluate(() => {
+      localStorage.setItem(
+        "rotations.progress.v1",
+        JSON.stringify({ visited: { "01-complex-numbers": "2026-01-01T00:00:00.000Z" }, exercises: {} }),
+      );
+    });
+    const progressBefore = await page.evaluate(() => localStorage.getItem("rotations.progress.v1"));
+    const failed: string[] = [];
+    for (let attempt = 1; attempt <= ATTEMPTS; attempt++) {
+      // A new version: the lesson page changed (its precache revision with it), and a changed
+      // sw.js whose worker, once in control, names itself.
+      const lessonFile = join(copy, "lessons/02-quaternion-algebra.html");
+      writeFileSync(
+        lessonFile,
+        readFileSync(lessonFile, "utf8").replace(
+          /<meta name="course-version"[^>]*>|<\/head>/u,
+          (m) => `<meta name="course-version" content="v${attempt}">${m === "</head>" ? m : ""}`,
+        ),
+      );
+      const swFile = join(copy, "sw.js");
+      writeFileSync(
+        swFile,
+        readFileSync(swFile, "utf8").replace(
+          /(url:"lessons\/02-quaternion-algebra\.html",revision:")[^"]*/u,
+          `$1v${attempt}`,
+        ),
+      );
+      appendFileSync(
+        join(copy, "sw.js"),
+        `\nself.addEventListener("message",(e)=>{if(e.data==="version?")e.source.postMessage("v${attempt}")});\n`,
+      );
+      // A reload left over from a failed attempt may still arrive and abort this visit: once more.
+      await page.goto(lesson, { waitUntil: "load" }).catch(() => page.goto(lesson, { waitUntil: "load" }));
+      const notice = page.locator(".notice", { hasText: UPDATE_TEXT });
+      const offered = await notice.waitFor({ timeout: 30_000 }).then(
+        () => true,
+        () => false,
+      );
+      if (!offered) {
+        // The last attempt's worker may have taken over late, so there is nothing to offer.
+        failed.push(`attempt ${attempt}: no update notice (the previous new version was still pending)`);
+        continue;
+      }
+      await page.evaluate(() => {
+        (window as unknown as { beforeReload?: boolean }).beforeReload = true;
+      });
+      const answer = `(0, ${attempt}, 0.5, 0.5)`;
+      const field = page.locator("exercise-product input").first();
+      await field.click();
+      await field.pressSequentially(answer);
+      await notice.getByRole("button", { name: "Reload" }).click();
+      // Applied: a new document, controlled by this attempt's worker.
+      const applied = await page
+        .waitForFunction(
+          async (want) => {
+            if ((window as unknown as { beforeReload?: boolean }).beforeReload) return false;
+            const worker = navigator.serviceWorker.controller;
+            if (!worker) return false;
+            const said = await new Promise<unknown>((resolve) => {
+              const channel = (e: MessageEvent): void => {
+                navigator.serviceWorker.removeEventListener("message", channel);
+                resolve(e.data);
+              };
+              navigator.serviceWorker.addEventListener("message", channel);
+              worker.postMessage("version?");
+              setTimeout(resolve, 500, undefined);
+            });
+            return said === want;
+          },
+          `v${attempt}`,
+          { timeout: APPLIES_WITHIN_MS, polling: 250 },
+        )
+        .then(
+          () => true,
+          () => false,
+        );
+      if (!applied) {
+        failed.push(`attempt ${attempt}: Reload did not bring version ${attempt} in`);
+        continue;
+      }
+      await page.waitForLoadState("load");
+      const shown = await page.evaluate(
+        () => document.querySelector<HTMLMetaElement>('meta[name="course-version"]')?.content,
+      );
+      if (shown !== `v${attempt}`) failed.push(`attempt ${attempt}: the page shown is ${String(shown)}`);
+      // What was typed survived the reload, in the address and in the field.
+      const key = "exercise-1-check.a1";
+      const kept = await page.evaluate((k) => new URLSearchParams(location.search).get(k), key);
+      if (kept?.replace(/\s+/gu, "") !== answer.replace(/\s+/gu, ""))
+        failed.push(`attempt ${attempt}: the typed answer ${answer} came back as ${String(kept)}`);
+      expect(await page.evaluate(() => localStorage.getItem("rotations.progress.v1"))).toBe(progressBefore);
+    }
+    console.log(`update: ${ATTEMPTS - failed.length} of ${ATTEMPTS} reloads applied the new version`);
+    expect(failed).toEqual([]);
   });
 });
