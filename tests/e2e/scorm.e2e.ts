@@ -737,7 +737,15 @@ describe("what the LMS records, played as Moodle by default", () => {
     await again.context.close();
   });
 
-  it("restored from the back/forward cache, the launch page connects again and goes on reporting", async () => {
+  /**
+   * A launch of learner `id`, away to another page of the LMS and back from the back/forward
+   * cache; `beforeAway` runs on the host page just before it is left.
+   */
+  async function throughBfcache(
+    id: string,
+    beforeAway: (page: Page) => Promise<void>,
+    after: (page: Page, problems: string[]) => Promise<void>,
+  ): Promise<void> {
     // Playwright turns the back/forward cache off by default: a browser of its own with it on.
     const browser = await chromium.launch({
       executablePath: inject("chromePath"),
@@ -760,9 +768,10 @@ describe("what the LMS records, played as Moodle by default", () => {
       });
       await page.addInitScript((cmi) => {
         if (window === window.top) (window as unknown as { lmsStart: unknown }).lmsStart = cmi;
-      }, firstLaunch("s-bfcache"));
+      }, firstLaunch(id));
       await page.goto(`${lms}host.html`);
       await courseFrame(page, "index.html");
+      await beforeAway(page);
       await page.evaluate(() => {
         (window as unknown as { kept: boolean }).kept = true;
       });
@@ -774,35 +783,49 @@ describe("what the LMS records, played as Moodle by default", () => {
           timeout: 10_000,
         })
         .toBe(true);
-      await expect
-        .poll(() =>
-          lmsLog(page).then((l) =>
-            l.map(([m]) => m).filter((m) => m === "LMSInitialize" || m === "LMSFinish"),
-          ),
-        )
-        .toEqual(["LMSInitialize", "LMSFinish", "LMSInitialize"]);
-      // Playwright loses track of frames restored from the cache: through the DOM instead.
-      // Another lesson in the course's frame: reported, and committed, to the new session.
-      await page.evaluate(() => {
-        const sco = (document.getElementById("sco") as HTMLIFrameElement).contentWindow!;
-        const course = (sco.document.getElementById("course-frame") as HTMLIFrameElement).contentWindow!;
-        course.location.href = new URL(
-          "lessons/02-quaternion-algebra.html#exercise-1",
-          course.location.href,
-        ).href;
-      });
-      // A lesson page loads as slowly as courseFrame allows for.
-      await expect
-        .poll(() => recorded(page).then((r) => r.lesson_location), { timeout: 15_000 })
-        .toBe(`${LESSON_2}#exercise-1`);
-      const log = await lmsLog(page);
-      const reinit = log.map(([m]) => m).lastIndexOf("LMSInitialize");
-      expect(log.slice(reinit).filter(([m]) => m === "LMSCommit").length).toBeGreaterThan(0);
-      expect(await recorded(page)).toMatchObject({ exit: "suspend", lesson_status: "incomplete" });
-      expect(problems).toEqual([]);
+      await after(page, problems);
     } finally {
       await browser.close();
       await cacheable.close();
     }
+  }
+
+  const initsAndFinishes = (page: Page): Promise<string[]> =>
+    lmsLog(page).then((l) => l.map(([m]) => m).filter((m) => m === "LMSInitialize" || m === "LMSFinish"));
+
+  it("restored from the back/forward cache, the launch page connects again and goes on reporting", async () => {
+    await throughBfcache(
+      "s-bfcache",
+      async () => {},
+      async (page, problems) => {
+        await expect
+          .poll(() => initsAndFinishes(page))
+          .toEqual(["LMSInitialize", "LMSFinish", "LMSInitialize"]);
+        // Only the finish made while the page went into the cache was lost (Moodle's defaults):
+        // the commit the reconnected session makes at once reached the LMS.
+        const log = await lmsLog(page);
+        const lostAt = await page.evaluate(() => (window as unknown as { lmsLostAt: number[] }).lmsLostAt);
+        expect(lostAt).toEqual([log.findIndex(([m]) => m === "LMSFinish")]);
+        // Playwright loses track of frames restored from the cache: through the DOM instead.
+        // Another lesson in the course's frame: reported, and committed, to the new session.
+        await page.evaluate(() => {
+          const sco = (document.getElementById("sco") as HTMLIFrameElement).contentWindow!;
+          const course = (sco.document.getElementById("course-frame") as HTMLIFrameElement).contentWindow!;
+          course.location.href = new URL(
+            "lessons/02-quaternion-algebra.html#exercise-1",
+            course.location.href,
+          ).href;
+        });
+        // A lesson page loads as slowly as courseFrame allows for.
+        await expect
+          .poll(() => recorded(page).then((r) => r.lesson_location), { timeout: 15_000 })
+          .toBe(`${LESSON_2}#exercise-1`);
+        const after = await lmsLog(page);
+        const reinit = after.map(([m]) => m).lastIndexOf("LMSInitialize");
+        expect(after.slice(reinit).filter(([m]) => m === "LMSCommit").length).toBeGreaterThan(0);
+        expect(await recorded(page)).toMatchObject({ exit: "suspend", lesson_status: "incomplete" });
+        expect(problems).toEqual([]);
+      },
+    );
   });
 });
