@@ -6,10 +6,11 @@
  * Without an LMS API it only shows the course. With one: LMSInitialize; the progress store
  * of this learner (cmi.core.student_id, src/lms/learner.ts) filled from what the LMS says
  * about them (their suspend_data, nothing on a new attempt), before the first page loads so
- * that the course map shows it; then status, location, suspend_data and exit "suspend" as the
- * student works, each with LMSCommit after each exercise result, each visit and each change
- * of page, so that a lost final commit loses nothing resume needs; and on leaving, session
- * time, exit and LMSFinish. Restored from the back/forward cache, it connects again.
+ * that the course map shows it, and every other learner's store removed; then status,
+ * location, suspend_data and exit "suspend" as the student works, each with LMSCommit after
+ * each exercise result, each visit and each change of page, so that a lost final commit
+ * loses nothing resume needs; and on leaving, session time, exit and LMSFinish, and the
+ * learner's store removed. Restored from the back/forward cache, it connects again.
  * Why the score waits until every exercise is tried: src/lms/README.md.
  */
 import "./launch.css";
@@ -17,7 +18,7 @@ import { parseProgress, STORAGE_KEY } from "../shell/progress";
 import type { Progress } from "../shell/progress";
 import { LmsConnection } from "./connection";
 import { findApi } from "./find-api";
-import { KEY_ATTRIBUTE, learnerStorageKey } from "./learner";
+import { isLearnerKey, KEY_ATTRIBUTE, learnerStorageKey } from "./learner";
 import { encodeLocation, locationOf, parseLocation } from "./location";
 import type { CourseLocation } from "./location";
 import { FRAME_NAME, parseReport } from "./messages";
@@ -74,10 +75,29 @@ function stateOf(p: Progress): CourseState {
 }
 
 /**
+ * Every learner's store this browser holds, removed: on a lab computer a store left behind
+ * (a session whose end never ran) would keep that student's username and scores for any page
+ * of the LMS's origin to read. The launch page rebuilds the current learner's at each launch.
+ */
+function removeLearnerStores(): void {
+  try {
+    const keys: string[] = [];
+    for (let i = 0; i < localStorage.length; i++) {
+      const k = localStorage.key(i);
+      if (k !== null && isLearnerKey(k)) keys.push(k);
+    }
+    for (const k of keys) localStorage.removeItem(k);
+  } catch {
+    // Blocked storage holds nothing to remove.
+  }
+}
+
+/**
  * The learner's store, made what the LMS says about them: the LMS is the source of truth, so
- * whatever this browser kept under that key before (another attempt, a lost session) goes.
+ * whatever this browser kept before (another attempt, a lost session, another learner) goes.
  */
 function writeLocal(key: string, saved: CourseState, now: Date): void {
+  removeLearnerStores();
   const at = now.toISOString();
   const visited = Object.fromEntries([...saved.visited].map((slug) => [slug, at]));
   const exercises = Object.fromEntries([...saved.best].map(([id, s]) => [id, { ...s, at }]));
@@ -210,7 +230,8 @@ function connect(lms: LmsConnection, carried?: Carried): { session: Session; pla
     data.lessons,
     data.exercises,
   );
-  if (carried === undefined) writeLocal(key, state, new Date());
+  // Also on a reconnect: the store went with the session's end.
+  writeLocal(key, state, new Date());
   document.body.dataset[KEY_ATTRIBUTE] = key;
   const mastery = masteryFrom(lms.get("cmi.student_data.mastery_score", true), data.masteryScore);
   const previousStatus = lms.get("cmi.core.lesson_status");
@@ -290,6 +311,9 @@ function connect(lms: LmsConnection, carried?: Carried): { session: Session; pla
     lms.set("cmi.core.session_time", formatSessionTime(performance.now() - started));
     lms.set("cmi.core.exit", exitOf(data, status));
     lms.finish();
+    // The LMS has it all: nothing of this learner stays on the computer (a page back from the
+    // back/forward cache writes it again from what this session reported).
+    removeLearnerStores();
   };
 
   return { session: { lms, learner, state: () => state, receive, end }, place };

@@ -614,7 +614,15 @@ describe("what the LMS records, played as Moodle by default", () => {
     await solveAndWait(a, await toLesson2(a));
     const recordA = await leave(a);
     expect(decodeSuspendData(recordA.suspend_data).best.has(EXERCISE_1)).toBe(true);
-    const storesAfterA = await progressStores(a);
+    // A's store (their username, their scores) leaves the lab computer with them.
+    expect(await progressStores(a)).toEqual({});
+    // A store a crashed session left behind (its end never ran): the next launch clears it.
+    await a.evaluate((key) => {
+      localStorage.setItem(
+        key,
+        '{"visited":{"01-complex-numbers":"2026-01-01T00:00:00.000Z"},"exercises":{}}',
+      );
+    }, `${PROGRESS_KEY}.lms.student-x`);
     await a.close();
 
     // Student B, same browser, a new attempt.
@@ -625,6 +633,7 @@ describe("what the LMS records, played as Moodle by default", () => {
       .toBeGreaterThan(0);
     const first = await recorded(b);
     expect(first.raw).toBe("");
+    expect(Object.keys(await progressStores(b))).toEqual([`${PROGRESS_KEY}.lms.student-b`]);
     expect(decodeSuspendData(first.suspend_data).best.size).toBe(0);
     expect(decodeSuspendData(first.suspend_data).visited.size).toBe(0);
     expect(await mapB.locator('[data-progress-for="02-quaternion-algebra"]').textContent()).not.toContain(
@@ -640,10 +649,8 @@ describe("what the LMS records, played as Moodle by default", () => {
     const recordB = await leave(b);
     expect([...decodeSuspendData(recordB.suspend_data).best.keys()]).toEqual([other]);
     expect(recordB.core.score.raw).toBe("");
-    // Nothing of B under A's key, or of either under the plain site's.
-    const stores = await progressStores(b);
-    for (const [k, v] of Object.entries(storesAfterA)) expect(stores[k], k).toBe(v);
-    expect(stores[PROGRESS_KEY]).toBeUndefined();
+    // Nothing of B, A or anyone else is left, under a learner's key or the plain site's.
+    expect(await progressStores(b)).toEqual({});
     await b.close();
 
     // A again, on a new attempt (ab-initio): clean, though this browser kept their last one.
