@@ -132,7 +132,7 @@ function showError(message: string): void {
   // textContent: the LMS's error text is not ours to trust as markup.
   problem.textContent = `${message} ${
     storageWorks()
-      ? "Your progress is still kept in this browser."
+      ? "Your progress is kept only until you close the course."
       : "This browser does not keep it either: it lasts until you close the course."
   }`;
 }

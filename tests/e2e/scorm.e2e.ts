@@ -8,7 +8,7 @@
  * the test reads what the LMS recorded, then starts a second session in a fresh browser
  * (empty localStorage) from that record and checks that the student resumes where they
  * left off. Also: no API (the plain course, no error) and an LMS whose commits fail (said
- * in words, progress kept in localStorage).
+ * in words, progress kept in localStorage until the course is closed).
  *
  * The zip is dist-scorm/rotations-in-3d.zip (or $E2E_SCORM_ZIP), built by
  * `npm run package:scorm` when it is missing.
@@ -498,14 +498,14 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     await s.context.close();
   });
 
-  it("an LMS whose commits fail: the error is said in words, and localStorage still has the progress", async () => {
+  it("an LMS whose commits fail: the error is said in words, and the progress is kept until the course is closed", async () => {
     const s = await openSession("?lms=errors");
     await courseFrame(s.page, "index.html");
     const launch = launchFrame(s.page);
     await expect
       .poll(() => launch.locator("#lms-error").textContent())
       .toBe(
-        "The LMS could not save your progress: General Exception (error 101). Your progress is still kept in this browser.",
+        "The LMS could not save your progress: General Exception (error 101). Your progress is kept only until you close the course.",
       );
     expect(await launch.locator("#lms-status").isVisible()).toBe(true);
     // The launch page with its status line, and the course map in its frame: WCAG 2.2 AA.
@@ -526,6 +526,12 @@ describe("the SCORM 1.2 package under scorm-again", () => {
       });
     mkdirSync(resolve(ROOT, "test-results", "screenshots"), { recursive: true });
     await s.page.screenshot({ path: resolve(ROOT, "test-results", "screenshots", "scorm-lms-error.png") });
+    // As the message says: closed, the course keeps nothing of the learner on this computer.
+    await s.page.evaluate(() => {
+      (window as unknown as { endSession: () => void }).endSession();
+    });
+    await expect.poll(() => lmsLog(s.page).then((l) => l.at(-1)?.[0])).toBe("LMSFinish");
+    expect(await progressStores(s.page)).toEqual({});
     expect(s.problems).toEqual([]);
     await s.context.close();
   });
