@@ -10,7 +10,8 @@
  * location, suspend_data and exit "suspend" as the student works, each with LMSCommit after
  * each exercise result, each visit and each change of page, so that a lost final commit
  * loses nothing resume needs; and on leaving, session time, exit and LMSFinish, and the
- * learner's store removed. Restored from the back/forward cache, it connects again.
+ * learner's store removed. A review, browse or no-credit session sets nothing. Restored from
+ * the back/forward cache, it connects again.
  * Why the score waits until every exercise is tried: src/lms/README.md.
  */
 import "./launch.css";
@@ -28,8 +29,10 @@ import {
   finalScore,
   MASTERY_SCORE,
   masteryFrom,
+  recordsAttempt,
   reportedScore,
   reportedStatus,
+  statusBeforeEmptyFinish,
   statusOf,
 } from "./rules";
 import type { Course, LessonStatus } from "./rules";
@@ -233,6 +236,9 @@ function connect(lms: LmsConnection, carried?: Carried): { session: Session; pla
   // Also on a reconnect: the store went with the session's end.
   writeLocal(key, state, new Date());
   document.body.dataset[KEY_ATTRIBUTE] = key;
+  // Review (Moodle's next launch of a finished attempt), browse or no credit: the student
+  // may work, the LMS keeps what it has, and nothing is set or committed.
+  const recording = recordsAttempt(lms.get("cmi.core.lesson_mode", true), lms.get("cmi.core.credit", true));
   const mastery = masteryFrom(lms.get("cmi.student_data.mastery_score", true), data.masteryScore);
   const previousStatus = lms.get("cmi.core.lesson_status");
   const previousScore = lms.get("cmi.core.score.raw");
@@ -242,6 +248,10 @@ function connect(lms: LmsConnection, carried?: Carried): { session: Session; pla
   bar.hidden = false;
 
   const report = (): void => {
+    if (!recording) {
+      summary.textContent = "Connected to your LMS: a review, this attempt is not recorded.";
+      return;
+    }
     status = reportedStatus(statusOf(data, state, mastery), previousStatus);
     const score = reportedScore(finalScore(data, state), previousScore);
     if (score !== undefined) {
@@ -260,27 +270,32 @@ function connect(lms: LmsConnection, carried?: Carried): { session: Session; pla
     }${status}.`;
   };
   const setLocation = (loc: CourseLocation): boolean => {
+    if (!recording) return false;
     const text = encodeLocation(loc);
     if (text === sentLocation) return false;
     sentLocation = text;
     return lms.set("cmi.core.lesson_location", text);
   };
 
+  const commit = (): void => {
+    if (recording) lms.commit();
+  };
+
   report();
   setLocation(place);
-  lms.commit();
+  commit();
   let page = place.page;
   let lastProgress: string | undefined;
 
   const receive = (msg: FrameReport): void => {
     if (!lms.connected) return;
     if (msg.title !== "") frame.title = msg.title;
-    let commit = false;
+    let changed = false;
     const loc = locationOf(msg.href, root);
     if (loc && data.pages.includes(loc.page)) {
       setLocation(loc);
       // A new page is a lesson change; a new section within it waits for the next commit.
-      if (loc.page !== page) commit = true;
+      if (loc.page !== page) changed = true;
       page = loc.page;
     }
     if (msg.progress !== undefined && msg.progress !== lastProgress) {
@@ -296,20 +311,25 @@ function connect(lms: LmsConnection, carried?: Carried): { session: Session; pla
       if (!sameState(next, state)) {
         state = next;
         report();
-        commit = true;
+        changed = true;
       }
-      if (!first) commit = true;
+      if (!first) changed = true;
     }
-    if (commit) lms.commit();
+    if (changed) commit();
   };
 
   const end = (): void => {
     if (!lms.connected) return;
-    // The frame's own address is the latest word on where the student is.
-    const here = frameLocation();
-    if (here) setLocation(here);
-    lms.set("cmi.core.session_time", formatSessionTime(performance.now() - started));
-    lms.set("cmi.core.exit", exitOf(data, status));
+    if (recording) {
+      // The frame's own address is the latest word on where the student is.
+      const here = frameLocation();
+      if (here) setLocation(here);
+      lms.set("cmi.core.session_time", formatSessionTime(performance.now() - started));
+      lms.set("cmi.core.exit", exitOf(data, status));
+    } else {
+      const open = statusBeforeEmptyFinish(previousStatus, lms.get("cmi.core.lesson_mode", true));
+      if (open !== undefined) lms.set("cmi.core.lesson_status", open);
+    }
     lms.finish();
     // The LMS has it all: nothing of this learner stays on the computer (a page back from the
     // back/forward cache writes it again from what this session reported).

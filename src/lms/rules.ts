@@ -106,3 +106,27 @@ export function masteryFrom(lmsValue: string, fallback: number): number {
   const n = lmsValue.trim() === "" ? NaN : Number(lmsValue);
   return Number.isFinite(n) && n >= 0 && n <= 100 ? n : fallback;
 }
+
+/**
+ * Whether this session counts: only in normal mode with credit (an LMS that does not say is
+ * taken as normal, with credit). In review (Moodle's next launch of a finished attempt),
+ * browse or no-credit sessions the LMS keeps what it has, and the SCO sets nothing of it.
+ */
+export function recordsAttempt(lessonMode: string, credit: string): boolean {
+  const mode = lessonMode.trim();
+  return (mode === "" || mode === "normal") && credit.trim() !== "no-credit";
+}
+
+/**
+ * The status to set before an LMSFinish that has nothing else to say (a session that sets no
+ * progress), so that the LMS does not mark the attempt done: Moodle turns a status left "not
+ * attempted" into "completed" at LMSFinish. Undefined when the LMS already has a status.
+ */
+export function statusBeforeEmptyFinish(
+  previous: string,
+  lessonMode: string,
+): "incomplete" | "browsed" | undefined {
+  const p = previous.trim();
+  if (p !== "" && p !== "not attempted") return undefined;
+  return lessonMode.trim() === "browse" ? "browsed" : "incomplete";
+}

@@ -725,6 +725,43 @@ describe("what the LMS records, played as Moodle by default", () => {
     }
   }
 
+  it("a review (Moodle's next launch after failed): the student may work, nothing is set or committed, the status line says so", async () => {
+    const failed = earlierSessions("s-review", 1, 0) as {
+      core: Record<string, unknown>;
+      suspend_data: string;
+    };
+    const start = {
+      ...failed,
+      core: {
+        ...failed.core,
+        entry: "resume",
+        lesson_status: "failed",
+        lesson_mode: "review",
+        credit: "no-credit",
+        score: { raw: "40", min: "0", max: "100" },
+      },
+    };
+    const s = await openSession("", start);
+    const lesson2 = await courseFrame(s.page, LESSON_2);
+    await solveExercise1(lesson2);
+    await expect
+      .poll(() => localProgress(lesson2).then((p) => p.exercises[EXERCISE_1]))
+      .toMatchObject({
+        score: 2,
+        max: 2,
+      });
+    // Every exercise now tried, well above 80: in normal mode this would be "passed".
+    await expect
+      .poll(() => launchFrame(s.page).locator("#lms-summary").textContent())
+      .toBe("Connected to your LMS: a review, this attempt is not recorded.");
+    const r = await leave(s.page);
+    const log = await lmsLog(s.page);
+    expect(log.filter(([m]) => m === "LMSSetValue" || m === "LMSCommit")).toEqual([]);
+    expect(r.core).toMatchObject({ lesson_status: "failed", score: { raw: "40" } });
+    expect(s.problems).toEqual([]);
+    await s.context.close();
+  });
+
   it("a lost final commit: the next launch still resumes where the student was", async () => {
     const s = await openSession("", firstLaunch("s-lost"));
     await courseFrame(s.page, "index.html");

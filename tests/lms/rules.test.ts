@@ -4,8 +4,10 @@ import {
   finalScore,
   masteryFrom,
   reportedScore,
+  recordsAttempt,
   reportedStatus,
   scoreOf,
+  statusBeforeEmptyFinish,
   statusOf,
   triedAll,
 } from "../../src/lms/rules";
@@ -156,5 +158,24 @@ describe("cmi.core.exit and the mastery score", () => {
     expect(masteryFrom("", MASTERY)).toBe(MASTERY);
     expect(masteryFrom("120", MASTERY)).toBe(MASTERY);
     expect(masteryFrom("high", MASTERY)).toBe(MASTERY);
+  });
+});
+
+describe("which sessions count", () => {
+  it("normal mode with credit counts; review, browse and no-credit do not", () => {
+    expect(recordsAttempt("normal", "credit")).toBe(true);
+    expect(recordsAttempt("", "")).toBe(true);
+    expect(recordsAttempt("review", "no-credit")).toBe(false);
+    expect(recordsAttempt("review", "credit")).toBe(false);
+    expect(recordsAttempt("browse", "credit")).toBe(false);
+    expect(recordsAttempt("normal", "no-credit")).toBe(false);
+  });
+
+  it("a finish with nothing set leaves no attempt marked done: not attempted becomes incomplete (browsed in browse mode)", () => {
+    expect(statusBeforeEmptyFinish("not attempted", "normal")).toBe("incomplete");
+    expect(statusBeforeEmptyFinish("", "")).toBe("incomplete");
+    expect(statusBeforeEmptyFinish("not attempted", "browse")).toBe("browsed");
+    expect(statusBeforeEmptyFinish("incomplete", "normal")).toBeUndefined();
+    expect(statusBeforeEmptyFinish("failed", "review")).toBeUndefined();
   });
 });
