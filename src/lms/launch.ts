@@ -202,6 +202,13 @@ function reconnect(): void {
   const lms = api ? new LmsConnection(api, showError) : undefined;
   if (!lms?.initialize()) return;
   if (lms.get("cmi.core.student_id") !== before.learner) {
+    // Another learner's attempt: closed at once, but not as "completed", which Moodle makes of
+    // a status left "not attempted" at LMSFinish; the reloaded page then opens it properly.
+    const open = statusBeforeEmptyFinish(
+      lms.get("cmi.core.lesson_status"),
+      lms.get("cmi.core.lesson_mode", true),
+    );
+    if (open !== undefined) lms.set("cmi.core.lesson_status", open);
     lms.finish();
     location.reload();
     return;

@@ -878,4 +878,35 @@ describe("what the LMS records, played as Moodle by default", () => {
       },
     );
   });
+
+  it("restored from the back/forward cache with another learner in the LMS: their attempt is opened as theirs, not marked completed", async () => {
+    await throughBfcache(
+      "s-bfcache-a",
+      async (page) => {
+        // The LMS's session now belongs to someone else (a new login on this lab computer).
+        await page.evaluate((cmi) => {
+          (window as unknown as { lmsNextLearner: unknown }).lmsNextLearner = cmi;
+        }, firstLaunch("s-bfcache-b"));
+      },
+      async (page, problems) => {
+        // A's session ended at pagehide; B's was opened, closed, and opened again by the reload.
+        await expect
+          .poll(() => initsAndFinishes(page), { timeout: 15_000 })
+          .toEqual(["LMSInitialize", "LMSFinish", "LMSInitialize", "LMSFinish", "LMSInitialize"]);
+        await expect
+          .poll(async () => {
+            const log = await lmsLog(page);
+            const last = log.map(([m]) => m).lastIndexOf("LMSInitialize");
+            return log.slice(last).some(([m]) => m === "LMSCommit");
+          })
+          .toBe(true);
+        const r = await record(page);
+        expect(r.core.student_id).toBe("s-bfcache-b");
+        // Moodle turns a status left "not attempted" at LMSFinish into "completed".
+        expect(r.core.lesson_status).toBe("incomplete");
+        expect(r.core.exit).toBe("suspend");
+        expect(problems).toEqual([]);
+      },
+    );
+  });
 });
