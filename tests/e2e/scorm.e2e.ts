@@ -352,6 +352,29 @@ describe("the SCORM 1.2 package under scorm-again", () => {
     await s.context.close();
   });
 
+  it("every exercise the launch page counts is one a widget records: its lesson's page, its section, an exercise-… widget", async () => {
+    const s = await openSession("?lms=none");
+    expect(launchData.exercises.length).toBeGreaterThan(0);
+    const found = await s.page.evaluate(async (ids) => {
+      const out: string[] = [];
+      for (const id of ids) {
+        const [slug, section] = id.split("/") as [string, string];
+        const html = await (await fetch(`course/lessons/${slug}.html`)).text();
+        const doc = new DOMParser().parseFromString(html, "text/html");
+        const el = doc.getElementById(section);
+        // What exercise-kit.ts's exerciseId reads: the body's data-page, the closest lesson section.
+        const widget = el?.matches("section.lesson-section")
+          ? [...el.querySelectorAll("*")].find((e) => e.localName.startsWith("exercise-"))
+          : undefined;
+        const owner = widget?.closest("section.lesson-section")?.id;
+        out.push(`${doc.body.dataset.page ?? ""}/${owner ?? ""}`);
+      }
+      return out;
+    }, launchData.exercises);
+    expect(found).toEqual(launchData.exercises);
+    await s.context.close();
+  });
+
   it("a session: initialize, exercises in two lessons, a commit after each result and each page, none on a slider, then suspend and finish", async () => {
     const s = await openSession("");
     const { page } = s;
