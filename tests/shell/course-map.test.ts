@@ -76,14 +76,17 @@ describe("the exercises' titles, found in the lessons at build time", () => {
   it("title every checked exercise of the course by its widget and kind, in its section", () => {
     const site = loadSite(process.cwd());
     const all = Object.fromEntries(site.lessons.map((l) => [l.slug, exerciseTitlesIn(l.doc.sections)]));
-    expect(all["02-quaternion-algebra"]).toEqual({ "exercise-1": "Exercise 1: q1 q2 and q2 q1" });
+    expect(all["02-quaternion-algebra"]).toEqual({
+      "dot-cross": "The cross product a × b",
+      "exercise-1": "Exercise 1: q1 q2 and q2 q1",
+    });
     expect(all["03-rotation-quaternions"]).toEqual({
       "axis-angle": "The quaternion of an axis and an angle",
     });
     expect(Object.values(all["06-gimbal-lock"] ?? {})).toEqual(["Gimbal lock or not"]);
     // Every lesson with an exercise has its title: none falls back to a section id.
     const count = Object.values(all).reduce((n, t) => n + Object.keys(t).length, 0);
-    expect(count).toBe(8);
+    expect(count).toBe(9);
     expect(exerciseTitle("quat-calculator")).toBeUndefined();
   });
 });
