@@ -14,7 +14,10 @@
  * as "0.000" would be. An exact form, written with fractions, roots, π or cos/sin of degrees
  * and no decimal point ("√2/2", "1/2", "cos(45°)"), claims the exact value and is compared to
  * EXACT_TOLERANCE, which only absorbs the rounding of doubles. An expression that mixes
- * decimals with exact parts is as precise as its coarsest decimal.
+ * decimals with exact parts is as precise as its coarsest decimal. When the problem's data
+ * are themselves shown rounded (four decimals), the true value is known only to that
+ * rounding: the exact form the student recognised then differs from it by the data's
+ * rounding, and is held to FLOOR instead (`exact`).
  */
 import type { Expr } from "./parse";
 import {
@@ -112,10 +115,16 @@ export function precisionOf(e: Expr): number | undefined {
   return l.exactParts ? undefined : 0;
 }
 
+/**
+ * How an exact form is held: EXACT_TOLERANCE when the problem's data are exact, FLOOR when
+ * they are shown rounded, so that the truth computed from them is off by their rounding.
+ */
+export type ExactTolerance = typeof EXACT_TOLERANCE | typeof FLOOR;
+
 /** How far a typed number may be from `truth` and still be right. */
-export function tolerance(t: TypedNumber, truth: number): number {
+export function tolerance(t: TypedNumber, truth: number, exact: ExactTolerance = EXACT_TOLERANCE): number {
   const size = Math.max(1, Math.abs(truth));
-  if (t.decimals === undefined) return EXACT_TOLERANCE * size;
+  if (t.decimals === undefined) return exact * size;
   const half = 0.5 * 10 ** -t.decimals;
   // The doubles' own rounding: 0.0125 typed as 0.013 is exactly half a unit off, and must pass.
   return Math.min(Math.max(half, FLOOR), CEILING) + 1e-12 * size;
@@ -129,13 +138,17 @@ function agreeingDecimals(off: number, typed: number, truth: number): number {
 }
 
 /** The typed components against the true ones, component by component. */
-export function compare(typed: readonly TypedNumber[], truth: readonly number[]): Agreement {
+export function compare(
+  typed: readonly TypedNumber[],
+  truth: readonly number[],
+  exact: ExactTolerance = EXACT_TOLERANCE,
+): Agreement {
   let coarse: Extract<Agreement, { kind: "coarse" }> | undefined;
   for (let n = 0; n < typed.length; n++) {
     const t = typed[n]!;
     const v = truth[n] ?? 0;
     const off = Math.abs(t.value - v);
-    if (off <= tolerance(t, v)) continue;
+    if (off <= tolerance(t, v, exact)) continue;
     const k = t.decimals === undefined ? 0 : agreeingDecimals(off, t.decimals, v);
     if (k === 0) return { kind: "wrong", component: n };
     const cutOff = k < (t.decimals ?? 0);
@@ -147,8 +160,12 @@ export function compare(typed: readonly TypedNumber[], truth: readonly number[])
 }
 
 /** Whether the typed answer is `truth`, to the precision typed. */
-export function agrees(typed: readonly TypedNumber[], truth: readonly number[]): boolean {
-  return compare(typed, truth).kind === "right";
+export function agrees(
+  typed: readonly TypedNumber[],
+  truth: readonly number[],
+  exact: ExactTolerance = EXACT_TOLERANCE,
+): boolean {
+  return compare(typed, truth, exact).kind === "right";
 }
 
 /** What to tell a student whose answer is right but too rough: "Right to 2 decimals: give 3." */

@@ -3,8 +3,17 @@
  * it with the answer from src/math (problems.ts) and, when it is wrong, names the common
  * mistake it matches, so that each mistake gets its own hint (feedback.ts).
  */
-import type { Agreement, TypedNumber } from "../../math/answer";
-import { CEILING, agrees, compare, readNumber, readQuat, values } from "../../math/answer";
+import type { Agreement, ExactTolerance, TypedNumber } from "../../math/answer";
+import {
+  CEILING,
+  EXACT_TOLERANCE,
+  FLOOR,
+  agrees,
+  compare,
+  readNumber,
+  readQuat,
+  values,
+} from "../../math/answer";
 import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { dot, neg, norm, quat } from "../../math/quat";
@@ -55,18 +64,28 @@ export interface Result {
   readonly readable: boolean;
 }
 
-/** A typed quaternion: its components with their precision (src/math/answer.ts), and their values. */
+/**
+ * A typed quaternion: its components with their precision (src/math/answer.ts), their
+ * values, and how an exact form in it is held: short-way's and average's quaternions are
+ * shown rounded to four decimals, so (√3/2, 0, 0, −1/2) is only within FLOOR of the answer
+ * computed from them; shortest-arc's whole-number vectors are exact.
+ */
 interface Typed {
   readonly typed: readonly TypedNumber[];
   readonly value: Quat;
+  readonly exact: ExactTolerance;
 }
 
-function read(text: string): Typed | { verdict: Verdict } {
+function exactFor(p: Exclude<Problem, GimbalProblem>): ExactTolerance {
+  return p.kind === "shortest-arc" ? EXACT_TOLERANCE : FLOOR;
+}
+
+function read(text: string, exact: ExactTolerance): Typed | { verdict: Verdict } {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
   try {
     const typed = readQuat(text);
     const [w, x, y, z] = values(typed) as [number, number, number, number];
-    return { typed, value: quat(w, x, y, z) };
+    return { typed, value: quat(w, x, y, z), exact };
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     const message = e instanceof Error ? e.message : "this is not a quaternion";
@@ -95,7 +114,7 @@ function four(q: Quat): number[] {
 
 /** Whether the typed answer is q, to the precision typed. */
 function is(t: Typed, q: Quat): boolean {
-  return agrees(t.typed, four(q));
+  return agrees(t.typed, four(q), t.exact);
 }
 
 /** Whether it is q or −q, the same rotation. */
@@ -123,10 +142,13 @@ function judge(t: Typed, list: ReturnType<typeof candidates>, also: readonly Qua
   }
   // Before any judgement of the length: a right answer typed too roughly is said to be so.
   const rough =
-    coarse(compare(t.typed, four(right.value))) ?? coarse(compare(t.typed, four(neg(right.value))));
+    coarse(compare(t.typed, four(right.value), t.exact)) ??
+    coarse(compare(t.typed, four(neg(right.value)), t.exact));
   if (rough) return rough;
   const n = norm(t.value);
-  if (proportional(t.value, right.value)) return { kind: "not-normalized", norm: n };
+  // "Divide by the norm" only for a length that is not 1 to the three decimals asked for.
+  if (proportional(t.value, right.value) && Math.abs(n - 1) >= CEILING)
+    return { kind: "not-normalized", norm: n };
   return Math.abs(n - 1) >= CEILING ? { kind: "wrong", norm: n } : { kind: "wrong" };
 }
 
@@ -136,7 +158,7 @@ export function checkQuatAnswers(
   texts: { a1: string; a2?: string },
 ): Result {
   if (p.kind !== "short-way") {
-    const one = read(texts.a1);
+    const one = read(texts.a1, exactFor(p));
     const also = p.kind === "average" ? [alignedMean(p)] : [];
     const verdict = "verdict" in one ? one.verdict : judge(one, candidates(p), also);
     return {
@@ -146,8 +168,8 @@ export function checkQuatAnswers(
       readable: !("verdict" in one),
     };
   }
-  const end = read(texts.a1);
-  const at = read(texts.a2 ?? "");
+  const end = read(texts.a1, exactFor(p));
+  const at = read(texts.a2 ?? "", exactFor(p));
   const atVerdict = "verdict" in at ? at.verdict : judge(at, candidates(p, "at"));
   let endVerdict: Verdict;
   if ("verdict" in end) endVerdict = end.verdict;
