@@ -983,6 +983,8 @@ export function parseQuat(text: string): Quat {
  * forms are not mixed: a component that mentions i, j or k is refused, even "0i".
  */
 export function parseQuatSyntax(text: string): Expr[] {
+  const algebraic = algebraicWithDecimalCommas(text);
+  if (algebraic) return algebraic;
   const items = withCommaNote(text, () => {
     const list = parseList(text);
     if (list.length !== 1) checkCount(list, 4, "a quaternion needs 4 components (w, x, y, z)");
@@ -999,6 +1001,23 @@ export function parseQuatSyntax(text: string): Expr[] {
     }
   });
   return items;
+}
+
+/**
+ * "0,612 + 0,354i + 0,612j + 0,354k": one expression in i, j, k written with decimal commas,
+ * which no comma in it can separate. Read so only when the whole text is then one such
+ * expression: "1,2i,3,4" stays a list (and is refused as one), and every text read before
+ * is read as before, since none of them has a comma between two digits inside one term.
+ */
+function algebraicWithDecimalCommas(text: string): Expr[] | undefined {
+  if (!hasDigitComma(text) || !/[ijk]/iu.test(text)) return undefined;
+  let items: Expr[];
+  try {
+    items = parseList(text, { single: true });
+  } catch {
+    return undefined;
+  }
+  return items.length === 1 && mentionsUnit(items[0]!) ? items : undefined;
 }
 
 /**

@@ -5,11 +5,37 @@
  */
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
+import { mul } from "../../src/math/quat";
+import type { Quat } from "../../src/math/quat";
+import { checkExercise } from "../../src/widgets/exercise-product/checker";
+import { MAX_VARIANT as PRODUCT_VARIANTS, variant } from "../../src/widgets/exercise-product/variants";
+import { check, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
+import {
+  MAX_VARIANT as ROTATION_VARIANTS,
+  variant as rotationVariant,
+} from "../../src/widgets/exercise-rotation/problems";
 import { checkQuatAnswers } from "../../src/widgets/exercise-interp/checker";
+import { WIDGETS, parseAttr } from "../../src/widgets/schema";
 import type { Problem as InterpProblem } from "../../src/widgets/exercise-interp/problems";
 import { problemFor } from "../../src/widgets/exercise-interp/problems";
 
 type QuatProblem = Exclude<InterpProblem, { kind: "gimbal" }>;
+
+const DECIMALS = [3, 4] as const;
+
+/** v to d decimals as a student writes it, with a decimal comma or point: "0,612", "0". */
+function rounded(v: number, d: number, comma: boolean): string {
+  const t = (Math.abs(v) < 0.5 * 10 ** -d ? 0 : v).toFixed(d);
+  return comma ? t.replace(".", ",") : t;
+}
+
+/** (w, x, y, z) typed as w + xi + yj + zk, each term rounded to d decimals. */
+function algebraic(c: readonly number[], d: number, comma: boolean): string {
+  const [w, ...v] = c.map((x) => rounded(x, d, comma));
+  return [w, ...v.map((x, n) => `${x.startsWith("-") ? "- " + x.slice(1) : "+ " + x}${"ijk"[n]}`)].join(" ");
+}
+
+const four = (q: Quat): number[] => [q.w, q.x, q.y, q.z];
 
 describe("finding 1: exact forms against data shown rounded to 4 decimals", () => {
   const lesson = problemFor("short-way", 0) as QuatProblem;
@@ -31,4 +57,40 @@ describe("finding 1: exact forms against data shown rounded to 4 decimals", () =
       }),
     );
   });
+});
+
+describe("finding 2: w + xi + yj + zk with decimal commas, in every variant", () => {
+  test("a complex answer with decimal commas, kept in the URL, reads back on reload", () => {
+    const spec = WIDGETS["exercise-rotation"].attributes.answer;
+    expect(parseAttr(spec, "-1,232 + 1,866i")).toEqual({ w: -1.232, x: 1.866, y: 0, z: 0 });
+  });
+
+  for (const d of DECIMALS) {
+    test(`axis-angle: the answer as w + xi + yj + zk to ${d} decimals with commas is right`, () => {
+      fc.assert(
+        fc.property(fc.integer({ min: 0, max: ROTATION_VARIANTS }), (seed) => {
+          const p = rotationVariant("axis-angle", seed, distinct);
+          const text = algebraic(rightAnswer(p), d, true);
+          expect(check(p, text).score, text).toBe(1);
+        }),
+        { numRuns: 300 },
+      );
+    });
+
+    test(`Exercise 1: both products as w + xi + yj + zk to ${d} decimals with commas are right`, () => {
+      fc.assert(
+        fc.property(fc.integer({ min: 1, max: PRODUCT_VARIANTS }), (seed) => {
+          const { q1, q2 } = variant(seed);
+          const r = checkExercise(
+            q1,
+            q2,
+            algebraic(four(mul(q1, q2)), d, true),
+            algebraic(four(mul(q2, q1)), d, true),
+          );
+          expect(r.score).toBe(2);
+        }),
+        { numRuns: 300 },
+      );
+    });
+  }
 });
