@@ -168,6 +168,30 @@ export function agrees(
   return compare(typed, truth, exact).kind === "right";
 }
 
+/**
+ * Whether the typed answer is what `truth` gives rounded to the decimals typed: right, or
+ * coarse with every component within half a unit in its own last digit. Such an answer
+ * cannot be told apart from the truth at that precision, so it is never diagnosed as a
+ * mistake whose value happens to round the same way (a checker asks this first). A whole
+ * number is no rounding ("1" for 0.6 is not 1 decimal of it): it is held as 0.000 would be.
+ */
+export function roundsFrom(
+  typed: readonly TypedNumber[],
+  truth: readonly number[],
+  exact: ExactTolerance = EXACT_TOLERANCE,
+): boolean {
+  return typed.every((t, n) => {
+    const v = truth[n] ?? 0;
+    const off = Math.abs(t.value - v);
+    if (off <= tolerance(t, v, exact)) return true;
+    return (
+      t.decimals !== undefined &&
+      t.decimals >= 1 &&
+      off <= 0.5 * 10 ** -t.decimals + 1e-12 * Math.max(1, Math.abs(v))
+    );
+  });
+}
+
 /** What to tell a student whose answer is right but too rough: "Right to 2 decimals: give 3." */
 export function coarseText(a: {
   readonly decimals: number;

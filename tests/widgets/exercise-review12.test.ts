@@ -5,19 +5,25 @@
  */
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
+import { readNumber, roundsFrom } from "../../src/math/answer";
 import { mul } from "../../src/math/quat";
 import type { Quat } from "../../src/math/quat";
 import { checkExercise } from "../../src/widgets/exercise-product/checker";
 import { MAX_VARIANT as PRODUCT_VARIANTS, variant } from "../../src/widgets/exercise-product/variants";
 import { check, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
 import {
+  KINDS as ROTATION_KINDS,
   MAX_VARIANT as ROTATION_VARIANTS,
   variant as rotationVariant,
 } from "../../src/widgets/exercise-rotation/problems";
 import { checkQuatAnswers } from "../../src/widgets/exercise-interp/checker";
 import { WIDGETS, parseAttr } from "../../src/widgets/schema";
 import type { Problem as InterpProblem } from "../../src/widgets/exercise-interp/problems";
-import { problemFor } from "../../src/widgets/exercise-interp/problems";
+import {
+  candidates as interpCandidates,
+  problemFor,
+  shortWayAnswer,
+} from "../../src/widgets/exercise-interp/problems";
 
 type QuatProblem = Exclude<InterpProblem, { kind: "gimbal" }>;
 
@@ -33,6 +39,11 @@ function rounded(v: number, d: number, comma: boolean): string {
 function algebraic(c: readonly number[], d: number, comma: boolean): string {
   const [w, ...v] = c.map((x) => rounded(x, d, comma));
   return [w, ...v.map((x, n) => `${x.startsWith("-") ? "- " + x.slice(1) : "+ " + x}${"ijk"[n]}`)].join(" ");
+}
+
+/** A tuple typed to d decimals: "(0.612, 0.354, …)". */
+function tuple(c: readonly number[], d: number): string {
+  return `(${c.map((v) => rounded(v, d, false)).join(", ")})`;
 }
 
 const four = (q: Quat): number[] => [q.w, q.x, q.y, q.z];
@@ -90,6 +101,89 @@ describe("finding 2: w + xi + yj + zk with decimal commas, in every variant", ()
           expect(r.score).toBe(2);
         }),
         { numRuns: 300 },
+      );
+    });
+  }
+});
+
+describe("finding 5: a right answer rounded to 1 or 2 decimals is coarse, never a mistake", () => {
+  const quatKinds = fc.constantFrom("shortest-arc", "short-way", "average" as const);
+  /** Sampled: a full sweep of every variant takes seconds, too long for a loaded CI machine. */
+  const RUNS = 300;
+
+  test("roundsFrom: the truth rounded to the decimals typed, and nothing a unit further", () => {
+    expect(roundsFrom([readNumber("0.6")], [0.63])).toBe(true);
+    expect(roundsFrom([readNumber("0.6")], [0.66])).toBe(false);
+    expect(roundsFrom([readNumber("0.61")], [0.6124])).toBe(true);
+    // A whole number is held as 0.000 would be: "1" is no rounding of 0.6.
+    expect(roundsFrom([readNumber("1")], [0.6])).toBe(false);
+  });
+
+  test("short-way variant 677: the point at t to 1 decimal, (0.6, 0.0, −0.8, 0.0), is coarse, not nlerp", () => {
+    const p = problemFor("short-way", 677) as QuatProblem;
+    const v = checkQuatAnswers(p, { a1: "", a2: "(0.6, 0.0, -0.8, 0.0)" }).fields.a2;
+    expect(v).toMatchObject({ kind: "coarse", decimals: 1 });
+  });
+
+  /** The verdicts on a quaternion problem's right answers typed to d decimals that are neither right nor coarse. */
+  function interpNotCoarse(p: QuatProblem, d: number): string[] {
+    const texts =
+      p.kind === "short-way"
+        ? { a1: tuple(four(shortWayAnswer(p).end), d), a2: tuple(four(shortWayAnswer(p).at), d) }
+        : { a1: tuple(four(interpCandidates(p)[0]!.value), d) };
+    return Object.entries(checkQuatAnswers(p, texts).fields)
+      .filter(([, v]) => v.kind !== "right" && v.kind !== "coarse")
+      .map(([field, v]) => `${field}: ${v.kind}`);
+  }
+
+  // The short-way variants (of all 9999) whose point at t, to 1 decimal, was taken for a mistake.
+  test.each([677, 947, 1614, 2979, 3492, 3643, 5285, 6248, 6520, 7152, 7694, 8108, 8318, 8477])(
+    "short-way variant %i, to 1 and 2 decimals",
+    (seed) => {
+      const p = problemFor("short-way", seed) as QuatProblem;
+      expect([...interpNotCoarse(p, 1), ...interpNotCoarse(p, 2)]).toEqual([]);
+    },
+  );
+
+  for (const d of [1, 2]) {
+    const s = d === 1 ? "" : "s";
+    test(`lessons 5–8, every kind, to ${d} decimal${s}`, () => {
+      fc.assert(
+        fc.property(quatKinds, fc.integer({ min: 0, max: 9999 }), (kind, seed) => {
+          expect(interpNotCoarse(problemFor(kind, seed) as QuatProblem, d)).toEqual([]);
+        }),
+        { numRuns: RUNS },
+      );
+    });
+
+    test(`axis-angle, complex-rotate, compose and cross, to ${d} decimal${s}`, () => {
+      fc.assert(
+        fc.property(
+          fc.constantFrom(...ROTATION_KINDS),
+          fc.integer({ min: 0, max: ROTATION_VARIANTS }),
+          (kind, seed) => {
+            const p = rotationVariant(kind, seed, distinct);
+            const a = rightAnswer(p);
+            const text =
+              p.kind === "complex-rotate"
+                ? `${rounded(a[0]!, d, false)} + ${rounded(a[1]!, d, false)}i`
+                : tuple(a, d);
+            expect(["correct", "negated", "coarse"]).toContain(check(p, text).verdict.kind);
+          },
+        ),
+        { numRuns: RUNS },
+      );
+    });
+
+    test(`Exercise 1, to ${d} decimal${s}`, () => {
+      fc.assert(
+        fc.property(fc.integer({ min: 1, max: PRODUCT_VARIANTS }), (seed) => {
+          const { q1, q2 } = variant(seed);
+          const r = checkExercise(q1, q2, tuple(four(mul(q1, q2)), d), tuple(four(mul(q2, q1)), d));
+          expect(["correct", "coarse"]).toContain(r.pq.verdict.kind);
+          expect(["correct", "coarse"]).toContain(r.qp.verdict.kind);
+        }),
+        { numRuns: RUNS },
       );
     });
   }

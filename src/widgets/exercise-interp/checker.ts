@@ -12,6 +12,7 @@ import {
   compare,
   readNumber,
   readQuat,
+  roundsFrom,
   values,
 } from "../../math/answer";
 import { errorSpan } from "../../math/parse";
@@ -137,7 +138,10 @@ function judge(t: Typed, list: ReturnType<typeof candidates>, also: readonly Qua
   if (!right) return { kind: "wrong" };
   if (is(t, right.value) || also.some((q) => is(t, q))) return { kind: "right" };
   if (is(t, neg(right.value)) || also.some((q) => is(t, neg(q)))) return { kind: "right", note: "negated" };
-  for (const m of mistakes) {
+  // The right answer rounded to the decimals typed is no mistake, whatever else it rounds to.
+  const rounding =
+    roundsFrom(t.typed, four(right.value), t.exact) || roundsFrom(t.typed, four(neg(right.value)), t.exact);
+  for (const m of rounding ? [] : mistakes) {
     if (isSignFree(t, m.value)) return { kind: "mistake", id: m.id as Exclude<QuatMistake, "right"> };
   }
   // Before any judgement of the length: a right answer typed too roughly is said to be so.

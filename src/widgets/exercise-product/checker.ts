@@ -7,7 +7,7 @@
  * only a way of naming the terms, and a test checks that it sums to `mul`.
  */
 import type { TypedNumber } from "../../math/answer";
-import { CEILING, agrees, compare, readQuat, values } from "../../math/answer";
+import { CEILING, agrees, compare, readQuat, roundsFrom, values } from "../../math/answer";
 import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { mul, neg, quat, sub } from "../../math/quat";
@@ -217,6 +217,11 @@ export function checkOne(
   const result = (verdict: Verdict): Check => ({ verdict, value });
   const agreement = compare(typed, components(expected));
   if (agreement.kind === "right") return result({ kind: "correct" });
+  // The right answer rounded to the decimals typed is no mistake, whatever else it rounds to.
+  if (roundsFrom(typed, components(expected)) && agreement.kind === "coarse") {
+    const { decimals, typed: typedDecimals, cutOff } = agreement;
+    return result({ kind: "coarse", decimals, typed: typedDecimals, cutOff });
+  }
   if (is(typed, reversed)) {
     const otherIsReversedToo = other !== undefined && is(other, reversed);
     const single = otherIsReversedToo ? termMistake(typed, terms, expected) : undefined;

@@ -15,6 +15,7 @@ import {
   readComplex,
   readQuat,
   readVec3,
+  roundsFrom,
   trigInDegrees,
   values,
 } from "../../math/answer";
@@ -304,7 +305,9 @@ export function check(p: Problem, text: string): Check {
   const minus = upToSign(p) ? compare(typed, negated(right)) : plus;
   if (plus.kind === "right") return result({ kind: "correct" });
   if (upToSign(p) && minus.kind === "right") return result({ kind: "negated" });
-  for (const c of candidates(p)) {
+  // The right answer rounded to the decimals typed is no mistake, whatever else it rounds to.
+  const rounding = roundsFrom(typed, right) || (upToSign(p) && roundsFrom(typed, negated(right)));
+  for (const c of rounding ? [] : candidates(p)) {
     if (matches(p, typed, c.value)) return result({ kind: "mistake", mistake: c.mistake });
   }
   // Before any judgement of the length or a component: a right answer typed too roughly is
