@@ -10,7 +10,7 @@ import { mul } from "../../src/math/quat";
 import type { Quat } from "../../src/math/quat";
 import { checkExercise } from "../../src/widgets/exercise-product/checker";
 import { MAX_VARIANT as PRODUCT_VARIANTS, variant } from "../../src/widgets/exercise-product/variants";
-import { check, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
+import { candidates, check, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
 import {
   KINDS as ROTATION_KINDS,
   MAX_VARIANT as ROTATION_VARIANTS,
@@ -187,4 +187,37 @@ describe("finding 5: a right answer rounded to 1 or 2 decimals is coarse, never 
       );
     });
   }
+});
+
+describe("finding 3: the length check allows for the precision typed", () => {
+  test("axis-angle variant 1, the full angle typed to 2 decimals, is not blamed on the length", () => {
+    const p = rotationVariant("axis-angle", 1, distinct);
+    expect(p).toMatchObject({ axis: { x: 1, y: 0, z: 1 }, degrees: 60 });
+    expect(check(p, "(0.50, 0.61, 0.00, 0.61)").verdict.kind).not.toBe("length");
+  });
+
+  test("no unit quaternion or length-keeping answer typed to 1 or 2 decimals is told its length is wrong", () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...ROTATION_KINDS),
+        fc.integer({ min: 0, max: ROTATION_VARIANTS }),
+        fc.integer({ min: 1, max: 2 }),
+        (kind, seed, d) => {
+          const p = rotationVariant(kind, seed, distinct);
+          if (p.kind === "cross") return;
+          const right = rightAnswer(p);
+          const size = Math.hypot(...right);
+          // Every mistake of the same length as the answer: a turn the wrong way, the full angle, …
+          for (const c of candidates(p).filter((m) => Math.abs(Math.hypot(...m.value) - size) < 1e-9)) {
+            const text =
+              p.kind === "complex-rotate"
+                ? `${rounded(c.value[0]!, d, false)} + ${rounded(c.value[1]!, d, false)}i`
+                : tuple(c.value, d);
+            expect(check(p, text).verdict.kind, `${kind} ${seed} ${text}`).not.toBe("length");
+          }
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
 });

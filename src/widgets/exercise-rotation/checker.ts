@@ -10,6 +10,7 @@ import { add, complex, expi, mul as cmul } from "../../math/complex";
 import type { TypedNumber } from "../../math/answer";
 import {
   CEILING,
+  NEEDED_DECIMALS,
   agrees,
   compare,
   readComplex,
@@ -284,6 +285,20 @@ function expectedLength(p: Problem): number {
 /** Below this relative change a length counts as kept: rounding to 3 places changes it by less. */
 const SAME_LENGTH = 2 * CEILING;
 
+/**
+ * How much the rounding typed can change a length: each of the n components by half a unit
+ * in the coarsest last digit typed, √n times that at most. (0.50, 0.61, 0.00, 0.61) has
+ * length 0.997 as a unit quaternion rounded to 2 decimals may. A whole number is held as
+ * 0.000 would be, an exact form is not rounded at all.
+ */
+function roundingOfLength(typed: readonly TypedNumber[]): number {
+  const decimals = typed
+    .map((t) => (t.decimals === 0 ? NEEDED_DECIMALS : t.decimals))
+    .filter((d): d is number => d !== undefined);
+  if (decimals.length === 0) return 0;
+  return Math.sqrt(typed.length) * 0.5 * 10 ** -Math.min(...decimals);
+}
+
 export function check(p: Problem, text: string): Check {
   if (text.trim() === "") return { verdict: { kind: "empty" }, score: 0 };
   let typed: TypedNumber[];
@@ -337,7 +352,7 @@ export function check(p: Problem, text: string): Check {
   }
   const expected = expectedLength(p);
   const got = norm(value);
-  if (Math.abs(got - expected) > SAME_LENGTH * expected)
+  if (Math.abs(got - expected) > SAME_LENGTH * expected + roundingOfLength(typed))
     return result({ kind: "length", length: got, expected });
   // With q and −q alike, the component to point at is the one wrong for the nearer of the two.
   const target =
