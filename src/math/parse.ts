@@ -884,21 +884,44 @@ function hasDigitComma(text: string): boolean {
   return /\d,\d/u.test(text) && !text.includes(";");
 }
 
-/** A list refused for its length, when a comma in it may have been a decimal comma: say how to write one. */
+const COMMA_NOTE =
+  'If a comma is a decimal comma, separate the components with ";", as in (0,5; 0,5; 0,5; 0,5)';
+
+/**
+ * A list whose commas are used both ways: "0,5, 0,5" or "1,5, 2", a comma between two digits
+ * (with no decimal point beside them, so possibly a decimal comma) and a comma followed by a
+ * space (a separator). Whatever the count, either reading may be wrong, so it is refused.
+ */
+function checkMixedCommas(text: string): void {
+  if (text.includes(";")) return;
+  const decimal = /(?<![\d.])\d+(,)\d+(?![\d.])/u.exec(text);
+  const separator = /,\s/u.exec(text);
+  if (!decimal || !separator) return;
+  const at = decimal.index + decimal[0].indexOf(",");
+  throw new InputSyntaxError(
+    `the "," at character ${at + 1} may be a decimal comma, but the "," at character ${separator.index + 1} separates components: the list is ambiguous. ${COMMA_NOTE}`,
+    at,
+    at + 1,
+  );
+}
+
+/**
+ * A list refused for its length or a missing operator, or read with commas used both ways,
+ * when a comma in it may have been a decimal comma: say how to write one.
+ */
 function withCommaNote<T>(text: string, read: () => T): T {
   try {
-    return read();
+    const value = read();
+    // Read, but perhaps only because the count happened to match: "0,5, 0,5".
+    checkMixedCommas(text);
+    return value;
   } catch (e) {
     if (
       e instanceof InputSyntaxError &&
       hasDigitComma(text) &&
-      /components? \(|were given|was given/u.test(e.message)
+      /components? \(|were given|was given|is missing before the number/u.test(e.message)
     ) {
-      throw new InputSyntaxError(
-        `${e.message}. If a comma is a decimal comma, separate the components with ";", as in (0,5; 0,5; 0,5; 0,5)`,
-        e.start,
-        e.end,
-      );
+      throw new InputSyntaxError(`${e.message}. ${COMMA_NOTE}`, e.start, e.end);
     }
     throw e;
   }

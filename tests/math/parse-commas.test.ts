@@ -6,7 +6,7 @@
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
 import { readQuat } from "../../src/math/answer";
-import { InputSyntaxError, parseQuat } from "../../src/math/parse";
+import { InputSyntaxError, parseQuat, parseVec3 } from "../../src/math/parse";
 
 /** v to d decimals with a decimal comma: "0,612", "-0,354". */
 const comma = (v: number, d: number): string => v.toFixed(d).replace(".", ",");
@@ -35,5 +35,48 @@ describe("finding 2: w + xi + yj + zk with decimal commas", () => {
   test("a list of components is still a list: 1,2i,3,4 is refused, not read as 1.2i + 3.4", () => {
     expect(() => parseQuat("1,2i,3,4")).toThrow(InputSyntaxError);
     expect(parseQuat("1,0,0,0")).toEqual({ w: 1, x: 0, y: 0, z: 0 });
+  });
+});
+
+describe("finding 7: commas used both ways in one list are refused, with the note, whatever the count", () => {
+  const note = /decimal comma, separate the components with ";"/u;
+
+  test("0,5, 0,5 is not (0, 5, 0, 5) and 1,5, 2 is not (1, 5, 2)", () => {
+    expect(() => parseQuat("0,5, 0,5")).toThrow(note);
+    expect(() => parseVec3("1,5, 2")).toThrow(note);
+    expect(() => parseVec3("(1,5, 2)")).toThrow(note);
+  });
+
+  test("the refusal points at a comma, and says where", () => {
+    try {
+      parseVec3("1,5, 2");
+      expect.unreachable();
+    } catch (e) {
+      expect(e).toBeInstanceOf(InputSyntaxError);
+      const { start, end, message } = e as InputSyntaxError;
+      expect(message).toMatch(/character \d+/u);
+      expect("1,5, 2".slice(start, end)).toContain(",");
+    }
+  });
+
+  test("0,707 0 0 0,707 says how to write decimal commas", () => {
+    expect(() => parseQuat("0,707 0 0 0,707")).toThrow(note);
+  });
+
+  test("a comma with a decimal point beside it is no decimal comma: 0.5,0.5, 0.5 and 1,2,3 are read", () => {
+    expect(parseVec3("0.5,0.5, 0.5")).toEqual({ x: 0.5, y: 0.5, z: 0.5 });
+    expect(parseVec3("1,2,3")).toEqual({ x: 1, y: 2, z: 3 });
+    expect(parseVec3("1, 2, 3")).toEqual({ x: 1, y: 2, z: 3 });
+    expect(parseQuat("(1,0,0,0)")).toEqual({ w: 1, x: 0, y: 0, z: 0 });
+  });
+
+  test('any list typed with decimal commas and ", " between the components is refused, never misread', () => {
+    const c = fc.double({ min: -9, max: 9, noNaN: true });
+    fc.assert(
+      fc.property(fc.array(c, { minLength: 1, maxLength: 4 }), fc.integer({ min: 1, max: 4 }), (vs, d) => {
+        const text = vs.map((v) => comma(v, d)).join(", ");
+        for (const parse of [parseVec3, parseQuat]) expect(() => parse(text), text).toThrow(note);
+      }),
+    );
   });
 });
