@@ -16,7 +16,7 @@ import {
   MAX_VARIANT as ROTATION_VARIANTS,
   variant as rotationVariant,
 } from "../../src/widgets/exercise-rotation/problems";
-import { checkQuatAnswers } from "../../src/widgets/exercise-interp/checker";
+import { checkQuatAnswers, readDegrees } from "../../src/widgets/exercise-interp/checker";
 import { WIDGETS, parseAttr } from "../../src/widgets/schema";
 import type { Problem as InterpProblem } from "../../src/widgets/exercise-interp/problems";
 import {
@@ -219,5 +219,27 @@ describe("finding 3: the length check allows for the precision typed", () => {
       ),
       { numRuns: 300 },
     );
+  });
+});
+
+describe("finding 8: the degree field takes one unit, at the end", () => {
+  test.each([
+    ["20", 20, 0],
+    ["20°", 20, 0],
+    ["20º", 20, 0],
+    ["20 deg", 20, 0],
+    ["20 degrees", 20, 0],
+    ["20 Degrees", 20, 0],
+    ["-20,5 °", -20.5, 1],
+    ["(20°)", 20, 0],
+  ])("%s is %d degrees, typed to %i decimals", (text, value, decimals) => {
+    const r = readDegrees(text);
+    expect(r).toEqual({ value, typed: { value, decimals } });
+  });
+
+  test.each(["20°°", "20° deg", "20 degrees°"])("%s is refused, at the second unit", (text) => {
+    const r = readDegrees(text);
+    expect("verdict" in r && r.verdict.kind).toBe("syntax");
+    if ("verdict" in r && r.verdict.kind === "syntax") expect(r.verdict.message).toMatch(/character \d+/u);
   });
 });

@@ -11,11 +11,13 @@ import {
   agrees,
   compare,
   readNumber,
+  precisionOf,
   readQuat,
   roundsFrom,
   values,
 } from "../../math/answer";
-import { errorSpan } from "../../math/parse";
+import type { Expr } from "../../math/parse";
+import { errorSpan, evaluate, parseList } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { dot, neg, norm, quat } from "../../math/quat";
 import type { GimbalProblem, Problem, QuatMistake } from "./problems";
@@ -94,14 +96,28 @@ function read(text: string, exact: ExactTolerance): Typed | { verdict: Verdict }
   }
 }
 
-/** A typed angle in degrees: "20", "20°", "20º", "-20 deg", "20,5". */
+/** The number under one degree sign around it, "−20°" as −20: the field is in degrees already. */
+function withoutUnit(e: Expr): Expr {
+  if (e.type === "deg") return e.arg;
+  return e.type === "neg" ? { ...e, arg: withoutUnit(e.arg) } : e;
+}
+
+/** A typed angle in degrees: "20", "20°", "20º", "-20 deg", "20 degrees", "20,5". */
 export function readDegrees(text: string): { value: number; typed: TypedNumber } | { verdict: Verdict } {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
-  // parseNumber reads "°" as a conversion to radians; here the number is degrees already.
-  const bare = text.replace(/°|º|deg/gu, "");
+  // The word at the end, as the parser's "deg": only there can it be the unit alone.
+  const source = text.replace(/deg(?:ree)?s?(\s*)$/iu, "deg$1");
   try {
-    const typed = readNumber(bare);
-    return { value: typed.value, typed };
+    // Refuses what is no number, and "20°°" (a unit twice), with its position.
+    readNumber(source);
+    // parseNumber reads "°" as a conversion to radians; here the number is degrees already,
+    // so one unit around the whole number is dropped, and its precision is the number's.
+    const e = parseList(source, { single: true })[0]!;
+    const inner = withoutUnit(e);
+    const value = evaluate(inner).w;
+    const decimals = precisionOf(inner);
+    const typed: TypedNumber = decimals === undefined ? { value } : { value, decimals };
+    return { value, typed };
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     const message = e instanceof Error ? e.message : "this is not a number";
