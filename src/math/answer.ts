@@ -49,8 +49,8 @@ export interface TypedNumber {
 export type Agreement =
   | { readonly kind: "right" }
   /**
-   * Right to the `decimals` that agree, not to the precision asked for (`cutOff`: more
-   * digits were typed than agree, the last one cut off rather than rounded).
+   * Right to the `decimals` that agree, not to the precision asked for (`cutOff`: the
+   * `typed` decimals are the true value's, the rest cut off rather than rounded).
    */
   | {
       readonly kind: "coarse";
@@ -137,6 +137,20 @@ function agreeingDecimals(off: number, typed: number, truth: number): number {
   return 0;
 }
 
+/**
+ * Whether `typed` is `truth` with its digits after the `decimals`-th cut off, as a
+ * calculator's display cuts them (0.353 for 0.35355), rather than a rounding gone wrong
+ * (0.708 for 0.70711).
+ */
+function isCutOff(typed: number, truth: number, decimals: number): boolean {
+  // Cut in decimal, on the digits as written: 0.29 · 100 is 28.999999999999996 in doubles.
+  const [whole, fraction = ""] = Math.abs(truth)
+    .toFixed(Math.min(100, decimals + 12))
+    .split(".");
+  const cut = Math.sign(truth) * Number(`${whole}.${fraction.slice(0, decimals)}`);
+  return Math.abs(typed - cut) <= 1e-3 * 10 ** -decimals;
+}
+
 /** The typed components against the true ones, component by component. */
 export function compare(
   typed: readonly TypedNumber[],
@@ -151,7 +165,7 @@ export function compare(
     if (off <= tolerance(t, v, exact)) continue;
     const k = t.decimals === undefined ? 0 : agreeingDecimals(off, t.decimals, v);
     if (k === 0) return { kind: "wrong", component: n };
-    const cutOff = k < (t.decimals ?? 0);
+    const cutOff = t.decimals !== undefined && isCutOff(t.value, v, t.decimals);
     if (!coarse || k < coarse.decimals) {
       coarse = { kind: "coarse", decimals: k, typed: t.decimals ?? 0, cutOff, component: n };
     }
@@ -199,8 +213,11 @@ export function coarseText(a: {
   readonly cutOff: boolean;
 }): string {
   const plural = (n: number): string => `${n} decimal${n === 1 ? "" : "s"}`;
-  return a.cutOff
-    ? `Right to ${plural(a.decimals)}, not to the ${plural(a.typed)} typed: keep more digits while working, and round the last one, not cut it off.`
+  const notTyped = `Right to ${plural(a.decimals)}, not to the ${plural(a.typed)} typed: keep more digits while working`;
+  if (a.cutOff) return `${notTyped}, and round the last one, not cut it off.`;
+  // Enough decimals typed, the last of them wrong: more of them would not help.
+  return a.typed >= NEEDED_DECIMALS
+    ? `${notTyped}.`
     : `Right to ${plural(a.decimals)}: give ${NEEDED_DECIMALS}.`;
 }
 

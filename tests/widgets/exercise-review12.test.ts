@@ -5,7 +5,7 @@
  */
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
-import { readNumber, roundsFrom } from "../../src/math/answer";
+import { coarseText, compare, readNumber, roundsFrom } from "../../src/math/answer";
 import { mul } from "../../src/math/quat";
 import type { Quat } from "../../src/math/quat";
 import { checkExercise } from "../../src/widgets/exercise-product/checker";
@@ -241,5 +241,32 @@ describe("finding 8: the degree field takes one unit, at the end", () => {
     const r = readDegrees(text);
     expect("verdict" in r && r.verdict.kind).toBe("syntax");
     if ("verdict" in r && r.verdict.kind === "syntax") expect(r.verdict.message).toMatch(/character \d+/u);
+  });
+});
+
+describe('finding 6: "cut off" only for digits that were cut off', () => {
+  const S2 = Math.SQRT1_2;
+
+  test("0.708 for 0.70711 was rounded up wrongly, not cut off, and is not told to round", () => {
+    const c = compare([readNumber("0.708")], [S2]);
+    expect(c).toMatchObject({ kind: "coarse", decimals: 2, typed: 3, cutOff: false });
+    if (c.kind === "coarse") expect(coarseText(c)).not.toMatch(/cut it off|give 3/u);
+  });
+
+  test("0.353 for √2/4 = 0.35355 is cut off, and told so", () => {
+    expect(compare([readNumber("0.353")], [S2 / 2])).toMatchObject({ kind: "coarse", cutOff: true });
+  });
+
+  test("three decimals cut off are said to be; one unit off the rounding, when not the cut, is not", () => {
+    fc.assert(
+      fc.property(fc.double({ min: -5, max: 5, noNaN: true }), (v) => {
+        const cut = Math.trunc(v * 1000) / 1000;
+        const c = compare([readNumber(cut.toFixed(3))], [v]);
+        if (c.kind === "coarse") expect(c.cutOff, cut.toFixed(3)).toBe(true);
+        const up = (Number(v.toFixed(3)) + Math.sign(v) * 1e-3).toFixed(3);
+        const d = compare([readNumber(up)], [v]);
+        if (d.kind === "coarse") expect(d.cutOff, up).toBe(false);
+      }),
+    );
   });
 });
