@@ -13,6 +13,7 @@ import { MAX_VARIANT as PRODUCT_VARIANTS, variant } from "../../src/widgets/exer
 import { candidates, check, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
 import {
   KINDS as ROTATION_KINDS,
+  LESSON_PROBLEMS,
   MAX_VARIANT as ROTATION_VARIANTS,
   variant as rotationVariant,
 } from "../../src/widgets/exercise-rotation/problems";
@@ -268,5 +269,26 @@ describe('finding 6: "cut off" only for digits that were cut off', () => {
         if (d.kind === "coarse") expect(d.cutOff, up).toBe(false);
       }),
     );
+  });
+});
+
+describe("finding 4: a calculator left in radians, typed as numbers, in the axis-angle exercise", () => {
+  test("the lesson's (1, 1, 0), 90°: (0.525, 0.602, 0.602, 0), cos and sin of 45 radians, is that mistake", () => {
+    const p = LESSON_PROBLEMS["axis-angle"];
+    expect(check(p, "0.525, 0.602, 0.602, 0").verdict).toEqual({ kind: "mistake", mistake: "wrong-unit" });
+  });
+
+  test("in most variants the radians' answer is told apart, and then to 3 and 4 decimals it is that mistake", () => {
+    let told = 0;
+    for (let seed = 0; seed <= 300; seed++) {
+      const p = rotationVariant("axis-angle", seed, distinct);
+      if (p.kind !== "axis-angle") continue;
+      const c = candidates(p).find((m) => m.mistake === "wrong-unit");
+      if (!c) continue;
+      told++;
+      for (const d of DECIMALS)
+        expect(check(p, tuple(c.value, d)).verdict).toEqual({ kind: "mistake", mistake: "wrong-unit" });
+    }
+    expect(told).toBeGreaterThan(200);
   });
 });

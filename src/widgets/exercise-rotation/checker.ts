@@ -57,6 +57,15 @@ export type Mistake =
   | "middle-sign"
   | "componentwise";
 
+/**
+ * Mistakes recognised only where their answer is told apart from the right one and from
+ * every other mistake's: the problems drawn (`distinct`) do not depend on them, so a
+ * variant's numbers are the same with them as without.
+ */
+export const OPTIONAL_MISTAKES: Readonly<Partial<Record<Problem["kind"], readonly Mistake[]>>> = {
+  "axis-angle": ["wrong-unit"],
+};
+
 /** The mistakes each kind recognises, in the order they are tried. */
 export const MISTAKES: Readonly<Record<Problem["kind"], readonly Mistake[]>> = {
   "complex-rotate": ["wrong-way", "wrong-unit", "added", "swapped-parts"],
@@ -134,6 +143,8 @@ function axisAngleMistakes(p: AxisAngleProblem): Candidate[] {
     // (x, y, z, w) typed where (w, x, y, z) is read.
     { mistake: "xyzw", value: [q.x, q.y, q.z, q.w] },
     { mistake: "conjugate", value: ofQuat(conj(q)) },
+    // cos(θ/2) and sin(θ/2) on a calculator left in radians: θ/2 degrees read as radians.
+    { mistake: "wrong-unit", value: ofQuat(fromAxisAngle(p.axis, p.degrees)) },
   ];
 }
 
@@ -183,7 +194,12 @@ export function candidates(p: Problem): Candidate[] {
           ? composeMistakes(p)
           : crossMistakes(p);
   const right = rightAnswer(p);
-  return all.filter((c) => apart(p, c.value, right, DISTINCT));
+  const kept = all.filter((c) => apart(p, c.value, right, DISTINCT));
+  const optional = OPTIONAL_MISTAKES[p.kind] ?? [];
+  return kept.filter(
+    (c) =>
+      !optional.includes(c.mistake) || kept.every((o) => o === c || apart(p, c.value, o.value, DISTINCT)),
+  );
 }
 
 /** Whether a positive multiple of `right` (other than 1) is what `a` is: the scaled answer of a non-unit q. */
