@@ -2,11 +2,12 @@
  * Frame cost of the 3D widgets, measured in Chromium: the JS time of each frame drawn while
  * a pointer drags across a widget's canvas, and the frames drawn while it sits idle.
  *
- * Every 3D widget wraps its frame in performance.measure("frame:<widget>") (src/scene/view.ts),
- * so the figure is the widget's own JS plus three.js's draw calls, not the GPU's time
- * (SwiftShader here, which draws on the CPU in another thread). It is a benchmark, not a
- * test: the machine is shared and noisy, so it reports medians of several drags and leaves
- * judging to the reader; the target is a mean under 4 ms, and no frame at all while idle.
+ * Every 3D widget records its frame's JS time as "frame:<widget>" in the page's bounded frame
+ * log (window.rotationsFrames, src/scene/frame-log.ts: the last 4096 frames), so the figure
+ * is the widget's own JS plus three.js's draw calls, not the GPU's time (SwiftShader here,
+ * which draws on the CPU in another thread). It is a benchmark, not a test: the machine is
+ * shared and noisy, so it reports medians of several drags and leaves judging to the reader;
+ * the target is a mean under 4 ms, and no frame at all while idle.
  *
  *   npm run bench:frames            (builds, then measures every 3D widget on every lesson)
  *   FRAMES_DIST=dir FRAMES_RUNS=5 node bench/frames.mjs
@@ -118,7 +119,7 @@ async function measure(page, { name, id }) {
     page.evaluate((n) => {
       const frames = [];
       let end = -Infinity;
-      for (const e of performance.getEntriesByName(`frame:${n}`)) {
+      for (const e of window.rotationsFrames?.entries(`frame:${n}`) ?? []) {
         if (e.startTime - end < 4 && frames.length > 0) frames[frames.length - 1] += e.duration;
         else frames.push(e.duration);
         end = e.startTime + e.duration;
@@ -127,7 +128,8 @@ async function measure(page, { name, id }) {
     }, name);
   const runs = [];
   for (let run = 0; run < RUNS; run++) {
-    const before = (await entries()).length;
+    // The log keeps only the last frames: emptied before each drag, it holds all of that drag's.
+    await page.evaluate(() => window.rotationsFrames?.clear());
     // A circle in the canvas's outer ring: the view's arcball there, for every widget.
     const cx = box.x + box.width / 2;
     const cy = box.y + box.height / 2;
@@ -140,8 +142,7 @@ async function measure(page, { name, id }) {
     }
     await page.mouse.up();
     await page.waitForTimeout(200);
-    const all = await entries();
-    runs.push(all.slice(before));
+    runs.push(await entries());
   }
   await page.waitForTimeout(300);
   const settled = (await entries()).length;
@@ -197,7 +198,7 @@ async function main() {
     `Chromium ${version} with SwiftShader (no GPU), 1280×900, pages from ${path.relative(ROOT, DIST) || "."}/. ` +
       `Generated ${new Date().toISOString().slice(0, 16).replace("T", " ")} UTC by \`node bench/frames.mjs\`. ` +
       `Each widget: ${RUNS} drags of ${MOVES} pointer moves across its canvas; mean is the median over the drags of ` +
-      'each drag\'s mean JS time per frame (`performance.measure("frame:<widget>")`); p95 and max over all frames. ' +
+      "each drag's mean JS time per frame (the page's frame log, `window.rotationsFrames`); p95 and max over all frames. " +
       "Idle: frames drawn in the second after the drags ended.",
     "",
     "| Lesson | Widget | Frames per drag | Mean (ms) | p95 (ms) | Max (ms) | Idle frames | Mean < 4 ms |",

@@ -57,7 +57,9 @@ function expectConsistent(r: Readout): void {
 }
 
 async function frameEntries(page: Page): Promise<number[]> {
-  return page.evaluate(() => performance.getEntriesByName("frame:axis-angle").map((e) => e.duration));
+  return page.evaluate(() =>
+    (window.rotationsFrames?.entries("frame:axis-angle") ?? []).map((e) => e.duration),
+  );
 }
 
 /** The screen position of a camera-plane point in the widget's stage. */
@@ -135,7 +137,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     await page.evaluate(() => {
-      performance.clearMeasures("frame:axis-angle");
+      window.rotationsFrames?.clear("frame:axis-angle");
     });
     const steps = 40;
     for (let i = 1; i <= steps; i++) {
@@ -261,7 +263,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
     await slider.press("ArrowRight");
     expectConsistent(await readout(page));
     await page.evaluate(() => {
-      performance.clearMeasures("frame:axis-angle");
+      window.rotationsFrames?.clear("frame:axis-angle");
       (window as unknown as { loseExt: { restoreContext(): void } }).loseExt.restoreContext();
     });
     await expect.poll(() => widget.locator(".scene-notice").isHidden()).toBe(true);

@@ -67,7 +67,10 @@ function expectV(actual: Vec3, expected: Vec3, tolerance = SHOWN): void {
 }
 
 async function frames(page: Page, name: string): Promise<number[]> {
-  return page.evaluate((n) => performance.getEntriesByName(`frame:${n}`).map((e) => e.duration), name);
+  return page.evaluate(
+    (n) => (window.rotationsFrames?.entries(`frame:${n}`) ?? []).map((e) => e.duration),
+    name,
+  );
 }
 
 async function wake(page: Page, id: string, name: string): Promise<void> {
@@ -133,7 +136,7 @@ describe(`the closing lesson's widgets on ${LESSON}`, () => {
     const cy = box.y + box.height / 2 - at.y * s;
     const before = await quatIn(page, AVG, "m1");
     await page.evaluate(() => {
-      performance.clearMeasures("frame:rotation-average");
+      window.rotationsFrames?.clear("frame:rotation-average");
     });
     await page.mouse.move(cx - 0.2 * s, cy);
     await page.mouse.down();
@@ -251,7 +254,7 @@ describe(`the closing lesson's widgets on ${LESSON}`, () => {
       const sx = box.x + box.width / 2 + from.x * s;
       const sy = box.y + box.height / 2 - from.y * s;
       await page.evaluate((n) => {
-        performance.clearMeasures(`frame:${n}`);
+        window.rotationsFrames?.clear(`frame:${n}`);
       }, name);
       await page.mouse.move(sx, sy);
       await page.mouse.down();

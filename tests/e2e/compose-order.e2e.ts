@@ -101,9 +101,10 @@ async function scrubTo(page: Page, s: number, id = ID): Promise<void> {
 
 async function frameEntries(page: Page): Promise<{ start: number; end: number }[]> {
   return page.evaluate(() =>
-    performance
-      .getEntriesByName("frame:compose-order")
-      .map((e) => ({ start: e.startTime, end: e.startTime + e.duration })),
+    (window.rotationsFrames?.entries("frame:compose-order") ?? []).map((e) => ({
+      start: e.startTime,
+      end: e.startTime + e.duration,
+    })),
   );
 }
 
@@ -373,7 +374,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     await page.evaluate(() => {
-      performance.clearMeasures("frame:compose-order");
+      window.rotationsFrames?.clear("frame:compose-order");
     });
     const steps = 40;
     for (let i = 1; i <= steps; i++)

@@ -95,14 +95,14 @@ async function ready(page: Page, id: string): Promise<void> {
 }
 
 async function frameEntries(page: Page, name = "frame:gimbal-lock"): Promise<number[]> {
-  return page.evaluate((n) => performance.getEntriesByName(n).map((e) => e.duration), name);
+  return page.evaluate((n) => (window.rotationsFrames?.entries(n) ?? []).map((e) => e.duration), name);
 }
 
 async function allFrames(page: Page): Promise<number> {
   return page.evaluate(
     () =>
-      performance.getEntriesByName("frame:gimbal-lock").length +
-      performance.getEntriesByName("frame:gimbal-lock-compare").length,
+      (window.rotationsFrames?.entries("frame:gimbal-lock") ?? []).length +
+      (window.rotationsFrames?.entries("frame:gimbal-lock-compare") ?? []).length,
   );
 }
 
@@ -257,7 +257,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     await page.evaluate(() => {
-      performance.clearMeasures("frame:gimbal-lock");
+      window.rotationsFrames?.clear("frame:gimbal-lock");
     });
     const steps = 40;
     for (let i = 1; i <= steps; i++) {

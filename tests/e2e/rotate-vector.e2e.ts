@@ -90,7 +90,9 @@ async function expectConsistent(page: Page, id: string, q: Quat): Promise<void> 
 }
 
 async function frameEntries(page: Page): Promise<number[]> {
-  return page.evaluate(() => performance.getEntriesByName("frame:rotate-vector").map((e) => e.duration));
+  return page.evaluate(() =>
+    (window.rotationsFrames?.entries("frame:rotate-vector") ?? []).map((e) => e.duration),
+  );
 }
 
 async function ready(page: Page, id: string): Promise<void> {
@@ -240,7 +242,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     await page.evaluate(() => {
-      performance.clearMeasures("frame:rotate-vector");
+      window.rotationsFrames?.clear("frame:rotate-vector");
     });
     const steps = 40;
     for (let i = 1; i <= steps; i++) {
@@ -456,7 +458,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     await expect.poll(() => widget.locator(".scene-notice").innerText()).toMatch(/lost its WebGL context/u);
     expect(await widget.locator(".rv-labels").isHidden()).toBe(true);
     await page.evaluate(() => {
-      performance.clearMeasures("frame:rotate-vector");
+      window.rotationsFrames?.clear("frame:rotate-vector");
       (window as unknown as { loseExt: { restoreContext(): void } }).loseExt.restoreContext();
     });
     await expect.poll(() => widget.locator(".scene-notice").isHidden()).toBe(true);

@@ -81,7 +81,7 @@ function expectConsistent(r: Readout): void {
 }
 
 async function frameEntries(page: Page, name = "frame:shortest-arc"): Promise<number[]> {
-  return page.evaluate((n) => performance.getEntriesByName(n).map((e) => e.duration), name);
+  return page.evaluate((n) => (window.rotationsFrames?.entries(n) ?? []).map((e) => e.duration), name);
 }
 
 /** The screen position of a camera-plane point in the widget's canvas. */
@@ -170,8 +170,8 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
       await page.mouse.up();
     };
     await page.evaluate(() => {
-      performance.clearMeasures("frame:shortest-arc");
-      performance.clearMeasures("input:shortest-arc");
+      window.rotationsFrames?.clear("frame:shortest-arc");
+      window.rotationsFrames?.clear("input:shortest-arc");
     });
     // b = +Y: its tip, seen through the start view, dragged to the sphere's point in front.
     await drag(

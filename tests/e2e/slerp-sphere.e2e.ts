@@ -123,7 +123,9 @@ function expectConsistent(r: Shown, shortest: boolean, rule: "inverse" | "conjug
 }
 
 async function frameEntries(page: Page): Promise<number[]> {
-  return page.evaluate(() => performance.getEntriesByName("frame:slerp-sphere").map((e) => e.duration));
+  return page.evaluate(() =>
+    (window.rotationsFrames?.entries("frame:slerp-sphere") ?? []).map((e) => e.duration),
+  );
 }
 
 /** Waits until the widget's module has loaded and its canvas has drawn at least once. */
@@ -407,7 +409,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
       await page.mouse.move(a.x, a.y);
       await page.mouse.down();
       await page.evaluate(() => {
-        performance.clearMeasures("frame:slerp-sphere");
+        window.rotationsFrames?.clear("frame:slerp-sphere");
       });
       for (let i = 1; i <= steps; i++) {
         await page.mouse.move(a.x + ((b.x - a.x) * i) / steps, a.y + ((b.y - a.y) * i) / steps);

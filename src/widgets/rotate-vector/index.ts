@@ -463,16 +463,13 @@ class RotateVector extends WidgetElement {
       beforeRender: () => {
         this.place();
       },
+      // The labels name what the picture shows: without one (no WebGL, a lost context) they go too.
+      onDrawingChange: (drawing) => {
+        this.labelLayer.hidden = !drawing;
+      },
     });
-    // The labels name what the picture shows: without one (no WebGL, a lost context) they go too.
     this.stage.append(this.labelLayer);
     this.labelLayer.hidden = !this.view.drawing;
-    this.view.canvas.addEventListener("webglcontextlost", () => {
-      this.labelLayer.hidden = true;
-    });
-    this.view.canvas.addEventListener("webglcontextrestored", () => {
-      this.labelLayer.hidden = false;
-    });
     this.view.scene.add(this.world);
     this.watchTheme();
     this.sceneDirty = true;

@@ -38,6 +38,7 @@ import {
 } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
 import { disposeWhenGone, wireStage } from "../../scene/stage";
+import { frameLog } from "../../scene/frame-log";
 import { SceneView } from "../../scene/view";
 import { WidgetElement, defineWidget } from "../base";
 import { LiveTex } from "../live-tex";
@@ -834,8 +835,9 @@ class ShortestArc extends WidgetElement {
     } else {
       this.setDirection(d.kind, worldDirectionAt(this.viewQuat, p.x, p.y, SPHERE));
     }
-    // The readouts' share of a drag, beside the frame's own "frame:shortest-arc".
-    performance.measure("input:shortest-arc", { start, end: performance.now() });
+    // The readouts' share of a drag, beside the frame's own "frame:shortest-arc", in the
+    // page's bounded frame log: a measure per pointer move would be kept for the page's life.
+    frameLog().record("input:shortest-arc", start, performance.now());
   }
 }
 
