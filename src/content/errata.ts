@@ -31,7 +31,7 @@ export const ERRATA: readonly Erratum[] = [
     wrong: "$0 = e^{\\pi i} + 1 = \\cos \\pi + i \\sin \\pi + 1 = -1 + i(0) + 1 = 0$",
     correct: "$e^{i\\pi} = \\cos \\pi + i \\sin \\pi = -1 + i \\cdot 0 = -1$, hence $e^{\\pi i} + 1 = 0$",
     reason:
-      "The slide's chain puts the identity it wants to prove first, $0 = e^{\\pi i} + 1$, and ends at $0 = 0$: read left to right, as a derivation from the claim, it is circular, since reaching a truth from a claim shows nothing about the claim. But each step is an equality that holds by itself (Euler's formula at $\\theta = \\pi$, then $\\cos \\pi = -1$ and $\\sin \\pi = 0$), and equalities can be read either way: right to left, from $0$ to $e^{\\pi i} + 1$, the same chain is a valid proof. The correction writes it in that direction, from Euler's formula forward.",
+      "The slide's chain puts the identity it wants to prove first, $0 = e^{\\pi i} + 1$, and ends at $0 = 0$: read left to right, as a derivation from the claim, it is circular, since reaching a truth from a claim shows nothing about the claim. Its first link, $0 = e^{\\pi i} + 1$, is the only one not justified: it is the claim itself, and assumes what is to be shown. The remaining links each hold by themselves (Euler's formula at $\\theta = \\pi$, then $\\cos \\pi = -1$ and $\\sin \\pi = 0$), and equalities can be read either way: right to left, from $0 = -1 + i(0) + 1$ to $\\cos \\pi + i \\sin \\pi + 1 = e^{\\pi i} + 1$, they are a valid proof of the identity. The correction writes them in that direction, from Euler's formula forward.",
     test: `${ERRATA_TESTS} › Euler's identity follows forward from e^{iπ} = cos π + i sin π = −1`,
   },
   {

@@ -33,6 +33,23 @@ describe("the Euler-identity erratum", () => {
     const notes = lessonText("01-complex-numbers");
     expect(notes).toMatch(/read from right to left it proves the identity/u);
   });
+
+  test("names the first link, 0 = e^{πi} + 1, as the only unjustified one, not every step as holding by itself", () => {
+    const e = ERRATA.find((x) => x.id === "euler-identity-chain");
+    expect(e?.reason).not.toMatch(/each step is an equality that holds by itself/u);
+    expect(e?.reason).toMatch(/first link.*only one.*assumes what is to be shown/u);
+    const notes = lessonText("01-complex-numbers");
+    expect(notes).not.toMatch(/every step is an equality that holds by\s+itself/u);
+    expect(notes).toMatch(/first link[^]*only one not justified/u);
+  });
+});
+
+describe("lesson 2's review of the dot product", () => {
+  test("says a·b is 0 when the vectors are perpendicular or one of them is 0", () => {
+    expect(lessonText("02-quaternion-algebra")).toMatch(
+      /\$0\$ exactly when the vectors are perpendicular or one of\s+them\s+is\s+\$\\vec 0\$/u,
+    );
+  });
 });
 
 describe("src/math/euler.ts", () => {
