@@ -292,3 +292,22 @@ describe("finding 4: a calculator left in radians, typed as numbers, in the axis
     expect(told).toBeGreaterThan(200);
   });
 });
+
+describe("finding 10: Exercise 1's swapped product typed to 2 decimals", () => {
+  test("the issue's pair: (0.61, 0.35, 0.61, −0.35) for q1q2 is the swap, not the k component", () => {
+    const q1 = { w: Math.sqrt(3) / 2, x: 0.5, y: 0, z: 0 };
+    const q2 = { w: Math.SQRT1_2, x: 0, y: Math.SQRT1_2, z: 0 };
+    expect(checkExercise(q1, q2, "(0.61, 0.35, 0.61, -0.35)", "").pq.verdict.kind).toBe("swapped");
+  });
+
+  test("in every variant, the other product to 2 decimals is the swap, or coarse where it rounds as the answer", () => {
+    fc.assert(
+      fc.property(fc.integer({ min: 1, max: PRODUCT_VARIANTS }), (seed) => {
+        const { q1, q2 } = variant(seed);
+        const v = checkExercise(q1, q2, tuple(four(mul(q2, q1)), 2), "").pq.verdict.kind;
+        expect(["swapped", "coarse"]).toContain(v);
+      }),
+      { numRuns: 300 },
+    );
+  });
+});

@@ -7,7 +7,7 @@
  * only a way of naming the terms, and a test checks that it sums to `mul`.
  */
 import type { TypedNumber } from "../../math/answer";
-import { CEILING, agrees, compare, readQuat, roundsFrom, values } from "../../math/answer";
+import { CEILING, compare, readQuat, roundsFrom, values } from "../../math/answer";
 import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { mul, neg, quat, sub } from "../../math/quat";
@@ -107,9 +107,14 @@ export function close(a: Quat, b: Quat): boolean {
   return COMPONENTS.every((n) => Math.abs(components(a)[n] - components(b)[n]) < 2 * CEILING);
 }
 
-/** Whether the typed answer is `q`, to the precision it was typed with. */
+/**
+ * Whether the typed answer is `q`, to the precision it was typed with: right, or `q`
+ * rounded to fewer decimals. For a mistake that says which one it is, as "(0.61, 0.35, 0.61,
+ * −0.35)" is the swapped product: checkOne has already said "coarse" to every answer that
+ * the right one rounds to, so what matches here is told apart from it by its own digits.
+ */
 function is(answer: readonly TypedNumber[], q: Quat): boolean {
-  return agrees(answer, components(q));
+  return roundsFrom(answer, components(q));
 }
 
 function firstWrong(answer: readonly TypedNumber[], expected: Quat): Component | undefined {
