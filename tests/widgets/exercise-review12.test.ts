@@ -7,6 +7,7 @@ import fc from "fast-check";
 import { describe, expect, test } from "vitest";
 import { coarseText, compare, readNumber, roundsFrom } from "../../src/math/answer";
 import { mul } from "../../src/math/quat";
+import { vec3 } from "../../src/math/vec3";
 import type { Quat } from "../../src/math/quat";
 import { checkExercise } from "../../src/widgets/exercise-product/checker";
 import { MAX_VARIANT as PRODUCT_VARIANTS, variant } from "../../src/widgets/exercise-product/variants";
@@ -18,6 +19,7 @@ import {
   variant as rotationVariant,
 } from "../../src/widgets/exercise-rotation/problems";
 import { checkQuatAnswers, readDegrees } from "../../src/widgets/exercise-interp/checker";
+import { steps } from "../../src/widgets/exercise-rotation/solution";
 import { WIDGETS, parseAttr } from "../../src/widgets/schema";
 import type { Problem as InterpProblem } from "../../src/widgets/exercise-interp/problems";
 import {
@@ -309,5 +311,18 @@ describe("finding 10: Exercise 1's swapped product typed to 2 decimals", () => {
       }),
       { numRuns: 300 },
     );
+  });
+});
+
+describe("finding 10: the cross product's worked solution in text", () => {
+  test("brackets a negative factor, as the typeset one does: 2·(−3), never 2·−3 or − −3", () => {
+    const p = { kind: "cross", a: vec3(1, 2, -1), b: vec3(-3, 0, 2) } as const;
+    const text = steps(p).at(-1)!.text;
+    expect(text).toContain("2·2 − (−1)·0");
+    expect(text).not.toMatch(/·−|− −/u);
+    for (let seed = 1; seed <= 200; seed++) {
+      const q = rotationVariant("cross", seed, distinct);
+      expect(steps(q).at(-1)!.text).not.toMatch(/·−|− −/u);
+    }
   });
 });

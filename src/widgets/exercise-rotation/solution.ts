@@ -458,7 +458,7 @@ function crossSteps(p: Cross): Step[] {
     },
     {
       title: "Worked solution",
-      text: `a × b = (${a.y}·${b.z} − ${a.z}·${b.y}, ${a.z}·${b.x} − ${a.x}·${b.z}, ${a.x}·${b.y} − ${a.y}·${b.x}) = ${showVec(c)}, and b × a = −(a × b).`.replace(
+      text: `a × b = (${a.y}·${paren(b.z)} − ${paren(a.z)}·${paren(b.y)}, ${a.z}·${paren(b.x)} − ${paren(a.x)}·${paren(b.z)}, ${a.x}·${paren(b.y)} − ${paren(a.y)}·${paren(b.x)}) = ${showVec(c)}, and b × a = −(a × b).`.replace(
         /-/gu,
         "−",
       ),
