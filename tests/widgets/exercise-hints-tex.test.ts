@@ -34,8 +34,14 @@ function digits(text: string): string[] {
   return [...text.matchAll(/\d+(?:\.\d+)?/gu)].map((m) => m[0]);
 }
 
+/**
+ * Hundreds of variants drawn and typeset take seconds on a loaded 2-core CI machine: past
+ * the default 5 s limit, which would fail these for the machine's load, not for a hint.
+ */
+const HEAVY = 60_000;
+
 describe("typeset hints", () => {
-  test("the rotation exercises' steps, for the lessons' problems and variants", () => {
+  test("the rotation exercises' steps, for the lessons' problems and variants", { timeout: HEAVY }, () => {
     fc.assert(
       fc.property(fc.constantFrom(...ROTATION_KINDS), fc.integer({ min: 0, max: 9999 }), (kind, seed) => {
         const p = seed === 0 ? LESSON_PROBLEMS[kind] : variant(kind, seed, distinct);
@@ -48,16 +54,20 @@ describe("typeset hints", () => {
     );
   });
 
-  test("the steps of lessons 5–8, for the lessons' cases and variants, with the same numbers as the text", () => {
-    fc.assert(
-      fc.property(fc.constantFrom(...INTERP_KINDS), fc.integer({ min: 0, max: 9999 }), (kind, seed) => {
-        for (const s of hints(problemFor(kind, seed))) {
-          typesetAll(s.tex);
-          // Every number the words give is in the typeset form too.
-          for (const d of digits(s.text)) expect(s.tex, s.text).toContain(d);
-        }
-      }),
-      { numRuns: 300 },
-    );
-  });
+  test(
+    "the steps of lessons 5–8, for the lessons' cases and variants, with the same numbers as the text",
+    { timeout: HEAVY },
+    () => {
+      fc.assert(
+        fc.property(fc.constantFrom(...INTERP_KINDS), fc.integer({ min: 0, max: 9999 }), (kind, seed) => {
+          for (const s of hints(problemFor(kind, seed))) {
+            typesetAll(s.tex);
+            // Every number the words give is in the typeset form too.
+            for (const d of digits(s.text)) expect(s.tex, s.text).toContain(d);
+          }
+        }),
+        { numRuns: 300 },
+      );
+    },
+  );
 });

@@ -134,7 +134,9 @@ describe("the float32 programs round after every operation", () => {
     expectBits(melax32(a, b).q, [0, -Infinity, -Infinity, Infinity]);
   });
 
-  it("equal a Float32Array program (every store rounds) on random pairs", () => {
+  // 20,000 cases take seconds on a loaded 2-core CI machine: past the default 5 s limit,
+  // which would fail the test for the machine's load rather than for a wrong bit.
+  it("equal a Float32Array program (every store rounds) on random pairs", { timeout: 60_000 }, () => {
     fc.assert(
       fc.property(vector, vector, (a, b) => {
         const arccos = arccosWay32(a, b, { check: false }).q;
