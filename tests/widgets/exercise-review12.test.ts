@@ -20,6 +20,7 @@ import {
 } from "../../src/widgets/exercise-rotation/problems";
 import { checkQuatAnswers, readDegrees } from "../../src/widgets/exercise-interp/checker";
 import { steps } from "../../src/widgets/exercise-rotation/solution";
+import { message } from "../../src/widgets/exercise-interp/feedback";
 import { WIDGETS, parseAttr } from "../../src/widgets/schema";
 import type { Problem as InterpProblem } from "../../src/widgets/exercise-interp/problems";
 import {
@@ -324,5 +325,15 @@ describe("finding 10: the cross product's worked solution in text", () => {
       const q = rotationVariant("cross", seed, distinct);
       expect(steps(q).at(-1)!.text).not.toMatch(/·−|− −/u);
     }
+  });
+});
+
+describe("finding 4: cos(45) for cos(45°) in the shortest-arc exercise", () => {
+  test("the lesson's x onto 2y, typed cos(45) + sin(45)k, is the radians mistake, with the course's hint", () => {
+    const p = problemFor("shortest-arc", 0) as QuatProblem;
+    expect(checkQuatAnswers(p, { a1: "cos(45°) + sin(45°)k" }).score).toBe(1);
+    const v = checkQuatAnswers(p, { a1: "cos(45) + sin(45)k" }).fields.a1!;
+    expect(v).toEqual({ kind: "mistake", id: "radians" });
+    expect(message(v, p, "a1")).toMatch(/cos\(45\) is the cosine of 45 radians/u);
   });
 });

@@ -14,6 +14,7 @@ import {
   precisionOf,
   readQuat,
   roundsFrom,
+  trigInDegrees,
   values,
 } from "../../math/answer";
 import type { Expr } from "../../math/parse";
@@ -52,7 +53,8 @@ export type Verdict =
       readonly typed: number;
       readonly cutOff: boolean;
     }
-  | { readonly kind: "mistake"; readonly id: Exclude<QuatMistake, "right"> | GimbalMistake }
+  /** "radians": cos(45) typed for cos(45°), read off the text, as in the rotation exercises. */
+  | { readonly kind: "mistake"; readonly id: Exclude<QuatMistake, "right"> | GimbalMistake | "radians" }
   /** The right direction in 4D, but not a unit quaternion. */
   | { readonly kind: "not-normalized"; readonly norm: number }
   /** Readable, wrong, and no mistake we know. */
@@ -172,6 +174,24 @@ function judge(t: Typed, list: ReturnType<typeof candidates>, also: readonly Qua
   return Math.abs(n - 1) >= CEILING ? { kind: "wrong", norm: n } : { kind: "wrong" };
 }
 
+/**
+ * A wrong answer that is right with every cos(45) read as cos(45°): a calculator, or the
+ * text, in radians where the angle is in degrees. Anything else keeps its verdict.
+ */
+function radians(t: Typed, text: string, verdict: Verdict, p: Exclude<Problem, GimbalProblem>): Verdict {
+  if (verdict.kind !== "wrong" && verdict.kind !== "not-normalized") return verdict;
+  const inDegrees = trigInDegrees(text, "quaternion");
+  if (!inDegrees) return verdict;
+  const [w, x, y, z] = inDegrees as [number, number, number, number];
+  const right = candidates(p)[0]!.value;
+  const asDegrees: Typed = {
+    ...t,
+    typed: t.typed.map((c, n) => ({ ...c, value: inDegrees[n] ?? 0 })),
+    value: quat(w, x, y, z),
+  };
+  return isSignFree(asDegrees, right) ? { kind: "mistake", id: "radians" } : verdict;
+}
+
 /** The typed answers of a quaternion kind: `a1` (and `a2` for short-way). */
 export function checkQuatAnswers(
   p: Exclude<Problem, GimbalProblem>,
@@ -180,7 +200,8 @@ export function checkQuatAnswers(
   if (p.kind !== "short-way") {
     const one = read(texts.a1, exactFor(p));
     const also = p.kind === "average" ? [alignedMean(p)] : [];
-    const verdict = "verdict" in one ? one.verdict : judge(one, candidates(p), also);
+    const verdict =
+      "verdict" in one ? one.verdict : radians(one, texts.a1, judge(one, candidates(p), also), p);
     return {
       fields: { a1: verdict },
       score: verdict.kind === "right" ? 1 : 0,

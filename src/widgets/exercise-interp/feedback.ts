@@ -90,6 +90,9 @@ const MISTAKES: Record<string, (p: Problem) => string> = {
     "This is nlerp: normalized lerp. It lands on the right arc but not at the same place, since nlerp runs faster in the middle. Use slerp's weights sin((1 − t)α)/sin α and sin(tα)/sin α.",
   "naive-mean": () =>
     "This is the average of the components as given. But q and −q are the same rotation: the signs must first be made to agree (all in one hemisphere, q·q1 > 0), else a flipped member pulls the mean away.",
+  // The rotation exercises' words for the same slip (exercise-rotation/solution.ts).
+  radians: () =>
+    "This reads cos and sin in radians: cos(45) is the cosine of 45 radians. The angles here are in degrees: write cos(45°), with the degree sign, or use θ·π/180.",
   "naive-sum": () =>
     "This is (q1 + q2 + q3)/3 as given: neither are the signs aligned first (q and −q are the same rotation) nor is the result normalized.",
   "missed-lock": (p) =>
