@@ -165,7 +165,9 @@ export function compare(
     if (off <= tolerance(t, v, exact)) continue;
     const k = t.decimals === undefined ? 0 : agreeingDecimals(off, t.decimals, v);
     if (k === 0) return { kind: "wrong", component: n };
-    const cutOff = t.decimals !== undefined && isCutOff(t.value, v, t.decimals);
+    // Cut off, and not also the rounding (0.61 for 0.6124 is both): nothing to round better.
+    const cutOff =
+      t.decimals !== undefined && off > 0.5 * 10 ** -t.decimals && isCutOff(t.value, v, t.decimals);
     if (!coarse || k < coarse.decimals) {
       coarse = { kind: "coarse", decimals: k, typed: t.decimals ?? 0, cutOff, component: n };
     }
