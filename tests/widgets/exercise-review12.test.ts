@@ -337,3 +337,19 @@ describe("finding 4: cos(45) for cos(45°) in the shortest-arc exercise", () => 
     expect(message(v, p, "a1")).toMatch(/cos\(45\) is the cosine of 45 radians/u);
   });
 });
+
+describe("the e2e's cases, as units", () => {
+  test('two decimals rounded right, 0.61 for 0.6124, are not "cut off": give 3', () => {
+    const c = compare([readNumber("0.61")], [0.6124]);
+    expect(c).toMatchObject({ kind: "coarse", decimals: 2, cutOff: false });
+    if (c.kind === "coarse") expect(coarseText(c)).toBe("Right to 2 decimals: give 3.");
+  });
+
+  test("cos(45) typed as text in the axis-angle exercise is the radians slip, not the calculator's", () => {
+    const p = LESSON_PROBLEMS["axis-angle"];
+    expect(check(p, "cos(45), sin(45)·√2/2, sin(45)·√2/2, 0").verdict).toEqual({
+      kind: "mistake",
+      mistake: "radians",
+    });
+  });
+});

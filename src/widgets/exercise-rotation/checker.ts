@@ -336,20 +336,9 @@ export function check(p: Problem, text: string): Check {
   const minus = upToSign(p) ? compare(typed, negated(right)) : plus;
   if (plus.kind === "right") return result({ kind: "correct" });
   if (upToSign(p) && minus.kind === "right") return result({ kind: "negated" });
-  // The right answer rounded to the decimals typed is no mistake, whatever else it rounds to.
-  const rounding = roundsFrom(typed, right) || (upToSign(p) && roundsFrom(typed, negated(right)));
-  for (const c of rounding ? [] : candidates(p)) {
-    if (matches(p, typed, c.value)) return result({ kind: "mistake", mistake: c.mistake });
-  }
-  // Before any judgement of the length or a component: a right answer typed too roughly is
-  // said to be so, never blamed on the axis or a sign.
-  const coarse = plus.kind === "coarse" ? plus : minus.kind === "coarse" ? minus : undefined;
-  if (coarse) {
-    const { decimals, typed: typedDecimals, cutOff } = coarse;
-    return result({ kind: "coarse", decimals, typed: typedDecimals, cutOff });
-  }
-  // cos(45) for cos(45°): the calculator's radians, read off what was typed.
-  if (p.kind !== "compose") {
+  // cos(45) for cos(45°), read off what was typed: the most telling hint, so it comes before
+  // the mistakes' values (the calculator's radians typed as numbers gives the same ones).
+  if (p.kind === "axis-angle" || p.kind === "complex-rotate") {
     const inDegrees = trigInDegrees(text, p.kind === "axis-angle" ? "quaternion" : "complex");
     if (
       inDegrees &&
@@ -361,6 +350,18 @@ export function check(p: Problem, text: string): Check {
     ) {
       return result({ kind: "mistake", mistake: p.kind === "axis-angle" ? "radians" : "wrong-unit" });
     }
+  }
+  // The right answer rounded to the decimals typed is no mistake, whatever else it rounds to.
+  const rounding = roundsFrom(typed, right) || (upToSign(p) && roundsFrom(typed, negated(right)));
+  for (const c of rounding ? [] : candidates(p)) {
+    if (matches(p, typed, c.value)) return result({ kind: "mistake", mistake: c.mistake });
+  }
+  // Before any judgement of the length or a component: a right answer typed too roughly is
+  // said to be so, never blamed on the axis or a sign.
+  const coarse = plus.kind === "coarse" ? plus : minus.kind === "coarse" ? minus : undefined;
+  if (coarse) {
+    const { decimals, typed: typedDecimals, cutOff } = coarse;
+    return result({ kind: "coarse", decimals, typed: typedDecimals, cutOff });
   }
   if (p.kind === "compose") {
     const k = scaleOf(value, right);
