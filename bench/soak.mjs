@@ -26,7 +26,7 @@ import { chromium } from "playwright-core";
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const DIST = path.resolve(process.env.SOAK_DIST ?? path.join(ROOT, "dist"));
 const MINUTES = Math.max(1, Number(process.env.SOAK_MINUTES ?? "10") || 10);
-const REPORT = path.join(ROOT, "bench", "soak-report.md");
+const REPORT = path.resolve(process.env.SOAK_REPORT ?? path.join(ROOT, "bench", "soak-report.md"));
 /**
  * The fake clock's step: 33 ms, a 30 Hz animation. Every step runs the page's animation
  * frame, so 10 minutes are 18,000 frames drawn per widget; 60 Hz (SOAK_FRAME_MS=16) doubles
@@ -111,6 +111,24 @@ function trackContexts() {
     return ctx;
   };
   window.__liveContexts = () => made.filter((r) => r.deref()?.isContextLost() === false).length;
+  // Playwright's clock replaces performance with a fake whose measure() and getEntries() keep
+  // nothing: kept here, and put back after the clock is installed, so entries stay real.
+  window.__realPerformance = window.performance;
+}
+
+/** Puts the real user-timing and entry methods back on the clock's fake performance. */
+function realEntries() {
+  const real = window.__realPerformance;
+  for (const k of [
+    "mark",
+    "measure",
+    "getEntries",
+    "getEntriesByName",
+    "getEntriesByType",
+    "clearMarks",
+    "clearMeasures",
+  ])
+    window.performance[k] = real[k].bind(real);
 }
 
 /**
@@ -133,7 +151,12 @@ async function sample(page, cdp) {
   const heap = await cdp.send("Runtime.getHeapUsage");
   const dom = await cdp.send("Memory.getDOMCounters");
   const inPage = await page.evaluate(() => ({
-    entries: performance.getEntries().length,
+    // Less the two kinds the browser itself adds and caps (Chromium buffers at most a few
+    // hundred): long-animation-frame (the fake clock runs 100 frames in one task) and
+    // soft-navigation (each Reset rewrites the address).
+    entries: window.__realPerformance
+      .getEntries()
+      .filter((e) => e.entryType !== "long-animation-frame" && e.entryType !== "soft-navigation").length,
     contexts: window.__liveContexts(),
   }));
   return { heap: heap.usedSize, nodes: dom.nodes, listeners: dom.jsEventListeners, ...inPage };
@@ -190,6 +213,7 @@ async function soak(browser, base, w) {
   await cdp.send("HeapProfiler.enable");
 
   await page.clock.install();
+  await page.evaluate(realEntries);
   await keepPlaying(button);
   for (let t = 0; t < WARM_UP_MS; t += CHUNK_MS) {
     await runFrames(page, CHUNK_MS);
@@ -240,7 +264,7 @@ async function writeReport(rows, version) {
       `Each widget plays for ${MINUTES} minutes of simulated time (a Playwright clock stepped ${FRAME_MS} ms at a ` +
       `time: every animation frame runs and draws, faster than real time), after ${WARM_UP_MS / 1000} s of warm-up; Play is ` +
       "pressed again whenever an animation ends. Growth is the last sample minus the first: JS heap after a full GC, " +
-      "`performance.getEntries().length`, DOM nodes and event listeners (CDP Memory.getDOMCounters), live WebGL " +
+      "`performance.getEntries().length` (less the browser-capped long-animation-frame and soft-navigation kinds), DOM nodes and event listeners (CDP Memory.getDOMCounters), live WebGL " +
       "contexts. Targets: heap under 1 MB, 0 for the others.",
     "",
     "| Widget | Lesson | Frames | Drawn (last in log) | Plays | Heap (MB) | Entries | Nodes | Listeners | Contexts (live at end) | Targets |",
