@@ -14,9 +14,9 @@ import { FLUSH_URL_EVENT } from "./url-state";
 const SW_FILE = "sw.js";
 
 /**
- * After Reload, the new worker gets this long to take control before the page reloads
- * anyway: "a few seconds" to a reader, and far more than an unhindered takeover needs
- * (a few hundred ms here).
+ * After Reload, the new worker gets this long to take control before the page says in words
+ * that it is still waiting: "a few seconds" to a reader, and far more than an unhindered
+ * takeover needs (a few hundred ms here).
  */
 const TAKEOVER_TIMEOUT_MS = 3000;
 
