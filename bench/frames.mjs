@@ -14,11 +14,11 @@
  *
  * Writes bench/frames-report.md.
  */
-import { createServer } from "node:http";
-import { readFile, readdir, writeFile } from "node:fs/promises";
+import { readdir, writeFile } from "node:fs/promises";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
+import { ARGS, serve } from "./serve.mjs";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const DIST = path.resolve(process.env.FRAMES_DIST ?? path.join(ROOT, "dist"));
@@ -26,51 +26,6 @@ const RUNS = Math.max(1, Number.parseInt(process.env.FRAMES_RUNS ?? "3", 10) || 
 const REPORT = path.join(ROOT, "bench", "frames-report.md");
 /** Pointer moves per drag: about two seconds of dragging at 60 Hz. */
 const MOVES = 120;
-const MIME = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript",
-  ".css": "text/css",
-  ".woff2": "font/woff2",
-  ".svg": "image/svg+xml",
-  ".json": "application/json",
-  ".png": "image/png",
-  ".webmanifest": "application/manifest+json",
-};
-const ARGS = [
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-quic",
-  "--no-first-run",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-  "--enable-unsafe-swiftshader",
-];
-
-function serve(root) {
-  const server = createServer((req, res) => {
-    void (async () => {
-      try {
-        let rel = decodeURIComponent(new URL(req.url ?? "/", "http://localhost").pathname);
-        if (rel.endsWith("/")) rel += "index.html";
-        const file = path.resolve(root, "." + rel);
-        if (!file.startsWith(root + path.sep)) throw new Error("outside");
-        const body = await readFile(file);
-        res
-          .writeHead(200, { "Content-Type": MIME[path.extname(file)] ?? "application/octet-stream" })
-          .end(body);
-      } catch {
-        res.writeHead(404).end();
-      }
-    })();
-  });
-  return new Promise((resolve) => {
-    server.listen(0, "127.0.0.1", () => {
-      resolve(server);
-    });
-  });
-}
-
 const median = (xs) => {
   const s = [...xs].sort((a, b) => a - b);
   return s.length === 0 ? NaN : s[Math.floor((s.length - 1) / 2)];

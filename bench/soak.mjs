@@ -17,11 +17,11 @@
  *
  * Writes bench/soak-report.md. Not part of npm test: it takes several minutes.
  */
-import { createServer } from "node:http";
-import { readFile, writeFile } from "node:fs/promises";
+import { writeFile } from "node:fs/promises";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
+import { ARGS, serve } from "./serve.mjs";
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const DIST = path.resolve(process.env.SOAK_DIST ?? path.join(ROOT, "dist"));
@@ -54,51 +54,6 @@ const WIDGETS = [
   { name: "slerp-sphere", lesson: "07-interpolation.html", play: ".ss-play" },
   { name: "ik-ccd", lesson: "08-conclusions.html", play: ".ik-play" },
 ];
-
-const MIME = {
-  ".html": "text/html; charset=utf-8",
-  ".js": "text/javascript",
-  ".css": "text/css",
-  ".woff2": "font/woff2",
-  ".svg": "image/svg+xml",
-  ".json": "application/json",
-  ".png": "image/png",
-  ".webmanifest": "application/manifest+json",
-};
-const ARGS = [
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-quic",
-  "--no-first-run",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-  "--enable-unsafe-swiftshader",
-];
-
-function serve(root) {
-  const server = createServer((req, res) => {
-    void (async () => {
-      try {
-        let rel = decodeURIComponent(new URL(req.url ?? "/", "http://localhost").pathname);
-        if (rel.endsWith("/")) rel += "index.html";
-        const file = path.resolve(root, "." + rel);
-        if (!file.startsWith(root + path.sep)) throw new Error("outside");
-        const body = await readFile(file);
-        res
-          .writeHead(200, { "Content-Type": MIME[path.extname(file)] ?? "application/octet-stream" })
-          .end(body);
-      } catch {
-        res.writeHead(404).end();
-      }
-    })();
-  });
-  return new Promise((resolve) => {
-    server.listen(0, "127.0.0.1", () => {
-      resolve(server);
-    });
-  });
-}
 
 /** Records every WebGL context the page makes, so that the live ones can be counted. */
 function trackContexts() {
