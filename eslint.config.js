@@ -26,5 +26,79 @@ export default tseslint.config(
       "no-restricted-globals": ["error", "window", "document", "navigator", "localStorage"],
     },
   },
+  // The layers go one way: math and scene at the bottom, then core (the schema and URL codec,
+  // notices, lazy KaTeX, progress), then the widgets, then lms and shell on top. A widget
+  // that reached into the shell, or into another widget, could not be embedded, tested or
+  // translated on its own; shared widget code belongs in src/widgets/kit.
+  {
+    files: ["src/core/**/*.ts", "src/scene/**/*.ts"],
+    rules: {
+      "no-restricted-imports": [
+        "error",
+        {
+          patterns: [
+            {
+              regex: "/(widgets|shell|lms|content)(/|$)",
+              message: "core and scene sit below widgets, lms, shell and content.",
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    files: ["src/widgets/**/*.ts"],
+    rules: {
+      "no-restricted-imports": [
+        "error",
+        {
+          patterns: [
+            {
+              regex: "/(shell|lms)(/|$)",
+              message: "Widgets sit below the shell and lms: use src/core for services.",
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    // A file inside one widget's folder (or the kit) imports its own folder, the kit, the
+    // widget base and the layers below; never another widget's folder.
+    files: ["src/widgets/*/**/*.ts"],
+    rules: {
+      "no-restricted-imports": [
+        "error",
+        {
+          patterns: [
+            {
+              regex: "/(shell|lms)(/|$)",
+              message: "Widgets sit below the shell and lms: use src/core for services.",
+            },
+            {
+              regex: "^\\.\\./(?!kit/|\\.\\./)[^/]+/",
+              message: "A widget never imports another widget: move what they share to src/widgets/kit.",
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    files: ["src/lms/**/*.ts"],
+    rules: {
+      "no-restricted-imports": [
+        "error",
+        {
+          patterns: [
+            {
+              regex: "/(shell|widgets)(/|$)",
+              message: "lms sits beside the shell, above core: it imports core, never the shell.",
+            },
+          ],
+        },
+      ],
+    },
+  },
   { files: ["**/*.js", "**/*.mjs"], extends: [tseslint.configs.disableTypeChecked] },
 );

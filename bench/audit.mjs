@@ -51,7 +51,7 @@ const TARGETS = {
   initialJsFlatKiB: 40,
 };
 
-// The widgets of src/widgets/schema.ts with needs3d: true. Used only when a page lacks
+// The widgets of src/core/schema.ts with needs3d: true. Used only when a page lacks
 // data-needs-3d, which the build is meant to write on every page's body.
 const WIDGETS_3D = [
   "axis-angle",

@@ -1,7 +1,7 @@
 /**
  * Lesson Markdown → HTML, at build time (Node). The dialect is described in README.md here:
  * front matter, `##` sections with optional `{#id}`, `$…$` and `$$…$$` math rendered by
- * KaTeX with throwOnError, widget custom elements checked against src/widgets/schema.ts,
+ * KaTeX with throwOnError, widget custom elements checked against src/core/schema.ts,
  * `:::notes` and `:::erratum ID` blocks.
  *
  * Every problem is a ContentError carrying the file and line, so that a broken formula or a
@@ -14,9 +14,9 @@ import type { StateBlock, StateInline, Token } from "markdown-it";
 import { parse as parseYaml } from "yaml";
 import { PRERENDER, PRERENDER_HINTS } from "../widgets/prerender";
 import type { HintsTex } from "../widgets/prerender";
-import { splitProse } from "../shell/katex-lazy";
-import { isWidgetName, parseAttr, WIDGETS } from "../widgets/schema";
-import type { AttrSpec, WidgetSpec } from "../widgets/schema";
+import { splitProse } from "../core/katex-lazy";
+import { isWidgetName, parseAttr, WIDGETS } from "../core/schema";
+import type { AttrSpec, WidgetSpec } from "../core/schema";
 
 export class ContentError extends Error {
   constructor(

@@ -12,8 +12,8 @@ import { ContentError, escapeHtml, renderDoc } from "./markdown";
 import type { Doc, RenderOptions } from "./markdown";
 import * as T from "./templates";
 import { exerciseTitlesIn } from "../widgets/exercise-titles";
-import { WIDGETS } from "../widgets/schema";
-import type { WidgetName } from "../widgets/schema";
+import { WIDGETS } from "../core/schema";
+import type { WidgetName } from "../core/schema";
 
 export interface LessonEntry {
   /** "01-complex-numbers" */

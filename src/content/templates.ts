@@ -6,7 +6,7 @@
 import type { Erratum } from "./errata";
 import { escapeHtml as esc, renderInline } from "./markdown";
 import type { Doc, Wish } from "./markdown";
-import { WIDGETS } from "../widgets/schema";
+import { WIDGETS } from "../core/schema";
 
 export interface SiteModel {
   readonly lessons: readonly {

@@ -3,9 +3,9 @@
  * where the student is and what the progress store holds, which it reports to the LMS. The
  * page never talks to the LMS itself (one SCO, one connection, held by the launch page).
  */
-import { onUserScroll } from "../shell/follow";
-import { read, subscribe } from "../shell/progress";
-import type { Progress } from "../shell/progress";
+import { onUserScroll } from "../core/user-scroll";
+import { read, subscribe } from "../core/progress";
+import type { Progress } from "../core/progress";
 import { CHANNEL, FRAME_NAME } from "./messages";
 import type { FrameReport } from "./messages";
 

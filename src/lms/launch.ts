@@ -15,8 +15,8 @@
  * Why the score waits until every exercise is tried: src/lms/README.md.
  */
 import "./launch.css";
-import { parseProgress, STORAGE_KEY } from "../shell/progress";
-import type { Progress } from "../shell/progress";
+import { parseProgress, STORAGE_KEY } from "../core/progress";
+import type { Progress } from "../core/progress";
 import { LmsConnection } from "./connection";
 import { findApi } from "./find-api";
 import { isLearnerKey, KEY_ATTRIBUTE, learnerStorageKey } from "./learner";

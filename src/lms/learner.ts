@@ -5,7 +5,7 @@
  * which the launch page fills from what the LMS says about them at every launch. Nothing of
  * one learner is read into another's report, and the plain site's store is never touched.
  */
-import { STORAGE_KEY } from "../shell/progress";
+import { STORAGE_KEY } from "../core/progress";
 
 /** Marks the launch page (scorm.html's body) and carries the learner's key to its frame. */
 export const KEY_ATTRIBUTE = "progressKey";

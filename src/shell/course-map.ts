@@ -3,8 +3,8 @@
  * and the four wishes tick off as the lessons that fulfil them are visited. Progress comes
  * from the one store, progress.ts; the cards and wishes are rendered at build time.
  */
-import type { Progress } from "./progress";
-import { read, subscribe } from "./progress";
+import type { Progress } from "../core/progress";
+import { read, subscribe } from "../core/progress";
 
 export interface WishState {
   readonly done: boolean;

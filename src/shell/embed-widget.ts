@@ -6,11 +6,11 @@ import "./base.css";
 import "./print.css";
 import "katex/dist/katex.min.css";
 import { BUILT, loadWidgets } from "../widgets/load";
-import { WIDGETS, isWidgetName } from "../widgets/schema";
+import { WIDGETS, isWidgetName } from "../core/schema";
 import { setupEmbed } from "./embed";
-import { notify } from "./notice";
+import { notify } from "../core/notice";
 import { setupTheme } from "./theme";
-import { currentEntries, quoteForNotice, shellParam } from "./url-state";
+import { currentEntries, quoteForNotice, shellParam } from "../core/url-state";
 
 function start(): void {
   const entries = currentEntries();

@@ -5,7 +5,8 @@
  * is left exactly as it is (a smooth scroll to #product passes #definition and #rules on
  * its way, and must not leave either in the URL).
  */
-import { currentSectionId, replaceHash } from "./url-state";
+import { currentSectionId, replaceHash } from "../core/url-state";
+import { onUserScroll } from "../core/user-scroll";
 
 export interface SectionView {
   /** Each section's heading top (the section's own top without a heading), in px from the viewport's top, in document order. */
@@ -51,12 +52,6 @@ export function isAtBottom(
 
 /* ------------------------------------------------------------------ DOM */
 
-/** How long after the last wheel, touch, key or scrollbar drag a scroll still counts as the reader's. */
-const INTENT_WINDOW = 600;
-/** The hash is written once scrolling has rested this long, not on every frame of it. */
-const SETTLE = 250;
-
-const SCROLL_KEYS = new Set(["ArrowUp", "ArrowDown", "PageUp", "PageDown", "Home", "End", " ", "Spacebar"]);
 
 function headingTop(section: HTMLElement): number {
   const h = section.querySelector(":scope > h1, :scope > h2") ?? section;
@@ -76,66 +71,6 @@ export function measureSections(sections: readonly HTMLElement[]): SectionView {
   };
 }
 
-/**
- * Calls `settled` once a scroll of the reader's own (wheel, touch, scroll keys, the
- * scrollbar) has come to rest. Scrolls the reader did not ask for in that way (a hash on
- * load, a followed link, scroll restoration, script) never call it.
- */
-export function onUserScroll(settled: () => void): void {
-  let intentAt = -Infinity;
-  let dragging = false;
-  let timer: ReturnType<typeof setTimeout> | undefined;
-
-  const intent = (): void => {
-    intentAt = performance.now();
-  };
-  // A link to a section, followed by a click or Enter, scrolls for the browser: from here
-  // on the scroll is not the reader's until they wheel, touch or press a key again.
-  const programmatic = (): void => {
-    intentAt = -Infinity;
-    dragging = false;
-    if (timer !== undefined) clearTimeout(timer);
-    timer = undefined;
-  };
-
-  window.addEventListener("wheel", intent, { passive: true });
-  window.addEventListener("touchstart", intent, { passive: true });
-  window.addEventListener("touchmove", intent, { passive: true });
-  window.addEventListener("keydown", (e) => {
-    if (SCROLL_KEYS.has(e.key) && !e.ctrlKey && !e.metaKey && !e.altKey) intent();
-  });
-  // A press on the page's own scrollbar: it lies outside the root's client area.
-  window.addEventListener("pointerdown", (e) => {
-    if (e.target === document.documentElement || e.clientX >= document.documentElement.clientWidth) {
-      dragging = true;
-      intent();
-    }
-  });
-  window.addEventListener("pointerup", () => {
-    dragging = false;
-  });
-  document.addEventListener("click", (e) => {
-    const link = e.target instanceof Element ? e.target.closest("a[href]") : null;
-    if (link?.getAttribute("href")?.includes("#") === true) programmatic();
-  });
-  window.addEventListener("hashchange", programmatic);
-
-  window.addEventListener(
-    "scroll",
-    () => {
-      const now = performance.now();
-      if (!dragging && now - intentAt > INTENT_WINDOW) return;
-      // A smooth scroll from one key press lasts longer than the window: it is still theirs.
-      intentAt = now;
-      if (timer !== undefined) clearTimeout(timer);
-      timer = setTimeout(() => {
-        timer = undefined;
-        settled();
-      }, SETTLE);
-    },
-    { passive: true },
-  );
-}
 
 export function followSections(sections: readonly HTMLElement[]): void {
   if (sections.length === 0) return;

@@ -7,8 +7,8 @@
  * build (`vite build --mode scorm` builds no worker, and an LMS package must register none),
  * not in embed mode (a frame inside someone else's page should not install the whole course).
  */
-import { notify } from "./notice";
-import { FLUSH_URL_EVENT } from "./url-state";
+import { notify } from "../core/notice";
+import { FLUSH_URL_EVENT } from "../core/url-state";
 
 /** The worker's file, at the site's root (vite-plugin-pwa's default name). */
 const SW_FILE = "sw.js";

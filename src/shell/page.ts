@@ -9,7 +9,7 @@ import "katex/dist/katex.min.css";
 import { loadWidgets, widgetNamesIn } from "../widgets/load";
 import { setupCourseMap } from "./course-map";
 import { setupEmbed } from "./embed";
-import { notify } from "./notice";
+import { notify } from "../core/notice";
 import { setupOffline } from "./offline";
 import { addPresentButton, setupPresentation } from "./present";
 import { setupPresenterView } from "./presenter";
@@ -25,11 +25,11 @@ import {
   shellParam,
   unknownHashNotice,
   unknownKeys,
-} from "./url-state";
+} from "../core/url-state";
 import { setupVisit } from "./visit";
 import { FRAME_NAME as SCORM_FRAME_NAME } from "../lms/messages";
 import { launchFrameStorageKey } from "../lms/learner";
-import { useStorageKey } from "./progress";
+import { useStorageKey } from "../core/progress";
 
 function widgetIds(): string[] {
   return widgetNamesIn(document).flatMap((name) =>

@@ -17,7 +17,7 @@ import {
   showOnly,
 } from "./sections";
 import { showQr } from "./share";
-import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "./url-state";
+import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "../core/url-state";
 
 const TEXT_INPUTS = new Set(["text", "search", "email", "url", "tel", "password", "number", "date", "time"]);
 

@@ -13,7 +13,7 @@ import {
   sectionTitle,
   showOnly,
 } from "./sections";
-import { currentSectionId, replaceHash } from "./url-state";
+import { currentSectionId, replaceHash } from "../core/url-state";
 
 function el<K extends keyof HTMLElementTagNameMap>(
   tag: K,

@@ -2,7 +2,7 @@
  * The toolbar's Copy link and QR code: the current URL (with its widget state and section)
  * to the clipboard, or as a QR code a student can scan from the projected slide.
  */
-import { notify } from "./notice";
+import { notify } from "../core/notice";
 
 async function copyLink(): Promise<void> {
   const url = location.href;

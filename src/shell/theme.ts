@@ -4,8 +4,8 @@
  * stored by the toolbar control. Choosing a theme in the control also rewrites ?theme=, so
  * that the address (and Copy link, and a reload) says what the page shows.
  */
-import { notify } from "./notice";
-import { quoteForNotice, replaceSearch, splitQuery, withShellParam } from "./url-state";
+import { notify } from "../core/notice";
+import { quoteForNotice, replaceSearch, splitQuery, withShellParam } from "../core/url-state";
 
 export const THEMES = ["light", "dark", "projector"] as const;
 export type Theme = (typeof THEMES)[number];

@@ -5,8 +5,9 @@
  * last section) to the lesson's last section.
  * Then `visit(slug)` of progress.ts records it, once per page load.
  */
-import { visit } from "./progress";
-import { isAtBottom, onUserScroll } from "./follow";
+import { visit } from "../core/progress";
+import { onUserScroll } from "../core/user-scroll";
+import { isAtBottom } from "./follow";
 
 export const VISIT_AFTER_MS = 10_000;
 

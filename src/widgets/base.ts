@@ -5,7 +5,7 @@
  * readers and a hint when it keeps the arrow keys. A subclass builds its view in `setup()`
  * and redraws from `this.get…()` in `update()`.
  */
-import { notify } from "../shell/notice";
+import { notify } from "../core/notice";
 import {
   FLUSH_URL_EVENT,
   currentEntries,
@@ -15,11 +15,11 @@ import {
   replaceSearch,
   withWidgetParams,
   withoutPrefix,
-} from "../shell/url-state";
+} from "../core/url-state";
 import type { Quat } from "../math/quat";
 import type { Vec3 } from "../math/vec3";
-import type { AttrSpec, AttrValue, WidgetName, WidgetSpec } from "./schema";
-import { WIDGETS, parseAttr } from "./schema";
+import type { AttrSpec, AttrValue, WidgetName, WidgetSpec } from "../core/schema";
+import { WIDGETS, parseAttr } from "../core/schema";
 
 /** At most one URL write per this many ms: replaceState on every pointer move is slow in Safari. */
 const URL_WRITE_INTERVAL = 250;

@@ -8,8 +8,8 @@
  * Every part gets two classes: `ex-<part>`, styled once in exercise.css, and the widget's own
  * `<prefix>-<part>` (ep-, er-, ei-), which its tests and its own stylesheet read.
  */
-import { renderProse } from "../shell/katex-lazy";
-import { recordExercise, read as readProgress } from "../shell/progress";
+import { renderProse } from "../core/katex-lazy";
+import { recordExercise, read as readProgress } from "../core/progress";
 import { WidgetElement } from "./base";
 
 export function partClass(prefix: string, part: string): string {

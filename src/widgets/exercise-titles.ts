@@ -3,7 +3,7 @@
  * under ("The quaternion of an axis and an angle: 1 of 1"), where the progress store keys it
  * by lesson and section only. Pure data, read at build time (src/content/site.ts).
  */
-import { WIDGETS } from "./schema";
+import { WIDGETS } from "../core/schema";
 
 const BY_KIND: Readonly<Record<string, Readonly<Record<string, string>>>> = {
   "exercise-rotation": {

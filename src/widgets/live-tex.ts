@@ -7,7 +7,7 @@
  *   always the latest state; otherwise at once.
  * - It is a Tab stop, with a name, only while the formula is wider than its box.
  */
-import { renderTex } from "../shell/katex-lazy";
+import { renderTex } from "../core/katex-lazy";
 
 /** Often enough to read as live, rarely enough that a drag stays under a frame's budget. */
 const INTERVAL_MS = 150;

@@ -4,9 +4,9 @@
  * the reader gets near it. A widget whose module is not written yet keeps the build's
  * fallback text.
  */
-import { notify } from "../shell/notice";
-import type { WidgetName } from "./schema";
-import { WIDGETS } from "./schema";
+import { notify } from "../core/notice";
+import type { WidgetName } from "../core/schema";
+import { WIDGETS } from "../core/schema";
 
 const MODULES: Partial<Record<WidgetName, () => Promise<unknown>>> = {
   "complex-plane": () => import("./complex-plane/index"),

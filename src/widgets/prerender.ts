@@ -4,8 +4,8 @@
  * with the TeX in data-tex); the widget adopts it when its state still matches, so KaTeX's
  * script loads only the first time a readout must change. Pure: the build runs it in Node.
  */
-import { parseAttr, WIDGETS } from "./schema";
-import type { WidgetName } from "./schema";
+import { parseAttr, WIDGETS } from "../core/schema";
+import type { WidgetName } from "../core/schema";
 import type { Quat } from "../math/quat";
 import { exactOperands, isOp, readout } from "./quat-calculator/readout";
 import type { Vec3 } from "../math/vec3";

@@ -1,12 +1,12 @@
 /**
  * The embed guide's tables are written by hand for the reader, so they can fall behind the
  * schema: an LMS admin would then not learn of a key the widget reads. Every widget and
- * every attribute of src/widgets/schema.ts must have its row, and every widget its iframe
+ * every attribute of src/core/schema.ts must have its row, and every widget its iframe
  * height (which tests/e2e/embed.e2e.ts checks against the widget in Chromium).
  */
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { WIDGETS } from "../../src/widgets/schema";
+import { WIDGETS } from "../../src/core/schema";
 import { guideHeights } from "./guide-heights";
 
 const guide = readFileSync(new URL("../../src/content/pages/embed-guide.md", import.meta.url), "utf8");

@@ -7,7 +7,7 @@ import type { Page } from "playwright-core";
 import { afterAll, afterEach, beforeAll, describe, expect, it } from "vitest";
 import { parseQuat } from "../../src/math/parse";
 import type { Quat } from "../../src/math/quat";
-import { WIDGETS, parseAttr, type AttrSpec, type WidgetName } from "../../src/widgets/schema";
+import { WIDGETS, parseAttr, type AttrSpec, type WidgetName } from "../../src/core/schema";
 import { gotoSettled, openContext, scrollSettled, site, type Watched } from "./support/browser";
 import { ALGEBRA_LESSON, requirePage, sectionState, withQuery } from "./support/site";
 import { calculatorField, readCalculator, readCalculatorOp, readTable, setTable } from "./support/widgets";

@@ -6,7 +6,7 @@ import { readFileSync } from "node:fs";
 import { createServer } from "node:http";
 import type { AddressInfo } from "node:net";
 import { afterEach, describe, expect, it } from "vitest";
-import { WIDGETS } from "../../src/widgets/schema";
+import { WIDGETS } from "../../src/core/schema";
 import { guideHeights } from "../content/guide-heights";
 import { gotoSettled, openContext, site, undefinedElements, type Watched } from "./support/browser";
 import { ALGEBRA_LESSON, isBuilt, NOT_BUILT, requirePage, withQuery } from "./support/site";

@@ -3,7 +3,7 @@
  * a lesson: the prose stays, and each 3D widget says in words why it shows no picture.
  */
 import { afterEach, describe, expect, it } from "vitest";
-import { WIDGETS, type WidgetName } from "../../src/widgets/schema";
+import { WIDGETS, type WidgetName } from "../../src/core/schema";
 import { gotoSettled, openContext, type Watched } from "./support/browser";
 import { lessonPages } from "./support/site";
 

@@ -15,7 +15,7 @@ import type { Locator, Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import { sampleSeries } from "../../src/math/interp-series";
 import type { Quat } from "../../src/math/quat";
-import { WIDGETS, parseAttr } from "../../src/widgets/schema";
+import { WIDGETS, parseAttr } from "../../src/core/schema";
 import { maxLabel } from "../../src/widgets/slerp-sphere/plot-geometry";
 import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
 import { requirePage, withQuery } from "./support/site";

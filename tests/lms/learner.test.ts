@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { isLearnerKey, launchFrameStorageKey, learnerStorageKey } from "../../src/lms/learner";
-import { STORAGE_KEY } from "../../src/shell/progress";
+import { STORAGE_KEY } from "../../src/core/progress";
 
 /** A parent window as far as launchFrameStorageKey reads it. */
 const parentWith = (dataset: Record<string, string>): Window =>

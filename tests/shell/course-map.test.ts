@@ -2,7 +2,7 @@ import { describe, expect, it } from "vitest";
 import { loadSite } from "../../src/content/site";
 import { exercisesLabel, visitedLabel, wishState } from "../../src/shell/course-map";
 import { exerciseTitle, exerciseTitlesIn } from "../../src/widgets/exercise-titles";
-import { emptyProgress } from "../../src/shell/progress";
+import { emptyProgress } from "../../src/core/progress";
 
 const visited = (...slugs: string[]) => ({
   ...emptyProgress(),

@@ -21,7 +21,7 @@ import {
 import { checkQuatAnswers, readDegrees } from "../../src/widgets/exercise-interp/checker";
 import { steps } from "../../src/widgets/exercise-rotation/solution";
 import { message } from "../../src/widgets/exercise-interp/feedback";
-import { WIDGETS, parseAttr } from "../../src/widgets/schema";
+import { WIDGETS, parseAttr } from "../../src/core/schema";
 import type { Problem as InterpProblem } from "../../src/widgets/exercise-interp/problems";
 import {
   candidates as interpCandidates,

@@ -11,7 +11,7 @@ import { complex } from "../../math/complex";
 import { vec3 } from "../../math/vec3";
 import { WidgetElement, defineWidget } from "../base";
 import { LiveTex } from "../live-tex";
-import type { AttrValue } from "../schema";
+import type { AttrValue } from "../../core/schema";
 import type { Arc, Mode, PlaneState, ViewPoint } from "./plane";
 import {
   DEG,

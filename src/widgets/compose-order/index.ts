@@ -31,7 +31,7 @@ import { toThree } from "../../scene/convert";
 import { SceneView } from "../../scene/view";
 import { WidgetElement, defineWidget } from "../base";
 import { LiveTex } from "../live-tex";
-import { parseAttr, WIDGETS } from "../schema";
+import { parseAttr, WIDGETS } from "../../core/schema";
 import type { Frame } from "./compose";
 import { S_MAX, clampS, isFrame, nextStop, previousStop } from "./compose";
 import { buildTurnArc, showTurn, type TurnArc } from "./arc";

@@ -25,7 +25,7 @@ import {
   texStep,
   showVerdict,
 } from "../exercise-kit";
-import { WIDGETS } from "../schema";
+import { WIDGETS } from "../../core/schema";
 import type { GimbalAnswers, Result, Verdict } from "./checker";
 import { checkGimbal, checkQuatAnswers, readDegrees } from "./checker";
 import { fieldLabels, hints, message, question, showT } from "./feedback";

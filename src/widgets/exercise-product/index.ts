@@ -8,7 +8,7 @@
  */
 import "../exercise.css";
 import "./exercise-product.css";
-import { renderTex } from "../../shell/katex-lazy";
+import { renderTex } from "../../core/katex-lazy";
 import type { ExactQuat } from "../../math/exact";
 import { parseQuat, parseQuatExact } from "../../math/parse";
 import type { Quat } from "../../math/quat";
@@ -24,7 +24,7 @@ import {
   partClass,
   showVerdict,
 } from "../exercise-kit";
-import { WIDGETS } from "../schema";
+import { WIDGETS } from "../../core/schema";
 import type { Check, Which } from "./checker";
 import { checkExercise } from "./checker";
 import { feedback, productName, showTuple, solve, withExact } from "./solution";

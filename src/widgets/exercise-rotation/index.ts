@@ -23,8 +23,8 @@ import {
   texStep,
   showVerdict,
 } from "../exercise-kit";
-import type { AttrValue } from "../schema";
-import { WIDGETS } from "../schema";
+import type { AttrValue } from "../../core/schema";
+import { WIDGETS } from "../../core/schema";
 import type { Verdict } from "./checker";
 import { MAX_SCORE, asQuat, check, distinct, parseAnswer } from "./checker";
 import type { Kind, Problem } from "./problems";

@@ -11,7 +11,7 @@ import type { Quat } from "../../math/quat";
 import { angleBetween, conj, fromAxisAngle, mul, normalize, rotate, toAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
-import { parseAttr, WIDGETS } from "../schema";
+import { parseAttr, WIDGETS } from "../../core/schema";
 
 export const DEG = Math.PI / 180;
 /** Four decimals, as every readout of the course: enough to see 89.9999° is not 90°. */

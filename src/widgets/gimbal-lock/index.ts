@@ -15,7 +15,7 @@ import { toThree } from "../../scene/convert";
 import { disposeWhenGone, wireStage } from "../../scene/stage";
 import { SceneView } from "../../scene/view";
 import { WidgetElement, defineWidget } from "../base";
-import { WIDGETS, parseAttr } from "../schema";
+import { WIDGETS, parseAttr } from "../../core/schema";
 import type { AngleName, Angles, Jump, Mode } from "./gimbal";
 import {
   ANGLE_NAMES,

@@ -11,7 +11,7 @@
 import "./quat-calculator.css";
 import { eqToText } from "../../math/exact";
 import { errorSpan, parseQuat, parseQuatExact } from "../../math/parse";
-import { renderTex } from "../../shell/katex-lazy";
+import { renderTex } from "../../core/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
 import { productSteps } from "./expand";
 import { OPS, exactOperands, isOp, readout, results, showQuat, staleText } from "./readout";

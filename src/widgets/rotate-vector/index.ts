@@ -37,10 +37,10 @@ import {
 import { toThree } from "../../scene/convert";
 import { disposeWhenGone, wireStage } from "../../scene/stage";
 import { SceneView } from "../../scene/view";
-import { notify } from "../../shell/notice";
+import { notify } from "../../core/notice";
 import { WidgetElement, defineWidget } from "../base";
 import { LiveTex } from "../live-tex";
-import { WIDGETS } from "../schema";
+import { WIDGETS } from "../../core/schema";
 import { FIT, HALF_HEIGHT, START_VIEW, cameraOf, sceneScale, sphereRadius } from "./layout";
 import type { LineName, RotateVectorState, Step } from "./readout";
 import {

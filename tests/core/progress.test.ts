@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { emptyProgress, parseProgress } from "../../src/shell/progress";
+import { emptyProgress, parseProgress } from "../../src/core/progress";
 
 const AT = "2026-12-14T10:00:00.000Z";
 

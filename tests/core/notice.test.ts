@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { MAX_IGNORED_SHOWN, ignoredName, summaryText } from "../../src/shell/notice";
+import { MAX_IGNORED_SHOWN, ignoredName, summaryText } from "../../src/core/notice";
 
 describe("notices", () => {
   it("shows three ignored parameters one by one", () => {

@@ -3,8 +3,8 @@
  * hash. The parsing half is pure (strings in, plain values out) so that hostile URLs can be
  * fuzzed in Node; the DOM half at the bottom only reads and writes `location`.
  */
-import type { AttrSpec, AttrValue, WidgetSpec } from "../widgets/schema";
-import { parseAttr } from "../widgets/schema";
+import type { AttrSpec, AttrValue, WidgetSpec } from "./schema";
+import { parseAttr } from "./schema";
 
 /** Longer values are refused unread: no lesson state needs them, and a hostile link could. */
 export const MAX_VALUE_LENGTH = 500;

@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { WIDGETS } from "../../src/widgets/schema";
+import { WIDGETS } from "../../src/core/schema";
 import {
   MAX_VALUE_LENGTH,
   formatValue,
@@ -14,7 +14,7 @@ import {
   withShellParam,
   withWidgetParams,
   withoutPrefix,
-} from "../../src/shell/url-state";
+} from "../../src/core/url-state";
 
 const calc = WIDGETS["quat-calculator"];
 const read = (search: string, prefix = "calc.") => readWidgetParams(splitQuery(search), prefix, calc);
