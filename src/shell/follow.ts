@@ -52,7 +52,6 @@ export function isAtBottom(
 
 /* ------------------------------------------------------------------ DOM */
 
-
 function headingTop(section: HTMLElement): number {
   const h = section.querySelector(":scope > h1, :scope > h2") ?? section;
   return h.getBoundingClientRect().top;
@@ -70,7 +69,6 @@ export function measureSections(sections: readonly HTMLElement[]): SectionView {
     headerInView: header !== null && header.getBoundingClientRect().bottom > 0,
   };
 }
-
 
 export function followSections(sections: readonly HTMLElement[]): void {
   if (sections.length === 0) return;
