@@ -40,7 +40,18 @@ export interface WidgetSpec {
   readonly attributes: Readonly<Record<string, AttrSpec>>;
 }
 
-const angle = (def: number, doc: string, min = -360, max = 360): AttrSpec => ({
+const angle = (
+  def: number,
+  doc: string,
+  min = -360,
+  max = 360,
+): {
+  readonly type: "angle";
+  readonly default: string;
+  readonly doc: string;
+  readonly min: number;
+  readonly max: number;
+} => ({
   type: "angle",
   default: String(def),
   doc,
@@ -396,6 +407,29 @@ export function isWidgetName(name: string): name is WidgetName {
 }
 
 export type AttrValue = Quat | Vec3 | number | boolean | string;
+
+/** The value an attribute of this spec holds once read: an enum holds one of its own values. */
+export type ValueOf<S> = S extends { readonly type: "quat" }
+  ? Quat
+  : S extends { readonly type: "vec3" }
+    ? Vec3
+    : S extends { readonly type: "angle" | "number" }
+      ? number
+      : S extends { readonly type: "boolean" }
+        ? boolean
+        : S extends { readonly type: "enum"; readonly values: readonly (infer E)[] }
+          ? E
+          : never;
+
+type AttributesOf<N extends WidgetName> = (typeof WIDGETS)[N]["attributes"];
+
+/** A widget's whole state, one typed field per attribute of its schema entry. */
+export type WidgetState<N extends WidgetName> = {
+  readonly [K in keyof AttributesOf<N> & string]: ValueOf<AttributesOf<N>[K]>;
+};
+
+/** The names of a widget's attributes: a misspelt one does not compile. */
+export type StateName<N extends WidgetName> = keyof WidgetState<N> & string;
 
 /**
  * Reads one attribute or URL value by its spec. Throws an Error whose message says what is

@@ -3,7 +3,9 @@
  * attributes, then from the URL (keys `${id}.name`), both through the schema; it writes its
  * state back to the URL as it changes; it has a Reset button, a live status for screen
  * readers and a hint when it keeps the arrow keys. A subclass builds its view in `setup()`
- * and redraws from `this.get…()` in `update()`.
+ * and redraws from `this.state` in `update()`. The class is generic over the widget's name,
+ * so `this.state.axis` has the type the schema gives `axis`, and a misspelt name (in
+ * `state`, `text`, `setValues` or `commitUrl`) does not compile.
  */
 import { notify } from "../core/notice";
 import {
@@ -16,10 +18,9 @@ import {
   withWidgetParams,
   withoutPrefix,
 } from "../core/url-state";
-import type { Quat } from "../math/quat";
-import type { Vec3 } from "../math/vec3";
-import type { AttrSpec, AttrValue, WidgetName, WidgetSpec } from "../core/schema";
+import type { AttrSpec, AttrValue, StateName, WidgetName, WidgetSpec, WidgetState } from "../core/schema";
 import { WIDGETS, parseAttr } from "../core/schema";
+import { unknownAttributeText } from "./kit/strings";
 
 /** At most one URL write per this many ms: replaceState on every pointer move is slow in Safari. */
 const URL_WRITE_INTERVAL = 250;
@@ -33,7 +34,19 @@ interface Entry {
 }
 
 /** Widgets with a URL write waiting on its throttle: one window listener serves them all. */
-const pendingUrlWrites = new Set<WidgetElement>();
+const pendingUrlWrites = new Set<{ flushUrl(): void }>();
+
+/**
+ * Attributes any element may carry, which are not the widget's settings: `id` names its URL
+ * keys, the rest are the page's (styling, ARIA, data for scripts).
+ */
+function isGlobalAttribute(name: string): boolean {
+  return (
+    ["id", "class", "style", "hidden", "lang", "dir", "title", "tabindex", "role", "slot"].includes(name) ||
+    name.startsWith("data-") ||
+    name.startsWith("aria-")
+  );
+}
 let flushListening = false;
 
 function listenForFlush(): void {
@@ -48,11 +61,13 @@ function messageOf(e: unknown): string {
   return e instanceof Error ? e.message : "not a valid value";
 }
 
-export abstract class WidgetElement extends HTMLElement {
-  readonly widgetName: WidgetName;
+export abstract class WidgetElement<N extends WidgetName = WidgetName> extends HTMLElement {
+  readonly widgetName: N;
   readonly spec: WidgetSpec;
   private initial = new Map<string, Entry>();
-  private state = new Map<string, Entry>();
+  private entries = new Map<string, Entry>();
+  /** The values of `entries`, as one object typed by the schema: replaced, never changed, on each set. */
+  private values: WidgetState<N> = {} as WidgetState<N>;
   /** The text of each value as the URL should have it: the state, minus what is still being typed. */
   private committed = new Map<string, string>();
   private started = false;
@@ -67,7 +82,7 @@ export abstract class WidgetElement extends HTMLElement {
   private readonly live: HTMLParagraphElement;
   private readonly hint: HTMLParagraphElement;
 
-  protected constructor(name: WidgetName) {
+  protected constructor(name: N) {
     super();
     this.widgetName = name;
     this.spec = WIDGETS[name];
@@ -134,6 +149,11 @@ export abstract class WidgetElement extends HTMLElement {
   }
 
   private readAttributes(): void {
+    // A misspelt attribute in a lesson or an embed is said, not dropped without a word.
+    for (const name of this.getAttributeNames()) {
+      if (isGlobalAttribute(name) || this.attrSpec(name)) continue;
+      notify(unknownAttributeText(this.spec.title, name, Object.keys(this.spec.attributes)));
+    }
     for (const [name, spec] of Object.entries(this.spec.attributes)) {
       const fallback: Entry = { value: parseAttr(spec, spec.default), text: spec.default };
       const text = this.getAttribute(name);
@@ -151,7 +171,12 @@ export abstract class WidgetElement extends HTMLElement {
       }
       this.initial.set(name, entry);
     }
-    this.state = new Map(this.initial);
+    this.setEntries(new Map(this.initial));
+  }
+
+  private setEntries(entries: Map<string, Entry>): void {
+    this.entries = entries;
+    this.values = Object.fromEntries([...entries].map(([name, e]) => [name, e.value])) as WidgetState<N>;
   }
 
   private readUrl(): void {
@@ -159,8 +184,10 @@ export abstract class WidgetElement extends HTMLElement {
     for (const { key, message } of problems) {
       notify(`Ignored ?${quoteForNotice(key)}: ${message}`, { ignored: `?${quoteForNotice(key)}` });
     }
-    for (const [name, entry] of values) this.state.set(name, entry);
-    this.committed = new Map([...this.state].map(([name, entry]) => [name, entry.text]));
+    const entries = new Map(this.entries);
+    for (const [name, entry] of values) entries.set(name, entry);
+    this.setEntries(entries);
+    this.committed = new Map([...this.entries].map(([name, entry]) => [name, entry.text]));
   }
 
   private buildChrome(): void {
@@ -195,7 +222,7 @@ export abstract class WidgetElement extends HTMLElement {
 
   /** Back to the state the lesson wrote in the attributes; this widget's URL keys are cleared. */
   reset(): void {
-    this.state = new Map(this.initial);
+    this.setEntries(new Map(this.initial));
     this.committed = new Map([...this.initial].map(([name, entry]) => [name, entry.text]));
     if (this.urlTimer !== undefined) clearTimeout(this.urlTimer);
     this.urlTimer = undefined;
@@ -207,36 +234,14 @@ export abstract class WidgetElement extends HTMLElement {
 
   /* ---------------------------------------------------------- state access */
 
-  protected value(name: string): AttrValue | undefined {
-    return this.state.get(name)?.value;
+  /** The current values, typed by the schema: `this.state.axis` is a Vec3 for a vec3 attribute. */
+  protected get state(): WidgetState<N> {
+    return this.values;
   }
 
-  protected text(name: string): string {
-    return this.state.get(name)?.text ?? "";
-  }
-
-  protected getQuat(name: string): Quat {
-    const v = this.value(name);
-    return typeof v === "object" && "w" in v ? v : { w: 1, x: 0, y: 0, z: 0 };
-  }
-
-  protected getVec3(name: string): Vec3 {
-    const v = this.value(name);
-    return typeof v === "object" && !("w" in v) ? v : { x: 0, y: 0, z: 0 };
-  }
-
-  protected getNumber(name: string): number {
-    const v = this.value(name);
-    return typeof v === "number" ? v : 0;
-  }
-
-  protected getBoolean(name: string): boolean {
-    return this.value(name) === true;
-  }
-
-  protected getString(name: string): string {
-    const v = this.value(name);
-    return typeof v === "string" ? v : "";
+  /** The text the value of `name` came from (or will be written as): "√2/2" stays "√2/2". */
+  protected text(name: StateName<N>): string {
+    return this.entries.get(name)?.text ?? "";
   }
 
   /**
@@ -246,27 +251,31 @@ export abstract class WidgetElement extends HTMLElement {
    * anyone should reload into.
    */
   protected setValues(
-    values: Readonly<Record<string, AttrValue>>,
-    texts: Readonly<Record<string, string>> = {},
+    values: Partial<WidgetState<N>>,
+    texts: Partial<Readonly<Record<StateName<N>, string>>> = {},
     { draft = false }: { readonly draft?: boolean } = {},
   ): void {
-    for (const [name, value] of Object.entries(values)) {
+    const entries = new Map(this.entries);
+    const written: Readonly<Record<string, string | undefined>> = texts;
+    for (const [name, value] of Object.entries(values) as [string, AttrValue][]) {
       const spec = this.attrSpec(name);
-      if (!spec) continue;
-      const text = Object.hasOwn(texts, name) ? (texts[name] ?? "") : formatValue(spec, value);
-      this.state.set(name, { value, text });
+      // The types rule out a name the schema lacks; a value forced past them is a bug to hear of.
+      if (!spec) throw new TypeError(`${this.widgetName} has no attribute "${name}"`);
+      const text = written[name] ?? formatValue(spec, value);
+      entries.set(name, { value, text });
       if (!draft) this.committed.set(name, text);
     }
+    this.setEntries(entries);
     this.update();
     this.announce(this.describe());
     if (!draft) this.scheduleUrlWrite();
   }
 
   /** Puts the named values, as they are now, in the URL: the student has stopped typing. */
-  protected commitUrl(names: readonly string[]): void {
+  protected commitUrl(names: readonly StateName<N>[]): void {
     let changed = false;
     for (const name of names) {
-      const text = this.state.get(name)?.text;
+      const text = this.entries.get(name)?.text;
       if (text === undefined || this.committed.get(name) === text) continue;
       this.committed.set(name, text);
       changed = true;
@@ -290,7 +299,7 @@ export abstract class WidgetElement extends HTMLElement {
     this.lastUrlWrite = Date.now();
     // Only what differs from the lesson's own state goes in the URL: links stay short.
     const updates = new Map<string, string | null>();
-    for (const [name, entry] of this.state) {
+    for (const [name, entry] of this.entries) {
       const start = this.initial.get(name);
       const text = this.committed.get(name) ?? entry.text;
       updates.set(name, start?.text === text ? null : text);

@@ -17,7 +17,10 @@ export function partClass(prefix: string, part: string): string {
 }
 
 /** The base of a checked exercise: Reset rebuilds the problem, and a Check keeps the best score. */
-export abstract class ExerciseElement extends WidgetElement {
+/** The widgets that are checked exercises. */
+export type ExerciseName = "exercise-product" | "exercise-rotation" | "exercise-interp";
+
+export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElement<N> {
   /** True during Reset: update() must rebuild even when the seed did not change, to clear the answers. */
   protected resetting = false;
 
@@ -28,14 +31,13 @@ export abstract class ExerciseElement extends WidgetElement {
   }
 
   /** The variant's seed: 0 is the lesson's own problem; a fraction from a hand-typed URL counts as its whole part. */
-  protected seedBelow(max: number): number {
-    const n = Math.floor(this.getNumber("variant"));
+  protected seedBelow(variant: number, max: number): number {
+    const n = Math.floor(variant);
     return Number.isFinite(n) && n >= 0 && n <= max ? n : 0;
   }
 
   /** The `kind` attribute, or `fallback` for a kind this widget does not know (a hand-typed URL). */
-  protected kindOf<K extends string>(kinds: readonly K[], fallback: K): K {
-    const k = this.getString("kind");
+  protected kindOf<K extends string>(k: string, kinds: readonly K[], fallback: K): K {
     return (kinds as readonly string[]).includes(k) ? (k as K) : fallback;
   }
 

@@ -65,7 +65,7 @@ function reducedMotion(): boolean {
   return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
 }
 
-class AxisAngle extends WidgetElement {
+class AxisAngle extends WidgetElement<"axis-angle"> {
   private view: SceneView | undefined;
   private readonly stage = document.createElement("div");
   private readonly angleInput = document.createElement("input");
@@ -102,11 +102,11 @@ class AxisAngle extends WidgetElement {
   }
 
   private get axis(): Vec3 {
-    return this.getVec3("axis");
+    return this.state.axis;
   }
 
   private get angle(): number {
-    return this.getNumber("angle");
+    return this.state.angle;
   }
 
   override connectedCallback(): void {
@@ -184,7 +184,7 @@ class AxisAngle extends WidgetElement {
       this.setValues({ axis: V.Z_AXIS, angle: 90 });
     });
     controls.append(angleRow, axisRow, preset);
-    const cover = this.getBoolean("sweep") ? this.buildCover() : undefined;
+    const cover = this.state.sweep ? this.buildCover() : undefined;
 
     // scene-stage: the look every 3D stage shares (src/scene/stage.css).
     this.stage.className = "aa-stage scene-stage";

@@ -95,7 +95,7 @@ interface HandleParts extends VectorParts {
   readonly hit: SVGCircleElement;
 }
 
-class ComplexPlane extends WidgetElement {
+class ComplexPlane extends WidgetElement<"complex-plane"> {
   private readonly svg = el("svg", { viewBox: `0 0 ${VIEW} ${VIEW}` }, "cp-svg");
   private readonly grid = el("g", { "aria-hidden": "true" }, "cp-grid");
   private readonly unitCircle = el("circle", {}, "cp-unit");
@@ -135,12 +135,12 @@ class ComplexPlane extends WidgetElement {
   }
 
   private get mode(): Mode {
-    const m = this.getString("mode");
+    const m = this.state.mode;
     return isMode(m) ? m : "product";
   }
 
   private point(name: Handle): Complex {
-    const v = this.getVec3(name);
+    const v = this.state[name];
     return complex(v.x, v.y);
   }
 
@@ -148,8 +148,8 @@ class ComplexPlane extends WidgetElement {
     return {
       z: this.point("z"),
       w: this.point("w"),
-      theta: this.getNumber("theta"),
-      snap: this.getBoolean("snap"),
+      theta: this.state.theta,
+      snap: this.state.snap,
       mode: this.mode,
     };
   }
@@ -615,7 +615,7 @@ class ComplexPlane extends WidgetElement {
         const c = place(this.point(name), true);
         values[name] = vec3(c.re, c.im, 0);
       }
-      values.theta = Math.round(this.getNumber("theta") / SNAP_ANGLE) * SNAP_ANGLE;
+      values.theta = Math.round(this.state.theta / SNAP_ANGLE) * SNAP_ANGLE;
     }
     this.setValues(values);
   }
@@ -625,7 +625,7 @@ class ComplexPlane extends WidgetElement {
   }
 
   private onKey(name: Handle, e: KeyboardEvent): void {
-    const next = keyStep(this.point(name), e.key, e.shiftKey, this.getBoolean("snap"));
+    const next = keyStep(this.point(name), e.key, e.shiftKey, this.state.snap);
     if (!next) return;
     e.preventDefault();
     this.movePoint(name, next);
@@ -667,7 +667,7 @@ class ComplexPlane extends WidgetElement {
     const p = this.viewPoint(e);
     if (!p) return;
     e.preventDefault();
-    this.movePoint(this.dragging.handle, place(fromView(p, this.extent), this.getBoolean("snap")));
+    this.movePoint(this.dragging.handle, place(fromView(p, this.extent), this.state.snap));
   }
 
   private onPointerUp(e: PointerEvent): void {
@@ -683,7 +683,7 @@ class ComplexPlane extends WidgetElement {
   override step(direction: 1 | -1): boolean {
     const m = this.mode;
     if (m !== "euler" && m !== "rotate") return false;
-    const next = stepTheta(this.getNumber("theta"), direction);
+    const next = stepTheta(this.state.theta, direction);
     if (next === undefined) return false;
     this.pause();
     this.setValues({ theta: next });
@@ -693,11 +693,11 @@ class ComplexPlane extends WidgetElement {
   private play(): void {
     if (this.playing) return;
     this.playing = true;
-    if (this.getNumber("theta") >= 360) this.setValues({ theta: 0 });
+    if (this.state.theta >= 360) this.setValues({ theta: 0 });
     if (reducedMotion()) {
       // Jumps, not motion: the same stops as the clicker's.
       this.stepTimer = setInterval(() => {
-        const next = stepTheta(this.getNumber("theta"), 1) ?? THETA_STEP;
+        const next = stepTheta(this.state.theta, 1) ?? THETA_STEP;
         this.setValues({ theta: next >= 360 ? 0 : next });
       }, REDUCED_STEP_MS);
       this.update();
@@ -708,7 +708,7 @@ class ComplexPlane extends WidgetElement {
       if (!this.playing) return;
       const dt = Math.min(100, now - this.lastFrame);
       this.lastFrame = now;
-      let theta = this.getNumber("theta") + (360 * dt) / TURN_MS;
+      let theta = this.state.theta + (360 * dt) / TURN_MS;
       if (theta >= 360) theta -= 360;
       this.setValues({ theta: Math.round(theta * 10) / 10 });
       this.frame = requestAnimationFrame(tick);
@@ -725,7 +725,7 @@ class ComplexPlane extends WidgetElement {
     this.frame = undefined;
     this.stepTimer = undefined;
     // Whole degrees once it stops: a shared link should not say θ = 123.4.
-    this.setValues({ theta: Math.round(this.getNumber("theta")) });
+    this.setValues({ theta: Math.round(this.state.theta) });
   }
 
   override reset(): void {

@@ -114,7 +114,7 @@ interface Field {
   error: string;
 }
 
-class ComposeOrder extends WidgetElement {
+class ComposeOrder extends WidgetElement<"compose-order"> {
   private readonly views: readonly [ViewParts, ViewParts] = [this.viewParts("left"), this.viewParts("right")];
   private readonly viewsBox = document.createElement("div");
   private readonly fields = new Map<QName, Field>();
@@ -159,17 +159,17 @@ class ComposeOrder extends WidgetElement {
   /* ---------------------------------------------------------- state */
 
   private get frame(): Frame {
-    const f = this.getString("frame");
+    const f = this.state.frame;
     return isFrame(f) ? f : "world";
   }
 
   private get s(): number {
-    return this.liveS ?? clampS(this.getNumber("s"));
+    return this.liveS ?? clampS(this.state.s);
   }
 
   /** The rotation a factor stands for: its unit multiple; the lesson's value if it is zero. */
   private unit(name: QName): Quat {
-    const judged = judge(label(name), this.getQuat(name));
+    const judged = judge(label(name), this.state[name]);
     if (judged.unit) return judged.unit;
     const spec = WIDGETS["compose-order"].attributes[name];
     return parseAttr(spec, spec.default) as Quat;
@@ -464,7 +464,7 @@ class ComposeOrder extends WidgetElement {
     for (const [name, f] of this.fields) {
       if (document.activeElement !== f.input) f.input.value = this.text(name);
       // A zero q from a link is said too: the lesson's value stands in for it (unit()).
-      const judged = judge(label(name), this.getQuat(name));
+      const judged = judge(label(name), this.state[name]);
       f.message.textContent = f.error || judged.note;
       f.message.classList.toggle("is-error", f.error !== "" || judged.unit === undefined);
       if (f.error) f.input.setAttribute("aria-invalid", "true");
@@ -535,8 +535,8 @@ class ComposeOrder extends WidgetElement {
 
   private swap(): void {
     for (const f of this.fields.values()) f.error = "";
-    const a = this.getQuat("q1");
-    const b = this.getQuat("q2");
+    const a = this.state.q1;
+    const b = this.state.q2;
     this.setValues({ q1: b, q2: a }, { q1: this.text("q2"), q2: this.text("q1") });
   }
 

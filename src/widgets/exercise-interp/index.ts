@@ -51,7 +51,7 @@ interface Choice {
   readonly message: HTMLParagraphElement;
 }
 
-class ExerciseInterp extends ExerciseElement {
+class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   private readonly given = document.createElement("p");
   private readonly variantLabel = document.createElement("p");
   private readonly fieldsBox = document.createElement("div");
@@ -73,12 +73,12 @@ class ExerciseInterp extends ExerciseElement {
   }
 
   private get kind(): Kind {
-    return this.kindOf(KINDS, "shortest-arc");
+    return this.kindOf(this.state.kind, KINDS, "shortest-arc");
   }
 
   /** 0 is the lesson's case. */
   private get seed(): number {
-    return this.seedBelow(MAX_VARIANT);
+    return this.seedBelow(this.state.variant, MAX_VARIANT);
   }
 
   protected setup(): void {

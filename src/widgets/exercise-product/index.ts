@@ -41,7 +41,7 @@ interface Field extends AnswerField {
   readonly attr: "a1" | "a2";
 }
 
-class ExerciseProduct extends ExerciseElement {
+class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   private readonly given = document.createElement("p");
   private readonly variantLabel = document.createElement("p");
   private readonly fields: Field[] = [];
@@ -78,11 +78,11 @@ class ExerciseProduct extends ExerciseElement {
 
   /** 0 is the lesson's own q1 and q2. */
   private get seed(): number {
-    return this.seedBelow(MAX_VARIANT);
+    return this.seedBelow(this.state.variant, MAX_VARIANT);
   }
 
   private problemFor(seed: number): Problem {
-    const own = (name: "q1" | "q2"): Quat => this.getQuat(name);
+    const own = (name: "q1" | "q2"): Quat => this.state[name];
     if (seed !== 0) return variant(seed);
     // The lesson's pair is exact when its text is ("√2/2"); a decimal such as 0.3 stays a double.
     let exact: { q1: ExactQuat; q2: ExactQuat } | undefined;

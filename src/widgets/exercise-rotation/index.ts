@@ -37,7 +37,7 @@ const NO_ANSWER = SPEC.answer.default;
 const NO_VECTOR = SPEC.vector.default;
 const P = "er";
 
-class ExerciseRotation extends ExerciseElement {
+class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   private readonly given = document.createElement("p");
   private readonly variantLabel = document.createElement("p");
   /** Built in setup(): its id comes from the widget's id, which a constructor cannot read yet. */
@@ -56,12 +56,12 @@ class ExerciseRotation extends ExerciseElement {
   }
 
   private get kind(): Kind {
-    return this.kindOf(KINDS, "complex-rotate");
+    return this.kindOf(this.state.kind, KINDS, "complex-rotate");
   }
 
   /** 0 is the lesson's own problem. */
   private get seed(): number {
-    return this.seedBelow(MAX_VARIANT);
+    return this.seedBelow(this.state.variant, MAX_VARIANT);
   }
 
   /** The attribute this kind's answer is kept in. */

@@ -21,7 +21,7 @@ const JOINTS = ["j1", "j2", "j3"] as const;
 /** Shift+arrow turns the view by 15°. */
 const VIEW_STEP = 15 * DEG;
 
-class FkChain extends WidgetElement {
+class FkChain extends WidgetElement<"fk-chain"> {
   private view: SceneView | undefined;
   private readonly stage = document.createElement("div");
   private readonly readout = document.createElement("ul");
@@ -36,7 +36,7 @@ class FkChain extends WidgetElement {
   }
 
   private angles(): number[] {
-    return JOINTS.map((j) => this.getNumber(j));
+    return JOINTS.map((j) => this.state[j]);
   }
 
   override connectedCallback(): void {

@@ -81,7 +81,7 @@ interface Drag {
   readonly startQ: Quat;
 }
 
-class GimbalLock extends WidgetElement {
+class GimbalLock extends WidgetElement<"gimbal-lock"> {
   private view: SceneView | undefined;
   private compareView: SceneView | undefined;
   private rings: RingAssembly | undefined;
@@ -128,18 +128,18 @@ class GimbalLock extends WidgetElement {
 
   private get angles(): Angles {
     return canonical({
-      yaw: this.getNumber("yaw"),
-      pitch: this.getNumber("pitch"),
-      roll: this.getNumber("roll"),
+      yaw: this.state.yaw,
+      pitch: this.state.pitch,
+      roll: this.state.roll,
     });
   }
 
   private get mode(): Mode {
-    return this.getString("mode") === "quaternion" ? "quaternion" : "euler";
+    return this.state.mode === "quaternion" ? "quaternion" : "euler";
   }
 
   private get preset(): PresetId {
-    const p = this.getString("path");
+    const p = this.state.path;
     return isPresetId(p) ? p : "pole";
   }
 
@@ -156,7 +156,7 @@ class GimbalLock extends WidgetElement {
   }
 
   private get t(): number {
-    return Math.min(1, Math.max(0, this.getNumber("t")));
+    return Math.min(1, Math.max(0, this.state.t));
   }
 
   /** The orientation shown: fromEuler of the angles, or in quaternion mode the dragged q. */
@@ -316,7 +316,7 @@ class GimbalLock extends WidgetElement {
       "In quaternion mode, arrow keys turn the plane by 5° about the screen's axes (and dragging turns it); otherwise they turn the view. Shift+arrows (or Shift+drag) always turn the view.",
     );
     this.buildScene();
-    if (this.getBoolean("compare")) this.details.open = true;
+    if (this.state.compare) this.details.open = true;
   }
 
   private angleRow(name: AngleName): HTMLElement {
@@ -390,8 +390,7 @@ class GimbalLock extends WidgetElement {
     this.details.addEventListener("toggle", () => {
       if (this.details.open && this.compareView === undefined) this.buildCompareScene();
       if (!this.details.open) this.pause();
-      if (this.details.open !== this.getBoolean("compare"))
-        this.setCompareValues({ compare: this.details.open });
+      if (this.details.open !== this.state.compare) this.setCompareValues({ compare: this.details.open });
     });
 
     const controls = document.createElement("div");
@@ -597,7 +596,7 @@ class GimbalLock extends WidgetElement {
   }
 
   private updateCompare(): void {
-    if (this.details.open !== this.getBoolean("compare")) this.details.open = this.getBoolean("compare");
+    if (this.details.open !== this.state.compare) this.details.open = this.state.compare;
     const t = this.t;
     if (this.presetSelect.value !== this.preset) this.presetSelect.value = this.preset;
     if (Number(this.tInput.value) !== t) this.tInput.value = String(t);

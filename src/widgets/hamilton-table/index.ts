@@ -82,7 +82,7 @@ function spoken(name: string): string {
   return name.startsWith("−") ? `minus ${name.slice(1)}` : name;
 }
 
-class HamiltonTable extends WidgetElement {
+class HamiltonTable extends WidgetElement<"hamilton-table"> {
   private cells: HTMLTableCellElement[][] = [];
   private rowHeads: HTMLTableCellElement[] = [];
   private colHeads: HTMLTableCellElement[] = [];
@@ -95,12 +95,12 @@ class HamiltonTable extends WidgetElement {
   }
 
   private get row(): Unit {
-    const r = this.getString("row");
+    const r = this.state.row;
     return isUnit(r) ? r : "i";
   }
 
   private get col(): Unit {
-    const c = this.getString("col");
+    const c = this.state.col;
     return isUnit(c) ? c : "j";
   }
 

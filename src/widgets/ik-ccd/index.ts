@@ -55,7 +55,7 @@ type Drag = {
   depth: number;
 };
 
-class IkCcd extends WidgetElement {
+class IkCcd extends WidgetElement<"ik-ccd"> {
   private view: SceneView | undefined;
   private readonly stage = document.createElement("div");
   private readonly readout = document.createElement("ul");
@@ -74,11 +74,11 @@ class IkCcd extends WidgetElement {
   }
 
   private get target(): Vec3 {
-    return this.getVec3("target");
+    return this.state.target;
   }
 
   private get steps(): number {
-    return Math.round(this.getNumber("steps"));
+    return Math.round(this.state.steps);
   }
 
   override connectedCallback(): void {

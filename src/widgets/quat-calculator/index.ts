@@ -25,7 +25,7 @@ interface Field {
 /** A valid value typed and then left alone this long goes in the URL. */
 const TYPING_PAUSE = 1500;
 
-class QuatCalculator extends WidgetElement {
+class QuatCalculator extends WidgetElement<"quat-calculator"> {
   private fields = new Map<"p" | "q", Field>();
   private readonly select = document.createElement("select");
   private readonly tex = document.createElement("div");
@@ -51,7 +51,7 @@ class QuatCalculator extends WidgetElement {
   }
 
   private get op(): Op {
-    const v = this.getString("op");
+    const v = this.state.op;
     return isOp(v) ? v : "mul";
   }
 
@@ -137,7 +137,7 @@ class QuatCalculator extends WidgetElement {
     } catch {
       // The state's text always parses; the double below is the fallback regardless.
     }
-    return showQuat(this.getQuat(name)).text;
+    return showQuat(this.state[name]).text;
   }
 
   private showStale(): void {
@@ -153,7 +153,7 @@ class QuatCalculator extends WidgetElement {
   private fitTex(): void {
     fitScroll(
       this.tex,
-      `Formula, scrolls sideways: ${readout(this.getQuat("p"), this.getQuat("q"), this.op, this.exact).text}`,
+      `Formula, scrolls sideways: ${readout(this.state.p, this.state.q, this.op, this.exact).text}`,
     );
   }
 
@@ -164,10 +164,10 @@ class QuatCalculator extends WidgetElement {
   /** Typesets the steps of pq for the current state, while the disclosure is open. */
   private showSteps(): void {
     if (!this.steps.open) return;
-    const tex = productSteps(this.getQuat("p"), this.getQuat("q"), this.exact);
+    const tex = productSteps(this.state.p, this.state.q, this.exact);
     if (tex === this.stepsShown) return;
     this.stepsShown = tex;
-    const pq = results(this.getQuat("p"), this.getQuat("q"), this.exact).find((r) => r.key === "pq");
+    const pq = results(this.state.p, this.state.q, this.exact).find((r) => r.key === "pq");
     void renderTex(this.stepsInner, tex, true, `pq = ${pq?.value.text ?? ""}`).then(() => {
       this.fitSteps();
     });
@@ -225,7 +225,7 @@ class QuatCalculator extends WidgetElement {
     this.stale.className = "qc-stale";
     this.stale.hidden = true;
     this.list.className = "qc-results";
-    for (const r of results(this.getQuat("p"), this.getQuat("q"))) {
+    for (const r of results(this.state.p, this.state.q)) {
       const row = document.createElement("div");
       row.className = "qc-result";
       const dt = document.createElement("dt");
@@ -258,7 +258,7 @@ class QuatCalculator extends WidgetElement {
     this.showStale();
     if (this.select.value !== this.op) this.select.value = this.op;
     const exact = this.exact;
-    const all = results(this.getQuat("p"), this.getQuat("q"), exact);
+    const all = results(this.state.p, this.state.q, exact);
     for (const r of all) {
       const slot = this.rows.get(r.key);
       if (!slot) continue;
@@ -266,7 +266,7 @@ class QuatCalculator extends WidgetElement {
       slot.row.classList.toggle("is-featured", r.op === this.op);
     }
     this.showSteps();
-    const { tex, text } = readout(this.getQuat("p"), this.getQuat("q"), this.op, exact);
+    const { tex, text } = readout(this.state.p, this.state.q, this.op, exact);
     // The build typeset the starting state; KaTeX's script is fetched only once it changes.
     const pre = this.prerendered;
     this.prerendered = undefined;
@@ -287,7 +287,7 @@ class QuatCalculator extends WidgetElement {
   }
 
   private describeResults(): string {
-    return results(this.getQuat("p"), this.getQuat("q"), this.exact)
+    return results(this.state.p, this.state.q, this.exact)
       .filter((r) => r.op === this.op)
       .map((r) => `${r.label} = ${r.value.text}`)
       .join("; ");

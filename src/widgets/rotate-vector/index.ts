@@ -158,7 +158,7 @@ type Drag = {
   scale: number;
 };
 
-class RotateVector extends WidgetElement {
+class RotateVector extends WidgetElement<"rotate-vector"> {
   private view: SceneView | undefined;
   private readonly stage = document.createElement("div");
   private readonly labelLayer = document.createElement("div");
@@ -215,8 +215,8 @@ class RotateVector extends WidgetElement {
   /** The state as computed by src/math, recomputed only when q or p changed. */
   private get s(): RotateVectorState {
     // A q or p that cannot be used is replaced in setup(); until then the identity stands in.
-    const rawQ = this.getQuat("q");
-    const rawP = this.getVec3("p");
+    const rawQ = this.state.q;
+    const rawP = this.state.p;
     if (this.cached?.q !== rawQ || this.cached.p !== rawP) {
       const q = quatProblem(rawQ) === undefined ? rawQ : { w: 1, x: 0, y: 0, z: 0 };
       const p = vectorProblem(rawP) === undefined ? rawP : V.ZERO;
@@ -384,8 +384,8 @@ class RotateVector extends WidgetElement {
 
   /** A q or p from the URL or the attributes that parses but cannot be used: say so, and use a good one. */
   private replaceUnusable(): void {
-    const qProblem = quatProblem(this.getQuat("q"));
-    const pProblem = vectorProblem(this.getVec3("p"));
+    const qProblem = quatProblem(this.state.q);
+    const pProblem = vectorProblem(this.state.p);
     if (qProblem === undefined && pProblem === undefined) return;
     const values: Record<string, Quat | Vec3> = {};
     const texts: Record<string, string> = {};

@@ -45,7 +45,17 @@ const PRESET_LABELS: Readonly<Record<Preset, string>> = {
 /** What a drag on the stage remembers. */
 type Drag = { pointer: number; member: number | undefined; from: Point; start: Quat; centre: Point };
 
-class RotationAverage extends WidgetElement {
+/** The attribute that stores member i (from 0): q1 … q6. */
+const MEMBER_NAMES = ["q1", "q2", "q3", "q4", "q5", "q6"] as const;
+type MemberName = (typeof MEMBER_NAMES)[number];
+
+function memberName(i: number): MemberName {
+  const name = MEMBER_NAMES[i];
+  if (name === undefined) throw new RangeError(`no member ${i + 1}: the cluster has ${MEMBERS}`);
+  return name;
+}
+
+class RotationAverage extends WidgetElement<"rotation-average"> {
   private view: SceneView | undefined;
   private readonly stage = document.createElement("div");
   private readonly readout = document.createElement("ul");
@@ -64,12 +74,12 @@ class RotationAverage extends WidgetElement {
   }
 
   private get preset(): Preset {
-    const p = this.getString("preset");
-    return (PRESETS as readonly string[]).includes(p) ? (p as Preset) : "tight";
+    const p = this.state.preset;
+    return (PRESETS as readonly string[]).includes(p) ? (p) : "tight";
   }
 
   private members(): Quat[] {
-    return Array.from({ length: MEMBERS }, (_, i) => memberOf(this.preset, this.getQuat(`q${i + 1}`), i));
+    return Array.from({ length: MEMBERS }, (_, i) => memberOf(this.preset, this.state[memberName(i)], i));
   }
 
   override connectedCallback(): void {
@@ -131,7 +141,7 @@ class RotationAverage extends WidgetElement {
     negate.addEventListener("click", () => {
       const i = this.selected;
       const q = this.members()[i];
-      if (q) this.setValues({ [`q${i + 1}`]: neg(q) });
+      if (q) this.setValues({ [memberName(i)]: neg(q) });
     });
     pick.append(negate);
     controls.append(presets, pick);
@@ -241,7 +251,7 @@ class RotationAverage extends WidgetElement {
     this.labels.forEach((l, i) => l.classList.toggle("is-selected", i === this.selected));
     this.naiveLabel.textContent = m.naive === undefined ? "naive: none" : "naive";
     for (const [p, b] of this.presetButtons) {
-      const fromPreset = this.preset === p && members.every((_, i) => this.text(`q${i + 1}`) === "0");
+      const fromPreset = this.preset === p && members.every((_, i) => this.text(memberName(i)) === "0");
       b.setAttribute("aria-pressed", String(fromPreset));
     }
     this.view?.requestRender();
@@ -254,13 +264,9 @@ class RotationAverage extends WidgetElement {
   }
 
   private choosePreset(p: Preset): void {
-    const values: Record<string, Quat | string> = { preset: p };
-    const texts: Record<string, string> = {};
-    for (let i = 1; i <= MEMBERS; i++) {
-      values[`q${i}`] = ZERO;
-      texts[`q${i}`] = "0";
-    }
-    this.setValues(values, texts);
+    const zeros = Object.fromEntries(MEMBER_NAMES.map((name) => [name, ZERO]));
+    const texts = Object.fromEntries(MEMBER_NAMES.map((name) => [name, "0"]));
+    this.setValues({ ...zeros, preset: p }, texts);
   }
 
   private select(i: number): void {
@@ -273,7 +279,7 @@ class RotationAverage extends WidgetElement {
   /** Turns member i by a camera-space turn: seen through the view, conj(view) · turn · view. */
   private turnMember(i: number, start: Quat, turn: Quat): void {
     const world = mul(conj(this.viewQuat), mul(turn, this.viewQuat));
-    this.setValues({ [`q${i + 1}`]: normalize(mul(world, start)) });
+    this.setValues({ [memberName(i)]: normalize(mul(world, start)) });
   }
 
   private onKey(e: KeyboardEvent): void {

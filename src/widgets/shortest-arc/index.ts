@@ -172,7 +172,7 @@ type Drag = {
   box: DOMRect;
 };
 
-class ShortestArc extends WidgetElement {
+class ShortestArc extends WidgetElement<"shortest-arc"> {
   private view: SceneView | undefined;
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
   private readonly stage = html("div", "sa-stage scene-stage");
@@ -217,11 +217,11 @@ class ShortestArc extends WidgetElement {
   }
 
   private get a(): Vec3 {
-    return this.getVec3("a");
+    return this.state.a;
   }
 
   private get b(): Vec3 {
-    return this.getVec3("b");
+    return this.state.b;
   }
 
   private arcState(): ShortestArcState {
@@ -638,7 +638,7 @@ class ShortestArc extends WidgetElement {
     }
     attr.needsUpdate = true;
     this.arc.geometry.computeBoundingSphere();
-    const showPlane = this.getBoolean("plane");
+    const showPlane = this.state.plane;
     this.plane.visible = showPlane;
     this.ghost.visible = showPlane;
     if (showPlane) {
@@ -660,7 +660,7 @@ class ShortestArc extends WidgetElement {
       field.input.value = this.text(which).replaceAll(",", ", ");
       this.clearError(which);
     }
-    this.planeBox.checked = this.getBoolean("plane");
+    this.planeBox.checked = this.state.plane;
     this.showLines(readoutLines(s));
     const sentence = caseSentence(s);
     this.caseText.textContent = sentence;

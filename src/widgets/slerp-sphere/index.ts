@@ -77,7 +77,7 @@ interface Drag {
   readonly start: Quat;
 }
 
-class SlerpSphere extends WidgetElement {
+class SlerpSphere extends WidgetElement<"slerp-sphere"> {
   private view: SceneView | undefined;
   private scene: SlerpScene | undefined;
   private readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0.1, 50);
@@ -111,26 +111,20 @@ class SlerpSphere extends WidgetElement {
   }
 
   private get mode(): ViewMode {
-    return this.getString("view") === "overlay" ? "overlay" : "side";
+    return this.state.view === "overlay" ? "overlay" : "side";
   }
 
   private get rotation(): Rotation {
-    return this.getString("rotate") === "conjugate" ? "conjugate" : "inverse";
+    return this.state.rotate === "conjugate" ? "conjugate" : "inverse";
   }
 
   /** p or q as a unit quaternion; a zero one (only from a hand-made URL) is shown as 1 and said. */
   private unit(name: QName): Quat {
-    return unitOrUndefined(this.getQuat(name)) ?? IDENTITY;
+    return unitOrUndefined(this.state[name]) ?? IDENTITY;
   }
 
   private current(): SlerpState {
-    return stateOf(
-      this.unit("p"),
-      this.unit("q"),
-      this.getNumber("t"),
-      this.getBoolean("shortest"),
-      this.rotation,
-    );
+    return stateOf(this.unit("p"), this.unit("q"), this.state.t, this.state.shortest, this.rotation);
   }
 
   override connectedCallback(): void {
@@ -270,7 +264,7 @@ class SlerpSphere extends WidgetElement {
     negate.className = "ss-negate";
     negate.textContent = "q → −q";
     negate.addEventListener("click", () => {
-      const q = this.getQuat("q");
+      const q = this.state.q;
       this.setValues({ q: neg(q) }, { q: quatText(neg(q)) });
     });
     inputs.append(negate);
@@ -478,7 +472,10 @@ class SlerpSphere extends WidgetElement {
     this.updatePlayButton();
     for (const [key, radio] of this.radios) {
       const [name, value] = key.split(":") as [string, string];
-      radio.checked = name === "drag" ? value === this.dragTarget : this.getString(name) === value;
+      radio.checked =
+        name === "drag"
+          ? value === this.dragTarget
+          : (name === "view" || name === "rotate") && this.state[name] === value;
     }
     this.shortBox.checked = s.shortest;
     for (const name of ["p", "q"] as const) {
@@ -486,7 +483,7 @@ class SlerpSphere extends WidgetElement {
       if (f && document.activeElement !== f.input)
         f.input.value = this.text(name).replaceAll(",", ", ").replace(/\s+/gu, " ");
       // Only a hand-made link can set 0 (typing it is refused): say what is shown instead.
-      if (f && unitOrUndefined(this.getQuat(name)) === undefined) {
+      if (f && unitOrUndefined(this.state[name]) === undefined) {
         f.message.textContent = `${name} = 0 is no rotation: the views use ${name} = 1 until you give another.`;
         f.message.classList.add("is-error");
       }
@@ -660,7 +657,7 @@ class SlerpSphere extends WidgetElement {
   }
 
   override step(direction: 1 | -1): boolean {
-    const next = nextStop(this.getNumber("t"), direction);
+    const next = nextStop(this.state.t, direction);
     if (next === undefined) return false;
     this.pause();
     this.setValues({ t: next });
@@ -670,11 +667,11 @@ class SlerpSphere extends WidgetElement {
   private play(): void {
     if (this.playing) return;
     this.playing = true;
-    if (this.getNumber("t") >= 1) this.setValues({ t: 0 });
+    if (this.state.t >= 1) this.setValues({ t: 0 });
     if (reducedMotion()) {
       // Jumps, not motion: the same stops as the clicker's.
       this.stepTimer = setInterval(() => {
-        const next = nextStop(this.getNumber("t"), 1);
+        const next = nextStop(this.state.t, 1);
         if (next === undefined) this.pause();
         else this.setValues({ t: next });
         if (next === 1) this.pause();
@@ -687,7 +684,7 @@ class SlerpSphere extends WidgetElement {
       if (!this.playing) return;
       const dt = Math.min(100, now - last);
       last = now;
-      const t = Math.min(1, this.getNumber("t") + dt / PLAY_MS);
+      const t = Math.min(1, this.state.t + dt / PLAY_MS);
       // Thousandths: a shared link should not say t = 0.4372918.
       this.setValues({ t: Math.round(t * 1000) / 1000 });
       if (t >= 1) this.pause();
@@ -705,7 +702,7 @@ class SlerpSphere extends WidgetElement {
     this.frame = undefined;
     this.stepTimer = undefined;
     // Hundredths once it stops, as the slider has them.
-    this.setValues({ t: Math.round(this.getNumber("t") * 100) / 100 });
+    this.setValues({ t: Math.round(this.state.t * 100) / 100 });
   }
 
   override reset(): void {
