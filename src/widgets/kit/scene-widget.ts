@@ -1,0 +1,84 @@
+/**
+ * SceneWidget: a widget that draws with WebGL. It owns the lifecycle every 3D widget had
+ * written out for itself: the SceneView of each stage (render on request, context loss and
+ * recovery live in src/scene/view.ts), disposal when the widget leaves the page for good (a
+ * page may hold only a few WebGL contexts), and a new view when it comes back. A move in the
+ * DOM is a disconnect and a connect in one task: the view survives it.
+ */
+import type { WidgetName } from "../../core/schema";
+import { disposeWhenGone } from "../../scene/stage";
+import type { SceneViewOptions } from "../../scene/view";
+import { SceneView } from "../../scene/view";
+import { WidgetElement } from "../base";
+
+interface Slot {
+  readonly stage: HTMLElement;
+  readonly options: SceneViewOptions;
+  readonly build: (view: SceneView) => void;
+  readonly release: (() => void) | undefined;
+  view: SceneView | undefined;
+}
+
+export abstract class SceneWidget<N extends WidgetName> extends WidgetElement<N> {
+  private readonly slots: Slot[] = [];
+
+  /**
+   * Draws a 3D view in `stage` (call from setup). `build` puts the objects in `view.scene`;
+   * it runs now, and again for the new view when the widget returns to the page after its
+   * view was disposed. `release` frees what the widget made beside the scene (textures).
+   */
+  protected addScene(
+    stage: HTMLElement,
+    options: SceneViewOptions,
+    build: (view: SceneView) => void,
+    release?: () => void,
+  ): void {
+    const slot: Slot = { stage, options, build, release, view: undefined };
+    this.slots.push(slot);
+    this.open(slot);
+  }
+
+  /** The first (usually the only) view; undefined while the widget is away from the page. */
+  protected get view(): SceneView | undefined {
+    return this.slots[0]?.view;
+  }
+
+  /** The view of the `index`th addScene. */
+  protected viewAt(index: number): SceneView | undefined {
+    return this.slots[index]?.view;
+  }
+
+  /** Asks every view for one frame: the widget's state changed. Frames are never drawn idle. */
+  protected requestRender(): void {
+    for (const slot of this.slots) slot.view?.requestRender();
+  }
+
+  /** Stops what moves (an animation, a timer) when the widget leaves the page. */
+  protected leave(): void {
+    // Nothing moves by default.
+  }
+
+  override connectedCallback(): void {
+    super.connectedCallback();
+    for (const slot of this.slots) if (slot.view === undefined && slot.stage.isConnected) this.open(slot);
+  }
+
+  override disconnectedCallback(): void {
+    this.leave();
+    super.disconnectedCallback();
+    disposeWhenGone(this, () => {
+      for (const slot of this.slots) {
+        slot.release?.();
+        slot.view?.dispose();
+        slot.view = undefined;
+      }
+    });
+  }
+
+  private open(slot: Slot): void {
+    const view = new SceneView(slot.stage, slot.options);
+    slot.view = view;
+    slot.build(view);
+    view.requestRender();
+  }
+}
