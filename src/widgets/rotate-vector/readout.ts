@@ -9,11 +9,7 @@ import type { Quat } from "../../math/quat";
 import { conj, inverse, isFiniteQuat, mul, normSq, pure, toAxisAngle, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import { DEG, showAngle, showNumber } from "../axis-angle/readout";
-
-export { DEG, showNumber };
-
-const MINUS = "\u2212";
+import { DEG_PER_RAD, MINUS, showAngle, showNumber, showQuat, showRounded, showVec, texNumber } from "../kit/format";
 
 /**
  * |q|² this close to 1 counts as a unit quaternion: (√2/2, 0, 0, √2/2) typed exactly is
@@ -129,14 +125,6 @@ export function isZeroW(s: RotateVectorState, w: number): boolean {
 
 /* ------------------------------------------------------------ numbers */
 
-/** In the formula, trailing zeros go (0.5, not 0.5000): the typeset lines must fit a phone. */
-function texNumber(n: number): string {
-  return showNumber(n)
-    .replace(MINUS, "-")
-    .replace(/(\.\d*?)0+$/u, "$1")
-    .replace(/\.$/u, "");
-}
-
 /**
  * |q|² as a scale factor: four decimals, or as many digits as it takes to show that it is
  * not 1 (0.99998, not 1.0000) or not 0.
@@ -151,11 +139,10 @@ export function showScale(n: number): string {
   return t.replace("-", MINUS);
 }
 
-const vecText = (v: Vec3): string => `(${[v.x, v.y, v.z].map(showNumber).join(", ")})`;
-const quatText = (q: Quat): string => `(${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})`;
-const vecTex = (v: Vec3): string => `(${[v.x, v.y, v.z].map(texNumber).join(", ")})`;
+/** In the formula, trailing zeros go (0.5, not 0.5000): the typeset lines must fit a phone. */
+const vecTex = (v: Vec3): string => `(${[v.x, v.y, v.z].map((c) => texNumber(c)).join(", ")})`;
 /** For the sentences a reader sees: "(0, 1, 0)", trimmed as in the formula, with a true minus. */
-const shortNumber = (n: number): string => texNumber(n).replace("-", MINUS);
+const shortNumber = (n: number): string => showRounded(n).text;
 const vecShort = (v: Vec3): string => `(${[v.x, v.y, v.z].map(shortNumber).join(", ")})`;
 
 /** A tiny double in words: "5.6e−17". */
@@ -203,7 +190,7 @@ function wMiddleText(s: RotateVectorState): string {
 /** The rotation q stands for, in degrees: "90° about (0, 0, 1)". */
 export function rotationText(s: RotateVectorState): string {
   if (!s.axis) return "q turns by 0°: it has no vector part, so no axis";
-  return `q turns by ${showAngle(Number((s.angle / DEG).toFixed(4)))} about ${vecText(s.axis)}`;
+  return `q turns by ${showAngle(Number((s.angle * DEG_PER_RAD).toFixed(4)))} about ${showVec(s.axis)}`;
 }
 
 /** The comparison of q p q⁻¹ and q p q*, in one sentence. */
@@ -220,18 +207,18 @@ export function compareText(s: RotateVectorState): string {
 
 export function readoutLines(s: RotateVectorState): ReadoutLine[] {
   return [
-    { name: "q", text: `q = ${quatText(s.q)}` },
+    { name: "q", text: `q = ${showQuat(s.q)}` },
     { name: "norm", text: `|q|² = ${showScale(s.normSq)}` },
     { name: "axis", text: rotationText(s) },
-    { name: "p", text: `p = ${vecText(s.p)}` },
-    { name: "p-quat", text: `p as a pure quaternion (0, p) = ${quatText(s.pQuat)}` },
-    { name: "qp", text: `first product q p = ${quatText(s.qp)}` },
+    { name: "p", text: `p = ${showVec(s.p)}` },
+    { name: "p-quat", text: `p as a pure quaternion (0, p) = ${showQuat(s.pQuat)}` },
+    { name: "qp", text: `first product q p = ${showQuat(s.qp)}` },
     { name: "w-middle", text: wMiddleText(s) },
-    { name: "q-inverse", text: `q⁻¹ = ${quatText(s.qInverse)}` },
-    { name: "second", text: `second product (q p) q⁻¹ = ${quatText(s.result)}` },
-    { name: "result", text: `p′ = ${vecText(rotated(s))}` },
+    { name: "q-inverse", text: `q⁻¹ = ${showQuat(s.qInverse)}` },
+    { name: "second", text: `second product (q p) q⁻¹ = ${showQuat(s.result)}` },
+    { name: "result", text: `p′ = ${showVec(rotated(s))}` },
     { name: "w-result", text: wResultText(s) },
-    { name: "conjugate", text: `q p q* = ${vecText(rotatedByConjugate(s))}` },
+    { name: "conjugate", text: `q p q* = ${showVec(rotatedByConjugate(s))}` },
     { name: "scale", text: compareText(s) },
   ];
 }
@@ -252,7 +239,7 @@ export function stepNote(s: RotateVectorState, step: Step): string {
 
 /** The numbers of the steps so far, typeset: each step adds its lines, w of each product marked. */
 export function readoutTex(s: RotateVectorState, step: Step): string {
-  const q = [s.q.w, s.q.x, s.q.y, s.q.z].map(texNumber).join(", ");
+  const q = [s.q.w, s.q.x, s.q.y, s.q.z].map((c) => texNumber(c)).join(", ");
   const lines = [`q &= (${q})`, `|q|^2 &= ${showScale(s.normSq).replace(MINUS, "-")}`];
   lines.push(`(0, \\mathbf p) &= (0,\\ ${vecTex(s.p).slice(1)}`);
   const marked = (w: number, zero: boolean, rest: Vec3): string =>
@@ -261,7 +248,7 @@ export function readoutTex(s: RotateVectorState, step: Step): string {
     lines.push(`q\\,\\mathbf p &= ${marked(s.qp.w, isZeroW(s, s.qp.w), vectorPart(s.qp))}`);
   }
   if (step >= 2) {
-    const inv = [s.qInverse.w, s.qInverse.x, s.qInverse.y, s.qInverse.z].map(texNumber).join(", ");
+    const inv = [s.qInverse.w, s.qInverse.x, s.qInverse.y, s.qInverse.z].map((c) => texNumber(c)).join(", ");
     lines.push(`q^{-1} &= (${inv})`);
     lines.push(`(q\\,\\mathbf p)\\,q^{-1} &= ${marked(s.result.w, isZeroW(s, s.result.w), rotated(s))}`);
     if (!s.unit) {
@@ -275,16 +262,16 @@ export function readoutTex(s: RotateVectorState, step: Step): string {
 
 /** The state in a sentence, for the live status. */
 export function describeState(s: RotateVectorState, step: Step): string {
-  const base = `p = ${vecText(s.p)} turned by q = ${quatText(s.q)}: p′ = q p q⁻¹ = ${vecText(rotated(s))}.`;
+  const base = `p = ${showVec(s.p)} turned by q = ${showQuat(s.q)}: p′ = q p q⁻¹ = ${showVec(rotated(s))}.`;
   const shown =
     step === 0
       ? ""
       : step === 1
-        ? ` Step 1: q p = ${quatText(s.qp)}, ${wMiddleText(s)}.`
-        : ` Step 2: (q p) q⁻¹ = ${quatText(s.result)}, ${wResultText(s)}.`;
+        ? ` Step 1: q p = ${showQuat(s.qp)}, ${wMiddleText(s)}.`
+        : ` Step 2: (q p) q⁻¹ = ${showQuat(s.result)}, ${wResultText(s)}.`;
   const scale = s.unit
     ? ""
-    : ` q p q* = ${vecText(rotatedByConjugate(s))}, scaled by |q|² = ${showScale(s.normSq)}.`;
+    : ` q p q* = ${showVec(rotatedByConjugate(s))}, scaled by |q|² = ${showScale(s.normSq)}.`;
   return `${base}${shown}${scale}`;
 }
 
