@@ -5,26 +5,11 @@
  * q and its matrix. Dragging away from the axis turns the view (an arcball).
  */
 import "./axis-angle.css";
-import {
-  BufferAttribute,
-  BufferGeometry,
-  CylinderGeometry,
-  Group,
-  Line,
-  LineBasicMaterial,
-  Mesh,
-  MeshBasicMaterial,
-  SphereGeometry,
-  Vector3,
-  WireframeGeometry,
-  LineSegments,
-} from "three";
 import type { Quat } from "../../math/quat";
-import { fromAxisAngle, rotate } from "../../math/quat";
+import { rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { parseVec3 } from "../../math/parse";
-import { buildAeroplane } from "../../scene/aeroplane";
 import {
   arcballTurn,
   dragView,
@@ -33,26 +18,29 @@ import {
   turnInView,
   worldDirectionAt,
 } from "../../scene/arcball";
-import { toThree } from "../../scene/convert";
-import { disposeWhenGone, wireStage } from "../../scene/stage";
-import { SceneView } from "../../scene/view";
-import { WidgetElement, defineWidget } from "../base";
+import { wireStage } from "../../scene/stage";
+import { defineWidget } from "../base";
+import { field, range } from "../kit/controls";
+import { button, el } from "../kit/dom";
+import { RAD_PER_DEG, showAngle } from "../kit/format";
+import { Motion, playButton } from "../kit/motion";
+import { SceneWidget } from "../kit/scene-widget";
 import { LiveTex } from "../live-tex";
-import { COVER_MAX, COVER_STEP, coverPlot, coverSentence, coverStep } from "./cover";
+import { COVER_MAX, coverSentence, coverStep } from "./cover";
+import { coverView } from "./cover-view";
+import type { CoverView } from "./cover-view";
 import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
-import { DEG, describeState, readoutLines, readoutTex, roundAxis, showAngle, stateOf } from "./readout";
+import { describeState, readoutLines, readoutTex, roundAxis, stateOf } from "./readout";
+import { AxisAngleScene } from "./scene";
 
 /** A press this close to the axis tip (scene units, about a fingertip at the usual size) grabs it. */
 const GRAB = 0.35;
 /** One arrow key turns the axis by this much: 5°, so 18 presses make a quarter turn. */
-const KEY_STEP = 5 * DEG;
-/** While dragging, KaTeX typesets at most this often: each render is a few ms. */
-const ARC_POINTS = 97;
+const KEY_STEP = 5 * RAD_PER_DEG;
 /** The 0→720° turn of the double-cover demo takes this long: a turn of the plane in 6 s. */
 const SWEEP_MS = 12_000;
 /** With reduced motion, the turn jumps by 90° this often instead. */
 const REDUCED_STEP_MS = 900;
-const SVG = "http://www.w3.org/2000/svg";
 
 interface Drag {
   readonly pointer: number;
@@ -61,26 +49,44 @@ interface Drag {
   readonly start: Quat;
 }
 
-function reducedMotion(): boolean {
-  return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
-}
-
-class AxisAngle extends WidgetElement<"axis-angle"> {
-  private view: SceneView | undefined;
-  private readonly stage = document.createElement("div");
-  private readonly angleInput = document.createElement("input");
-  private readonly angleOut = document.createElement("output");
-  private readonly axisInput = document.createElement("input");
-  private readonly axisError = document.createElement("p");
-  private readonly tex = document.createElement("div");
-  private readonly textReadout = document.createElement("ul");
+class AxisAngle extends SceneWidget<"axis-angle"> {
+  private readonly stage = el("div", { className: "aa-stage kit-stage scene-stage" });
+  private readonly tex = el("div", { className: "aa-tex", attrs: { "aria-hidden": "true" } });
+  // The same values in words; the typeset formula beside it is for the eye.
+  private readonly textReadout = el("ul", {
+    className: "aa-text kit-values visually-hidden",
+    attrs: { "aria-label": "Values" },
+  });
   private liveTex: LiveTex | undefined;
-  private cover: { button: HTMLButtonElement; marker: SVGCircleElement; sentence: HTMLElement } | undefined;
-  private playing = false;
-  private frame: number | undefined;
-  private stepTimer: ReturnType<typeof setInterval> | undefined;
-
+  private angleRange: ReturnType<typeof range> | undefined;
+  private axisField: ReturnType<typeof field> | undefined;
+  private cover: CoverView | undefined;
+  private objects: AxisAngleScene | undefined;
   private viewQuat: Quat = START_VIEW;
+
+  private readonly motion = new Motion({
+    advance: (dt) => {
+      const angle = Math.min(COVER_MAX, this.state.angle + (COVER_MAX * dt) / SWEEP_MS);
+      this.setValues({ angle: Math.round(angle * 10) / 10 });
+      return angle < COVER_MAX;
+    },
+    // Jumps, not motion: the same stops as the clicker's.
+    jump: () => {
+      const next = coverStep(this.state.angle, 1);
+      if (next !== undefined) this.setValues({ angle: next });
+      return next !== undefined;
+    },
+    jumpMs: REDUCED_STEP_MS,
+    start: () => {
+      if (this.state.angle < 0 || this.state.angle >= COVER_MAX) this.setValues({ angle: 0 });
+    },
+    changed: (playing) => {
+      // Whole degrees once it stops: a shared link should not say θ = 123.4.
+      if (playing) this.update();
+      else this.setValues({ angle: Math.round(this.state.angle) });
+    },
+  });
+
   private readonly input = wireStage<Drag>(this.stage, {
     label: "The axis on its sphere and the aeroplane it turns",
     key: (e) => {
@@ -92,216 +98,109 @@ class AxisAngle extends WidgetElement<"axis-angle"> {
     },
   });
 
-  private world = new Group();
-  private plane = buildAeroplane();
-  private axisGroup = new Group();
-  private arc = new Line(new BufferGeometry(), new LineBasicMaterial({ color: 0xe07b00 }));
-
   constructor() {
     super("axis-angle");
   }
 
-  private get axis(): Vec3 {
-    return this.state.axis;
-  }
-
-  private get angle(): number {
-    return this.state.angle;
-  }
-
-  override connectedCallback(): void {
-    super.connectedCallback();
-    // Moved in the DOM after being disposed: build the picture again.
-    if (this.view === undefined && this.stage.isConnected) this.buildScene();
-  }
-
-  override disconnectedCallback(): void {
-    this.pause();
-    super.disconnectedCallback();
-    disposeWhenGone(this, () => {
-      this.view?.dispose();
-      this.view = undefined;
-    });
-  }
-
   protected setup(): void {
+    const current = (): ReturnType<typeof stateOf> => stateOf(this.state.axis, this.state.angle);
     this.liveTex = new LiveTex(this.tex, this, () => ({
-      tex: readoutTex(stateOf(this.axis, this.angle)),
-      text: readoutLines(stateOf(this.axis, this.angle))
+      tex: readoutTex(current()),
+      text: readoutLines(current())
         .map((l) => l.text)
         .join("; "),
     }));
     const id = this.widgetId;
-
-    const controls = document.createElement("div");
-    controls.className = "aa-controls";
-    const angleLabel = document.createElement("label");
-    angleLabel.htmlFor = `${id}-angle`;
-    angleLabel.textContent = "Angle θ";
-    this.angleInput.type = "range";
-    this.angleInput.id = `${id}-angle`;
-    this.angleInput.min = "-360";
-    this.angleInput.max = "720";
-    this.angleInput.step = "1";
-    this.angleInput.addEventListener("input", () => {
-      this.pause();
-      this.setValues({ angle: Number(this.angleInput.value) });
+    this.angleRange = range({
+      id: `${id}-angle`,
+      label: "Angle θ",
+      className: "aa-angle",
+      outputClass: "aa-angle-out",
+      min: -360,
+      max: 720,
+      step: 1,
+      show: showAngle,
+      onInput: (angle) => {
+        this.motion.pause();
+        this.setValues({ angle });
+      },
     });
-    this.angleOut.htmlFor.add(this.angleInput.id);
-    this.angleOut.className = "aa-angle-out";
-    const angleRow = document.createElement("div");
-    angleRow.className = "aa-angle";
-    angleRow.append(angleLabel, this.angleInput, this.angleOut);
-
-    const axisLabel = document.createElement("label");
-    axisLabel.htmlFor = `${id}-axis`;
-    axisLabel.textContent = "Axis x, y, z";
-    this.axisInput.id = `${id}-axis`;
-    this.axisInput.type = "text";
-    this.axisInput.spellcheck = false;
-    this.axisInput.autocomplete = "off";
-    this.axisError.className = "aa-error";
-    this.axisError.id = `${id}-axis-error`;
-    this.axisError.setAttribute("aria-live", "polite");
-    this.axisInput.setAttribute("aria-describedby", this.axisError.id);
-    const commitAxis = (): void => {
-      this.typeAxis(this.axisInput.value);
-    };
-    this.axisInput.addEventListener("change", commitAxis);
-    this.axisInput.addEventListener("keydown", (e) => {
-      if (e.key === "Enter") commitAxis();
+    this.axisField = field({
+      id: `${id}-axis`,
+      label: "Axis x, y, z",
+      className: "aa-axis",
+      errorClass: "aa-error",
+      parse: (text) => {
+        const v = parseVec3(text);
+        if (V.lengthSq(v) === 0)
+          throw new RangeError("the zero vector has no direction: give a non-zero vector");
+        return v;
+      },
+      commit: (axis, text) => {
+        this.setValues({ axis }, { axis: text });
+      },
+      // The previous axis stays: a typo loses nothing.
+      refused: (reason) => `Not an axis: ${reason}. The axis is still ${this.text("axis")}.`,
+      fallbackReason: "give three numbers x, y, z",
     });
-    const axisRow = document.createElement("div");
-    axisRow.className = "aa-axis";
-    axisRow.append(axisLabel, this.axisInput, this.axisError);
-
-    const preset = document.createElement("button");
-    preset.type = "button";
-    preset.className = "aa-preset";
-    preset.textContent = "90° about z";
-    preset.addEventListener("click", () => {
-      this.pause();
+    const preset = button("90° about z", "aa-preset", () => {
+      this.motion.pause();
       this.setValues({ axis: V.Z_AXIS, angle: 90 });
     });
-    controls.append(angleRow, axisRow, preset);
-    const cover = this.state.sweep ? this.buildCover() : undefined;
-
-    // scene-stage: the look every 3D stage shares (src/scene/stage.css).
-    this.stage.className = "aa-stage scene-stage";
-
-    this.tex.className = "aa-tex";
-    this.tex.setAttribute("aria-hidden", "true");
-    // The same values in words; the typeset formula beside it is for the eye.
-    this.textReadout.className = "aa-text visually-hidden";
-    this.textReadout.setAttribute("aria-label", "Values");
-
-    const layout = document.createElement("div");
-    layout.className = "aa-layout";
-    const readouts = document.createElement("div");
-    readouts.className = "aa-readouts";
-    readouts.append(this.tex, this.textReadout);
-    layout.append(this.stage, readouts);
-    this.body.append(controls, layout);
-    if (cover) this.body.append(cover);
+    const controls = el(
+      "div",
+      { className: "aa-controls kit-controls" },
+      this.angleRange.row,
+      this.axisField.row,
+      preset,
+    );
+    const readouts = el("div", { className: "aa-readouts" }, this.tex, this.textReadout);
+    this.body.append(controls, el("div", { className: "aa-layout kit-layout" }, this.stage, readouts));
+    if (this.state.sweep) {
+      const play = playButton(this.motion, {
+        className: "aa-cover-play",
+        play: "Turn 0° → 720°",
+        playReduced: "Turn 0° → 720° (in 90° steps)",
+      });
+      this.cover = coverView(play);
+      this.body.append(this.cover.box);
+    }
     this.keepsArrowKeys(
       this.stage,
       "Arrow keys turn the axis by 5° about the screen's axes; Shift+arrows turn the view. Drag the axis's tip to move it, drag elsewhere to turn the view.",
     );
-    this.buildScene();
-  }
-
-  private buildScene(): void {
-    this.world = new Group();
-    this.plane = buildAeroplane();
-    const ghost = buildAeroplane({ ghost: true });
-    const sphere = new LineSegments(
-      new WireframeGeometry(new SphereGeometry(SPHERE, 16, 10)),
-      new LineBasicMaterial({ color: 0x8a8f98, transparent: true, opacity: 0.25 }),
-    );
-    this.axisGroup = new Group();
-    const rod = new Mesh(
-      new CylinderGeometry(0.025, 0.025, 2 * SPHERE, 8),
-      new MeshBasicMaterial({ color: 0x7b2cbf }),
-    );
-    const tip = new Mesh(new SphereGeometry(0.09, 16, 12), new MeshBasicMaterial({ color: 0x7b2cbf }));
-    tip.position.y = SPHERE;
-    // The axis is modelled along +Y and turned onto r̂ each frame.
-    this.axisGroup.add(rod, tip);
-    const geometry = new BufferGeometry();
-    geometry.setAttribute("position", new BufferAttribute(new Float32Array(ARC_POINTS * 3), 3));
-    this.arc = new Line(geometry, new LineBasicMaterial({ color: 0xe07b00 }));
-    this.world.add(ghost, this.plane, sphere, this.axisGroup, this.arc);
-    this.view = new SceneView(this.stage, {
-      name: "axis-angle",
-      halfHeight: HALF_HEIGHT,
-      label: "An aeroplane turned about the drawn axis, its grey ghost at the reference orientation",
-      beforeRender: () => {
-        this.place();
+    this.addScene(
+      this.stage,
+      {
+        name: "axis-angle",
+        halfHeight: HALF_HEIGHT,
+        label: "An aeroplane turned about the drawn axis, its grey ghost at the reference orientation",
+        beforeRender: () => {
+          this.objects?.place(this.viewQuat, current());
+        },
       },
-    });
-    this.view.scene.add(this.world);
-    this.view.requestRender();
-  }
-
-  /** Moves the objects to the current state: runs inside a frame, only when one is drawn. */
-  private place(): void {
-    const s = stateOf(this.axis, this.angle);
-    toThree(this.viewQuat, this.world.quaternion);
-    toThree(s.q, this.plane.quaternion);
-    const up = new Vector3(0, 1, 0);
-    this.axisGroup.quaternion.setFromUnitVectors(up, new Vector3(s.axis.x, s.axis.y, s.axis.z));
-    // The arc of θ: a point off the axis turned through 0…θ, near the axis's tip.
-    const attr = this.arc.geometry.getAttribute("position") as BufferAttribute;
-    const centre = V.scale(s.axis, SPHERE * 0.75);
-    const start = V.scale(V.perpendicular(s.axis), 0.45);
-    const theta = s.angle * DEG;
-    for (let i = 0; i < ARC_POINTS; i++) {
-      const p = rotate(fromAxisAngle(s.axis, (theta * i) / (ARC_POINTS - 1)), start);
-      attr.setXYZ(i, centre.x + p.x, centre.y + p.y, centre.z + p.z);
-    }
-    attr.needsUpdate = true;
-    this.arc.geometry.computeBoundingSphere();
+      (view) => {
+        this.objects = new AxisAngleScene();
+        view.scene.add(this.objects.world);
+      },
+    );
   }
 
   protected update(): void {
-    const s = stateOf(this.axis, this.angle);
-    if (Number(this.angleInput.value) !== s.angle) this.angleInput.value = String(s.angle);
-    this.angleInput.setAttribute("aria-valuetext", showAngle(s.angle));
-    this.angleOut.textContent = showAngle(s.angle);
-    if (document.activeElement !== this.axisInput)
-      this.axisInput.value = this.text("axis").replaceAll(",", ", ");
-    const lines = readoutLines(s);
+    const s = stateOf(this.state.axis, this.state.angle);
+    this.angleRange?.set(s.angle);
+    this.axisField?.show(this.text("axis").replaceAll(",", ", "));
     this.textReadout.replaceChildren(
-      ...lines.map((l) => {
-        const li = document.createElement("li");
-        li.dataset.value = l.name;
-        li.textContent = l.text;
-        return li;
-      }),
+      ...readoutLines(s).map((l) => el("li", { text: l.text, attrs: { "data-value": l.name } })),
     );
-    this.updateCover(s.angle);
-    this.scheduleTex();
-    this.view?.requestRender();
+    this.cover?.show(s.angle);
+    this.liveTex?.update(this.input.drag !== undefined || this.motion.playing);
+    this.requestRender();
   }
 
   protected describe(): string {
-    const said = describeState(stateOf(this.axis, this.angle));
-    return this.cover ? `${said} ${coverSentence(this.angle)}` : said;
-  }
-
-  private typeAxis(text: string): void {
-    try {
-      const v = parseVec3(text);
-      if (V.lengthSq(v) === 0)
-        throw new RangeError("the zero vector has no direction: give a non-zero vector");
-      this.axisError.textContent = "";
-      this.axisInput.removeAttribute("aria-invalid");
-      this.setValues({ axis: v }, { axis: text.trim() });
-    } catch (e) {
-      // The previous axis stays: a typo loses nothing.
-      this.axisError.textContent = `Not an axis: ${e instanceof Error ? e.message : "give three numbers x, y, z"}. The axis is still ${this.text("axis")}.`;
-      this.axisInput.setAttribute("aria-invalid", "true");
-    }
+    const said = describeState(stateOf(this.state.axis, this.state.angle));
+    return this.cover ? `${said} ${coverSentence(this.state.angle)}` : said;
   }
 
   private setAxis(v: Vec3): void {
@@ -315,172 +214,48 @@ class AxisAngle extends WidgetElement<"axis-angle"> {
     e.preventDefault();
     if (e.shiftKey) {
       this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.view?.requestRender();
+      this.requestRender();
       return;
     }
-    this.setAxis(turnInView(this.viewQuat, keyTurn(e.key, KEY_STEP), V.normalize(this.axis)));
+    this.setAxis(turnInView(this.viewQuat, keyTurn(e.key, KEY_STEP), V.normalize(this.state.axis)));
   }
 
   private onPointerDown(e: PointerEvent): Drag | undefined {
-    if (!this.view?.drawing) return undefined;
-    const p = this.view.cameraPoint(e.clientX, e.clientY);
-    const tip = rotate(this.viewQuat, V.scale(V.normalize(this.axis), SPHERE));
+    const view = this.view;
+    if (!view?.drawing) return undefined;
+    const p = view.cameraPoint(e.clientX, e.clientY);
+    const tip = rotate(this.viewQuat, V.scale(V.normalize(this.state.axis), SPHERE));
     const nearTip = Math.hypot(tip.x - p.x, tip.y - p.y) < GRAB && tip.z >= -0.2;
     return { pointer: e.pointerId, kind: nearTip ? "axis" : "view", from: p, start: this.viewQuat };
   }
 
   private onPointerMove(e: PointerEvent, d: Drag): void {
-    if (!this.view) return;
-    const p = this.view.cameraPoint(e.clientX, e.clientY);
+    const view = this.view;
+    if (!view) return;
+    const p = view.cameraPoint(e.clientX, e.clientY);
     if (d.kind === "axis") {
       this.setAxis(worldDirectionAt(this.viewQuat, p.x, p.y, SPHERE));
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, SPHERE));
-      this.view.requestRender();
+      this.requestRender();
     }
-  }
-
-  private scheduleTex(): void {
-    this.liveTex?.update(this.input.drag !== undefined || this.playing);
-  }
-
-  /* ------------------------------------------------------- the double cover, 0 → 720° */
-
-  private buildCover(): HTMLElement {
-    const box = document.createElement("div");
-    box.className = "aa-cover";
-    const button = document.createElement("button");
-    button.type = "button";
-    button.className = "aa-cover-play";
-    button.addEventListener("click", () => {
-      if (this.playing) this.pause();
-      else this.play();
-    });
-    const plot = coverPlot(0);
-    const svg = document.createElementNS(SVG, "svg");
-    svg.setAttribute("viewBox", `0 0 ${plot.width} ${plot.height}`);
-    svg.setAttribute("class", "aa-cover-plot");
-    svg.setAttribute("role", "img");
-    svg.setAttribute(
-      "aria-label",
-      "Plot of w = cos θ/2 against θ from 0 to 720°: 1 at 0°, 0 at 180°, −1 at 360° where the plane is back at its start, 0 at 540°, 1 again at 720°.",
-    );
-    const line = (x1: number, y1: number, x2: number, y2: number, cls: string): SVGLineElement => {
-      const l = document.createElementNS(SVG, "line");
-      for (const [k, v] of [
-        ["x1", x1],
-        ["y1", y1],
-        ["x2", x2],
-        ["y2", y2],
-      ] as const)
-        l.setAttribute(k, v.toFixed(1));
-      l.setAttribute("class", cls);
-      return l;
-    };
-    const text = (x: number, y: number, t: string, anchor = "middle"): SVGTextElement => {
-      const el = document.createElementNS(SVG, "text");
-      el.setAttribute("x", x.toFixed(1));
-      el.setAttribute("y", y.toFixed(1));
-      el.setAttribute("text-anchor", anchor);
-      el.textContent = t;
-      return el;
-    };
-    svg.append(line(plot.x(0), plot.y(0), plot.x(COVER_MAX), plot.y(0), "aa-cover-axis"));
-    for (let deg = 0; deg <= COVER_MAX; deg += COVER_STEP * 2) {
-      svg.append(
-        line(
-          plot.x(deg),
-          plot.y(1),
-          plot.x(deg),
-          plot.y(-1),
-          deg === 360 ? "aa-cover-turn" : "aa-cover-grid",
-        ),
-        text(plot.x(deg), plot.height - 1, `${deg}°`),
-      );
-    }
-    for (const w of [1, -1]) svg.append(text(plot.x(0) - 4, plot.y(w) + 4, w > 0 ? "1" : "\u22121", "end"));
-    svg.append(text(plot.x(0) - 4, plot.y(0) + 4, "w", "end"));
-    const curve = document.createElementNS(SVG, "path");
-    curve.setAttribute("d", plot.curve);
-    curve.setAttribute("class", "aa-cover-curve");
-    const marker = document.createElementNS(SVG, "circle");
-    marker.setAttribute("r", "5");
-    marker.setAttribute("class", "aa-cover-marker");
-    svg.append(curve, marker);
-    const sentence = document.createElement("p");
-    sentence.className = "aa-cover-sentence";
-    box.append(button, svg, sentence);
-    this.cover = { button, marker, sentence };
-    return box;
-  }
-
-  private updateCover(angle: number): void {
-    if (!this.cover) return;
-    const { button, marker, sentence } = this.cover;
-    button.textContent = this.playing
-      ? "Pause"
-      : reducedMotion()
-        ? "Turn 0° → 720° (in 90° steps)"
-        : "Turn 0° → 720°";
-    const m = coverPlot(angle).marker;
-    marker.style.display = m ? "" : "none";
-    if (m) {
-      marker.setAttribute("cx", m.x.toFixed(1));
-      marker.setAttribute("cy", m.y.toFixed(1));
-    }
-    sentence.textContent = coverSentence(angle);
   }
 
   override step(direction: 1 | -1): boolean {
     if (!this.cover) return false;
-    const next = coverStep(this.angle, direction);
+    const next = coverStep(this.state.angle, direction);
     if (next === undefined) return false;
-    this.pause();
+    this.motion.pause();
     this.setValues({ angle: next });
     return true;
   }
 
-  private play(): void {
-    if (this.playing) return;
-    this.playing = true;
-    if (this.angle < 0 || this.angle >= COVER_MAX) this.setValues({ angle: 0 });
-    if (reducedMotion()) {
-      // Jumps, not motion: the same stops as the clicker's.
-      this.stepTimer = setInterval(() => {
-        const next = coverStep(this.angle, 1);
-        if (next === undefined) this.pause();
-        else this.setValues({ angle: next });
-      }, REDUCED_STEP_MS);
-      this.update();
-      return;
-    }
-    let last = performance.now();
-    const tick = (now: number): void => {
-      if (!this.playing) return;
-      const dt = Math.min(100, now - last);
-      last = now;
-      const angle = Math.min(COVER_MAX, this.angle + (COVER_MAX * dt) / SWEEP_MS);
-      this.setValues({ angle: Math.round(angle * 10) / 10 });
-      if (angle >= COVER_MAX) this.pause();
-      else this.frame = requestAnimationFrame(tick);
-    };
-    this.frame = requestAnimationFrame(tick);
-    this.update();
-  }
-
-  private pause(): void {
-    if (!this.playing) return;
-    this.playing = false;
-    if (this.frame !== undefined) cancelAnimationFrame(this.frame);
-    if (this.stepTimer !== undefined) clearInterval(this.stepTimer);
-    this.frame = undefined;
-    this.stepTimer = undefined;
-    // Whole degrees once it stops: a shared link should not say θ = 123.4.
-    this.setValues({ angle: Math.round(this.angle) });
+  protected override leave(): void {
+    this.motion.pause();
   }
 
   override reset(): void {
-    this.pause();
+    this.motion.pause();
     super.reset();
   }
 }

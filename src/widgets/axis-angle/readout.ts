@@ -13,11 +13,16 @@ import type { Quat } from "../../math/quat";
 import { fromAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import { normalize } from "../../math/vec3";
-
-export const DEG = Math.PI / 180;
-/** Four decimals: enough to see cos 45° = 0.7071, few enough to read aloud. */
-const DIGITS = 4;
-const MINUS = "\u2212";
+import {
+  DEG_PER_RAD,
+  MINUS,
+  RAD_PER_DEG,
+  showAngle,
+  showNumber,
+  showQuat,
+  showVec,
+  texNumber,
+} from "../kit/format";
 
 export interface AxisAngleState {
   /** The unit axis r̂. */
@@ -31,28 +36,8 @@ export interface AxisAngleState {
 }
 
 export function stateOf(axis: Vec3, angleDeg: number): AxisAngleState {
-  const q = fromAxisAngle(axis, angleDeg * DEG);
+  const q = fromAxisAngle(axis, angleDeg * RAD_PER_DEG);
   return { axis: normalize(axis), angle: angleDeg, q, m: toMat3(q), euler: toEuler(q) };
-}
-
-/** A number as the readout shows it: four decimals, a true minus sign, no "−0.0000". */
-export function showNumber(n: number): string {
-  const t = n.toFixed(DIGITS);
-  if (Number(t) === 0) return (0).toFixed(DIGITS);
-  return t.replace("-", MINUS);
-}
-
-/** In the formula, trailing zeros go (0.5, not 0.5000): the typeset line must fit a phone. */
-function texNumber(n: number): string {
-  return showNumber(n)
-    .replace(MINUS, "-")
-    .replace(/(\.\d*?)0+$/u, "$1")
-    .replace(/\.$/u, "");
-}
-
-export function showAngle(deg: number): string {
-  const t = Number.isInteger(deg) ? String(deg) : deg.toFixed(1);
-  return `${t.replace("-", MINUS)}°`;
 }
 
 export interface ReadoutLine {
@@ -62,7 +47,7 @@ export interface ReadoutLine {
 
 /** An Euler angle, to a tenth of a degree: the readout compares representations, not digits. */
 function eulerDegrees(rad: number): string {
-  const t = (rad / DEG).toFixed(1);
+  const t = (rad * DEG_PER_RAD).toFixed(1);
   return Number(t) === 0 ? "0.0" : t;
 }
 
@@ -74,9 +59,9 @@ export function readoutLines(s: AxisAngleState): ReadoutLine[] {
   const row = (i: number): string =>
     [m[3 * i], m[3 * i + 1], m[3 * i + 2]].map((v) => showNumber(v ?? 0)).join(", ");
   return [
-    { name: "axis", text: `axis r = (${[s.axis.x, s.axis.y, s.axis.z].map(showNumber).join(", ")})` },
+    { name: "axis", text: `axis r = ${showVec(s.axis)}` },
     { name: "angle", text: `angle θ = ${showAngle(s.angle)}` },
-    { name: "q", text: `q = (${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})` },
+    { name: "q", text: `q = ${showQuat(q)}` },
     {
       name: "euler",
       text:
@@ -95,8 +80,8 @@ export function readoutTex(s: AxisAngleState): string {
   const half = showAngle(s.angle / 2)
     .replace(MINUS, "-")
     .replace("°", "^\\circ");
-  const r = [s.axis.x, s.axis.y, s.axis.z].map(texNumber).join(", ");
-  const qs = [q.w, q.x, q.y, q.z].map(texNumber).join(", ");
+  const r = [s.axis.x, s.axis.y, s.axis.z].map((c) => texNumber(c)).join(", ");
+  const qs = [q.w, q.x, q.y, q.z].map((c) => texNumber(c)).join(", ");
   const rows = [0, 1, 2]
     .map((i) => [0, 1, 2].map((j) => texNumber(m[3 * i + j] ?? 0)).join(" & "))
     .join(" \\\\ ");

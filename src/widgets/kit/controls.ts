@@ -55,7 +55,8 @@ export function range(o: RangeOptions): Range {
     o.onInput(Number(input.value));
   });
   const output = el("output", { className: classes("kit-output", o.outputClass) });
-  output.htmlFor.add(o.id);
+  // The attribute, not htmlFor.add: the same in every browser, and in the unit tests' DOM too.
+  output.setAttribute("for", o.id);
   const row = el("div", { className: classes("kit-row kit-range", o.className) }, label, input, output);
   return {
     row,

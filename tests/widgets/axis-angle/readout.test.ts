@@ -1,17 +1,17 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { toMat3 } from "../../src/math/mat3";
-import { fromAxisAngle } from "../../src/math/quat";
-import { vec3 } from "../../src/math/vec3";
-import { PRERENDER } from "../../src/widgets/prerender";
+import { toMat3 } from "../../../src/math/mat3";
+import { fromAxisAngle } from "../../../src/math/quat";
+import { vec3 } from "../../../src/math/vec3";
+import { PRERENDER } from "../../../src/widgets/prerender";
 import {
   describeState,
   readoutLines,
   readoutTex,
   roundAxis,
-  showNumber,
   stateOf,
-} from "../../src/widgets/axis-angle/readout";
+} from "../../../src/widgets/axis-angle/readout";
+import { showNumber } from "../../../src/widgets/kit/format";
 
 const DEG = Math.PI / 180;
 

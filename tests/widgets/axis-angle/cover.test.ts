@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
-import { fromAxisAngle } from "../../src/math/quat";
-import { vec3 } from "../../src/math/vec3";
-import { COVER_MAX, coverPlot, coverSentence, coverStep } from "../../src/widgets/axis-angle/cover";
+import { fromAxisAngle } from "../../../src/math/quat";
+import { vec3 } from "../../../src/math/vec3";
+import { COVER_MAX, coverPlot, coverSentence, coverStep } from "../../../src/widgets/axis-angle/cover";
 
 const DEG = Math.PI / 180;
 

@@ -1,0 +1,97 @@
+// @vitest-environment happy-dom
+/**
+ * The lifecycle SceneWidget owns, without a GPU: happy-dom has no WebGL, so each view shows
+ * its words instead of a picture, which is what a browser without WebGL gets too. What is
+ * checked is when views are made and freed.
+ */
+import { describe, expect, it } from "vitest";
+import { el } from "../../../src/widgets/kit/dom";
+import { SceneWidget } from "../../../src/widgets/kit/scene-widget";
+
+const builds: string[] = [];
+const releases: string[] = [];
+
+class TestScene extends SceneWidget<"fk-chain"> {
+  readonly stage = el("div", { className: "kit-stage scene-stage" });
+  leaves = 0;
+  constructor() {
+    super("fk-chain");
+  }
+  protected setup(): void {
+    this.body.append(this.stage);
+    this.addScene(
+      this.stage,
+      { name: "test", halfHeight: 1, label: "A test scene" },
+      () => builds.push(`build ${this.state.j1}`),
+      () => releases.push("release"),
+    );
+  }
+  protected update(): void {
+    this.requestRender();
+  }
+  protected describe(): string {
+    return `j1 = ${this.state.j1}`;
+  }
+  protected override leave(): void {
+    this.leaves++;
+  }
+  get hasView(): boolean {
+    return this.view !== undefined;
+  }
+}
+customElements.define("test-scene-widget", TestScene);
+
+const task = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
+
+describe("SceneWidget", () => {
+  it("builds its view once, says in words that there is no WebGL, and keeps it through a move", async () => {
+    builds.length = 0;
+    const w = document.createElement("test-scene-widget") as TestScene;
+    w.setAttribute("j1", "45");
+    document.body.append(w);
+    expect(builds).toEqual(["build 45"]);
+    expect(w.hasView).toBe(true);
+    expect(w.stage.querySelector(".scene-notice")?.textContent).toMatch(/WebGL/u);
+    // A move in the DOM: disconnected and connected in one task.
+    const other = document.createElement("div");
+    document.body.append(other);
+    other.append(w);
+    await task();
+    expect(w.hasView).toBe(true);
+    expect(builds).toEqual(["build 45"]);
+    expect(w.leaves).toBe(1);
+  });
+
+  it("frees its view when it leaves for good, and builds a new one when it comes back", async () => {
+    builds.length = 0;
+    releases.length = 0;
+    const w = document.createElement("test-scene-widget") as TestScene;
+    document.body.append(w);
+    w.remove();
+    await task();
+    expect(w.hasView).toBe(false);
+    expect(releases).toEqual(["release"]);
+    expect(w.stage.querySelector("canvas")).toBeNull();
+    document.body.append(w);
+    expect(w.hasView).toBe(true);
+    expect(builds).toEqual(["build 30", "build 30"]);
+    expect(w.stage.querySelectorAll("canvas")).toHaveLength(1);
+  });
+
+  it("names an attribute the widget does not have instead of dropping it", async () => {
+    const notices: string[] = [];
+    const seen = new MutationObserver(() => {
+      for (const n of document.querySelectorAll(".notice, [role=status], [role=alert]"))
+        notices.push(n.textContent);
+    });
+    seen.observe(document.body, { childList: true, subtree: true, characterData: true });
+    const w = document.createElement("test-scene-widget") as TestScene;
+    w.setAttribute("jl", "45");
+    document.body.append(w);
+    await task();
+    seen.disconnect();
+    expect(notices.join(" ")).toMatch(
+      /ignored the attribute jl, which this widget does not have \(it has j1, j2, j3\)/u,
+    );
+  });
+});
