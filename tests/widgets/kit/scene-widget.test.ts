@@ -46,7 +46,7 @@ const task = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0
 describe("SceneWidget", () => {
   it("builds its view once, says in words that there is no WebGL, and keeps it through a move", async () => {
     builds.length = 0;
-    const w = document.createElement("test-scene-widget") as TestScene;
+    const w = new TestScene();
     w.setAttribute("j1", "45");
     document.body.append(w);
     expect(builds).toEqual(["build 45"]);
@@ -65,7 +65,7 @@ describe("SceneWidget", () => {
   it("frees its view when it leaves for good, and builds a new one when it comes back", async () => {
     builds.length = 0;
     releases.length = 0;
-    const w = document.createElement("test-scene-widget") as TestScene;
+    const w = new TestScene();
     document.body.append(w);
     w.remove();
     await task();
@@ -85,7 +85,7 @@ describe("SceneWidget", () => {
         notices.push(n.textContent);
     });
     seen.observe(document.body, { childList: true, subtree: true, characterData: true });
-    const w = document.createElement("test-scene-widget") as TestScene;
+    const w = new TestScene();
     w.setAttribute("jl", "45");
     document.body.append(w);
     await task();
