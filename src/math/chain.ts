@@ -2,12 +2,12 @@
  * Forward kinematics of a chain of joints, each joint a quaternion: link k's world
  * orientation is Q_k = q1 q2 … qk (each joint turns in the frame of the link before it),
  * and link k runs from the tip of link k − 1 to that point plus its offset turned by Q_k.
- * Pure, on src/math's mul and rotate; shared by <fk-chain> and <ik-ccd>.
+ * Pure, on mul and rotate; <fk-chain> poses its arm with it and <ik-ccd> searches with it.
  */
-import type { Quat } from "../../math/quat";
-import { IDENTITY, fromAxisAngle, mul, normalize, rotate } from "../../math/quat";
-import type { Vec3 } from "../../math/vec3";
-import * as V from "../../math/vec3";
+import type { Quat } from "./quat";
+import { IDENTITY, mul, normalize, rotate } from "./quat";
+import type { Vec3 } from "./vec3";
+import * as V from "./vec3";
 
 export interface LinkPose {
   /** Q_k = q1 … qk, the link's orientation in the world. */
@@ -48,15 +48,4 @@ export function endEffector(poses: readonly LinkPose[]): { position: Vec3; orien
   return last
     ? { position: last.end, orientation: last.orientation }
     : { position: V.ZERO, orientation: IDENTITY };
-}
-
-/** <fk-chain>'s arm: three links standing up (+Y), the base turning about Y, the two others bending about X. */
-export const FK_AXES: readonly Vec3[] = [V.Y_AXIS, V.X_AXIS, V.X_AXIS];
-export const FK_OFFSETS: readonly Vec3[] = [V.vec3(0, 1.2, 0), V.vec3(0, 1.0, 0), V.vec3(0, 0.8, 0)];
-
-export const DEG = Math.PI / 180;
-
-/** The joints' quaternions for angles in degrees, each about its own axis. */
-export function jointQuats(anglesDeg: readonly number[], axes: readonly Vec3[] = FK_AXES): Quat[] {
-  return anglesDeg.map((a, k) => fromAxisAngle(axes[k] ?? V.Y_AXIS, a * DEG));
 }

@@ -1,7 +1,8 @@
 /**
  * The arm of <fk-chain> and <ik-ccd> in three.js: the links as one instanced cylinder, the
  * joints as one instanced sphere, the end effector's axes as one set of line segments, and
- * the floor as a grid: four draw calls however the arm is posed.
+ * the floor as a grid: four draw calls however the arm is posed. The camera never moves:
+ * the view turns the group (and whatever a widget adds to it, as <ik-ccd> its target).
  */
 import {
   BufferGeometry,
@@ -19,10 +20,12 @@ import {
   SphereGeometry,
   Vector3,
 } from "three";
-import type { Vec3 } from "../../math/vec3";
-import * as V from "../../math/vec3";
-import { toThree } from "../../scene/convert";
-import type { LinkPose } from "./chain";
+import type { LinkPose } from "../math/chain";
+import type { Quat } from "../math/quat";
+import type { Vec3 } from "../math/vec3";
+import * as V from "../math/vec3";
+import { LIFT } from "./arm-layout";
+import { toThree } from "./convert";
 
 /** One colour per link, dark enough on the light surface and light enough on the dark one. */
 const LINK_COLOURS = [0x1f77d0, 0xe07b00, 0x2a9d4b, 0x7b2cbf];
@@ -76,8 +79,15 @@ export class ArmMeshes {
     this.group.add(floor, this.links, this.joints, this.frame);
   }
 
+  /** Turns everything by the view, lowered by LIFT so that the standing arm fills the picture, and poses the arm. */
+  place(view: Quat, poses: readonly LinkPose[]): void {
+    toThree(view, this.group.quaternion);
+    this.group.position.set(0, -LIFT, 0);
+    this.set(poses);
+  }
+
   /** Poses the arm: each link from its joint along its own +Y, turned by its orientation. */
-  set(poses: readonly LinkPose[]): void {
+  private set(poses: readonly LinkPose[]): void {
     poses.forEach((pose, k) => {
       const length = V.distance(pose.start, pose.end);
       this.matrix.compose(

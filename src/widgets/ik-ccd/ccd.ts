@@ -5,16 +5,16 @@
  * it to the target. The state is (target, number of iterations) from one fixed starting
  * pose, so a link or a reload shows exactly the same arm.
  */
+import type { LinkPose } from "../../math/chain";
+import { chainPoses, endEffector } from "../../math/chain";
 import type { Quat } from "../../math/quat";
 import { conj, fromAxisAngle, fromTo, mul, normalize } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import type { LinkPose } from "../fk-chain/chain";
-import { chainPoses, endEffector } from "../fk-chain/chain";
+import { ARM_OFFSETS } from "../../scene/arm-layout";
+import { RAD_PER_DEG } from "../kit/format";
 
-const DEG = Math.PI / 180;
-export const OFFSETS: readonly Vec3[] = [V.vec3(0, 1.2, 0), V.vec3(0, 1.0, 0), V.vec3(0, 0.8, 0)];
-export const REACH = OFFSETS.reduce((s, o) => s + V.length(o), 0);
+export const REACH = ARM_OFFSETS.reduce((s, o) => s + V.length(o), 0);
 /** Close enough to call it reached: a hundredth of the shortest link, far below what the eye sees. */
 export const TOLERANCE = 1e-3;
 /**
@@ -25,13 +25,13 @@ export const TOLERANCE = 1e-3;
 const NO_DIRECTION = 1e-9;
 /** The arm starts bent, in the XY plane: a straight arm pointing away from the target is a poor first demo. */
 export const START: readonly Quat[] = [
-  fromAxisAngle(V.Z_AXIS, 15 * DEG),
-  fromAxisAngle(V.Z_AXIS, 35 * DEG),
-  fromAxisAngle(V.Z_AXIS, 35 * DEG),
+  fromAxisAngle(V.Z_AXIS, 15 * RAD_PER_DEG),
+  fromAxisAngle(V.Z_AXIS, 35 * RAD_PER_DEG),
+  fromAxisAngle(V.Z_AXIS, 35 * RAD_PER_DEG),
 ];
 
 /** The joint the iteration with this index turns: the last joint first (the classic order). */
-export function jointOf(iteration: number, joints = OFFSETS.length): number {
+export function jointOf(iteration: number, joints = ARM_OFFSETS.length): number {
   return joints - 1 - (iteration % joints);
 }
 
@@ -42,7 +42,7 @@ export interface Step {
 }
 
 /** One CCD iteration on joint j. */
-export function ccdStep(locals: readonly Quat[], target: Vec3, j: number, offsets = OFFSETS): Step {
+export function ccdStep(locals: readonly Quat[], target: Vec3, j: number, offsets = ARM_OFFSETS): Step {
   const poses = chainPoses(locals, offsets);
   const joint = poses[j]?.start ?? V.ZERO;
   const toEnd = V.sub(endEffector(poses).position, joint);
@@ -78,7 +78,7 @@ export interface Solution {
 export function solve(target: Vec3, iterations: number): Solution {
   let locals = [...START];
   for (let i = 0; i < iterations; i++) locals = ccdStep(locals, target, jointOf(i)).locals;
-  const poses = chainPoses(locals, OFFSETS);
+  const poses = chainPoses(locals, ARM_OFFSETS);
   const end = endEffector(poses).position;
   const distance = V.distance(end, target);
   return {

@@ -4,25 +4,27 @@
  * screen at its own depth, moved with the arrow keys, or typed; the arm after N iterations
  * is recomputed from the starting pose (ccd.ts), so the same link shows the same arm.
  */
-import "../fk-chain/fk-chain.css";
-import { Group, Mesh, MeshLambertMaterial, SphereGeometry } from "three";
+import "./ik-ccd.css";
+import { Mesh, MeshLambertMaterial, SphereGeometry } from "three";
 import { parseVec3 } from "../../math/parse";
 import type { Quat } from "../../math/quat";
-import { conj, rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
-import { toThree } from "../../scene/convert";
-import { disposeWhenGone, wireStage } from "../../scene/stage";
-import { SceneView } from "../../scene/view";
-import { WidgetElement, defineWidget } from "../base";
-import { ArmMeshes } from "../fk-chain/arm";
-import { HALF_HEIGHT, LIFT, START_VIEW } from "../fk-chain/layout";
-import { showVec } from "../fk-chain/readout";
-import { OFFSETS, solve } from "./ccd";
+import { ArmMeshes } from "../../scene/arm";
+import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
+import { wireStage } from "../../scene/stage";
+import { defineWidget } from "../base";
+import type { Field } from "../kit/controls";
+import { field } from "../kit/controls";
+import { button, el } from "../kit/dom";
+import { RAD_PER_DEG, showVec } from "../kit/format";
+import { Motion, playButton } from "../kit/motion";
+import { SceneWidget } from "../kit/scene-widget";
+import { solve } from "./ccd";
 import { readoutLines, status } from "./readout";
+import { fromCamera, keyMoved, round2, toCamera } from "./target";
 
-const DEG = Math.PI / 180;
 /** The schema's limit: far more than CCD needs here (about 30 to reach, to 1e-8). */
 const MAX_STEPS = 300;
 /** One iteration per this many ms while playing: slow enough to follow which joint turns. */
@@ -31,43 +33,55 @@ const PLAY_MS = 250;
 const REDUCED_PLAY_MS = 700;
 /** A pass that brings the end effector less than this much closer means CCD has stopped moving. */
 const STALLED = 1e-7;
-/** An arrow key moves the target by a tenth of a unit in the plane of the screen. */
-const KEY_MOVE = 0.1;
 /** A press this close to the target's centre (scene units) grabs it. */
 const GRAB = 0.4;
-
-function reducedMotion(): boolean {
-  return typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches;
-}
-
-/** Two decimals for a dragged target: a shared link should not carry fifteen. */
-function round2(v: Vec3): Vec3 {
-  const r = (n: number): number => Math.round(n * 100) / 100 + 0;
-  return V.vec3(r(v.x), r(v.y), r(v.z));
-}
+/** Shift+arrow turns the view by 15°. */
+const VIEW_STEP = 15 * RAD_PER_DEG;
 
 /** What a drag on the stage remembers. */
-type Drag = {
-  pointer: number;
-  kind: "target" | "view";
-  from: { x: number; y: number };
-  start: Quat;
-  depth: number;
-};
+interface Drag {
+  readonly pointer: number;
+  readonly kind: "target" | "view";
+  readonly from: { x: number; y: number };
+  readonly start: Quat;
+  readonly depth: number;
+}
 
-class IkCcd extends WidgetElement<"ik-ccd"> {
-  private view: SceneView | undefined;
-  private readonly stage = document.createElement("div");
-  private readonly readout = document.createElement("ul");
-  private readonly statusLine = document.createElement("p");
-  private readonly targetInput = document.createElement("input");
-  private readonly targetError = document.createElement("p");
-  private readonly playButton = document.createElement("button");
+class IkCcd extends SceneWidget<"ik-ccd"> {
+  // scene-stage: the look every 3D stage shares (src/scene/stage.css).
+  private readonly stage = el("div", { className: "kin-stage kit-stage scene-stage" });
+  private readonly readout = el("ul", {
+    className: "kin-readout kit-values",
+    attrs: { "aria-label": "Values" },
+  });
+  private readonly statusLine = el("p", { className: "kin-status", attrs: { role: "status" } });
+  private targetField: Field | undefined;
   private viewQuat: Quat = START_VIEW;
   private arm: ArmMeshes | undefined;
-  private world = new Group();
   private targetMesh: Mesh | undefined;
-  private timer: ReturnType<typeof setInterval> | undefined;
+  /** Time played since the last iteration, in ms. */
+  private elapsed = 0;
+
+  private readonly motion = new Motion({
+    advance: (dt) => {
+      this.elapsed += dt;
+      if (this.elapsed < PLAY_MS) return true;
+      this.elapsed -= PLAY_MS;
+      return this.iterate();
+    },
+    // With reduced motion the same iterations, one per jump.
+    jump: () => this.iterate(),
+    jumpMs: REDUCED_PLAY_MS,
+    start: () => {
+      this.elapsed = 0;
+      if (this.finished(this.steps)) this.setValues({ steps: 0 });
+    },
+    changed: () => {
+      this.update();
+    },
+  });
+
+  private readonly play = playButton(this.motion, { className: "ik-play", play: "Play" });
 
   constructor() {
     super("ik-ccd");
@@ -81,144 +95,89 @@ class IkCcd extends WidgetElement<"ik-ccd"> {
     return Math.round(this.state.steps);
   }
 
-  override connectedCallback(): void {
-    super.connectedCallback();
-    if (this.view === undefined && this.stage.isConnected) this.buildScene();
-  }
-
-  override disconnectedCallback(): void {
-    this.pause();
-    super.disconnectedCallback();
-    disposeWhenGone(this, () => {
-      this.view?.dispose();
-      this.view = undefined;
-    });
-  }
-
   protected setup(): void {
     const id = this.widgetId;
-    const controls = document.createElement("div");
-    controls.className = "kin-controls";
-    const button = (text: string, cls: string, act: () => void): HTMLButtonElement => {
-      const b = document.createElement("button");
-      b.type = "button";
-      b.className = cls;
-      b.textContent = text;
-      b.addEventListener("click", act);
-      return b;
+    const stepTo = (steps: number): void => {
+      this.motion.pause();
+      this.setValues({ steps });
     };
-    const back = button("Back", "ik-back", () => {
-      this.pause();
-      this.setValues({ steps: Math.max(0, this.steps - 1) });
+    this.targetField = field({
+      id: `${id}-target`,
+      label: "Target x, y, z",
+      className: "kin-target",
+      errorClass: "kin-error",
+      parse: parseVec3,
+      commit: (target, text) => {
+        this.setValues({ target }, { target: text });
+      },
+      // The previous target stays: a typo loses nothing.
+      refused: (reason) => `Not a target: ${reason}. The target is still ${showVec(this.target)}.`,
+      fallbackReason: "give three numbers x, y, z",
     });
-    const stepButton = button("Step", "ik-step", () => {
-      this.pause();
-      this.setValues({ steps: Math.min(MAX_STEPS, this.steps + 1) });
-    });
-    this.playButton.type = "button";
-    this.playButton.className = "ik-play";
-    this.playButton.addEventListener("click", () => {
-      if (this.timer === undefined) this.play();
-      else this.pause();
-    });
-    const restart = button("Start over", "ik-restart", () => {
-      this.pause();
-      this.setValues({ steps: 0 });
-    });
-
-    const targetBox = document.createElement("div");
-    targetBox.className = "kin-target";
-    const label = document.createElement("label");
-    label.htmlFor = `${id}-target`;
-    label.textContent = "Target x, y, z";
-    this.targetInput.id = `${id}-target`;
-    this.targetInput.type = "text";
-    this.targetInput.spellcheck = false;
-    this.targetInput.autocomplete = "off";
-    this.targetError.className = "kin-error";
-    this.targetError.id = `${id}-target-error`;
-    this.targetError.setAttribute("aria-live", "polite");
-    this.targetInput.setAttribute("aria-describedby", this.targetError.id);
-    const commit = (): void => {
-      this.typeTarget(this.targetInput.value);
-    };
-    this.targetInput.addEventListener("change", commit);
-    this.targetInput.addEventListener("keydown", (e) => {
-      if (e.key === "Enter") commit();
-    });
-    targetBox.append(label, this.targetInput, this.targetError);
-    controls.append(back, stepButton, this.playButton, restart, targetBox);
-
-    // scene-stage: the look every 3D stage shares (src/scene/stage.css).
-    this.stage.className = "kin-stage scene-stage";
+    const controls = el(
+      "div",
+      { className: "kin-controls kit-controls" },
+      button("Back", "ik-back", () => {
+        stepTo(Math.max(0, this.steps - 1));
+      }),
+      button("Step", "ik-step", () => {
+        stepTo(Math.min(MAX_STEPS, this.steps + 1));
+      }),
+      this.play.button,
+      button("Start over", "ik-restart", () => {
+        stepTo(0);
+      }),
+      this.targetField.row,
+    );
+    const side = el("div", {}, this.readout, this.statusLine);
+    this.body.append(controls, el("div", { className: "kin-layout kit-layout" }, this.stage, side));
     wireStage<Drag>(this.stage, {
       label: "The three-link arm and its target",
-      key: (e) => {
-        this.onKey(e);
-      },
-      press: (e) => this.onPointerDown(e),
-      move: (e, d) => {
-        this.onPointerMove(e, d);
-      },
+      key: this.onKey,
+      press: this.onPointerDown,
+      move: this.onPointerMove,
     });
-
-    this.statusLine.className = "kin-status";
-    this.statusLine.setAttribute("role", "status");
-    this.readout.className = "kin-readout";
-    this.readout.setAttribute("aria-label", "Values");
-    const side = document.createElement("div");
-    side.append(this.readout, this.statusLine);
-    const layout = document.createElement("div");
-    layout.className = "kin-layout";
-    layout.append(this.stage, side);
-    this.body.append(controls, layout);
     this.keepsArrowKeys(
       this.stage,
       "Arrow keys move the target in the plane of the screen; Shift+arrows turn the view. Drag the red target to move it, drag elsewhere to turn the view.",
     );
-    this.buildScene();
-  }
-
-  private buildScene(): void {
-    this.world = new Group();
-    this.arm = new ArmMeshes(OFFSETS.length);
-    this.targetMesh = new Mesh(
-      new SphereGeometry(0.14, 16, 12),
-      new MeshLambertMaterial({ color: 0xd62828 }),
-    );
-    this.world.add(this.arm.group, this.targetMesh);
-    this.view = new SceneView(this.stage, {
-      name: "ik-ccd",
-      halfHeight: HALF_HEIGHT,
-      label: "A three-link arm on a floor grid reaching for a red ball, the target",
-      beforeRender: () => {
-        toThree(this.viewQuat, this.world.quaternion);
-        this.world.position.set(0, -LIFT, 0);
-        const t = this.target;
-        this.arm?.set(solve(t, this.steps).poses);
-        this.targetMesh?.position.set(t.x, t.y, t.z);
+    this.addScene(
+      this.stage,
+      {
+        name: "ik-ccd",
+        halfHeight: HALF_HEIGHT,
+        label: "A three-link arm on a floor grid reaching for a red ball, the target",
+        beforeRender: () => {
+          const t = this.target;
+          this.arm?.place(this.viewQuat, solve(t, this.steps).poses);
+          this.targetMesh?.position.set(t.x, t.y, t.z);
+        },
       },
-    });
-    this.view.scene.add(this.world);
-    this.view.requestRender();
+      (view) => {
+        this.arm = new ArmMeshes(ARM_OFFSETS.length);
+        this.targetMesh = new Mesh(
+          new SphereGeometry(0.14, 16, 12),
+          new MeshLambertMaterial({ color: 0xd62828 }),
+        );
+        // In the arm's group, so that the view turns the target with the arm.
+        this.arm.group.add(this.targetMesh);
+        view.scene.add(this.arm.group);
+      },
+    );
   }
 
   protected update(): void {
     const t = this.target;
     const s = solve(t, this.steps);
     this.readout.replaceChildren(
-      ...readoutLines(s, t, this.steps).map((l) => {
-        const li = document.createElement("li");
-        li.dataset.value = l.name;
-        li.textContent = l.text;
-        return li;
-      }),
+      ...readoutLines(s, t, this.steps).map((l) =>
+        el("li", { text: l.text, attrs: { "data-value": l.name } }),
+      ),
     );
     this.statusLine.textContent = status(s, t);
-    this.playButton.textContent = this.timer === undefined ? "Play" : "Pause";
-    if (document.activeElement !== this.targetInput)
-      this.targetInput.value = this.text("target").replaceAll(",", ", ");
-    this.view?.requestRender();
+    this.play.refresh();
+    this.targetField?.show(this.text("target").replaceAll(",", ", "));
+    this.requestRender();
   }
 
   protected describe(): string {
@@ -231,8 +190,15 @@ class IkCcd extends WidgetElement<"ik-ccd"> {
     const next = this.steps + direction;
     if (next < 0 || next > MAX_STEPS) return false;
     if (direction === 1 && this.finished(this.steps)) return false;
-    this.pause();
+    this.motion.pause();
     this.setValues({ steps: next });
+    return true;
+  }
+
+  /** One more iteration while playing; false (the motion stops) once there is nothing left to gain. */
+  private iterate(): boolean {
+    if (this.finished(this.steps)) return false;
+    this.setValues({ steps: this.steps + 1 });
     return true;
   }
 
@@ -241,75 +207,34 @@ class IkCcd extends WidgetElement<"ik-ccd"> {
     const t = this.target;
     const now = solve(t, steps);
     if (now.reached || steps >= MAX_STEPS) return true;
-    const pass = OFFSETS.length;
+    const pass = ARM_OFFSETS.length;
     return steps >= pass && solve(t, steps - pass).distance - now.distance < STALLED;
   }
 
-  private play(): void {
-    if (this.timer !== undefined) return;
-    if (this.finished(this.steps)) this.setValues({ steps: 0 });
-    this.timer = setInterval(
-      () => {
-        if (this.finished(this.steps)) this.pause();
-        else this.setValues({ steps: this.steps + 1 });
-      },
-      reducedMotion() ? REDUCED_PLAY_MS : PLAY_MS,
-    );
-    this.update();
-  }
-
-  private pause(): void {
-    if (this.timer === undefined) return;
-    clearInterval(this.timer);
-    this.timer = undefined;
-    this.update();
+  protected override leave(): void {
+    this.motion.pause();
   }
 
   override reset(): void {
-    this.pause();
+    this.motion.pause();
     super.reset();
   }
 
-  private typeTarget(text: string): void {
-    try {
-      const v = parseVec3(text);
-      this.targetError.textContent = "";
-      this.targetInput.removeAttribute("aria-invalid");
-      this.setValues({ target: v }, { target: text.trim() });
-    } catch (e) {
-      // The previous target stays: a typo loses nothing.
-      this.targetError.textContent = `Not a target: ${e instanceof Error ? e.message : "give three numbers x, y, z"}. The target is still ${showVec(this.target)}.`;
-      this.targetInput.setAttribute("aria-invalid", "true");
-    }
-  }
-
-  /** The camera-space position of a world point: turned by the view, then lowered with the world. */
-  private toCamera(p: Vec3): Vec3 {
-    return V.add(rotate(this.viewQuat, p), V.vec3(0, -LIFT, 0));
-  }
-
-  private fromCamera(c: Vec3): Vec3 {
-    return rotate(conj(this.viewQuat), V.sub(c, V.vec3(0, -LIFT, 0)));
-  }
-
-  private onKey(e: KeyboardEvent): void {
+  private readonly onKey = (e: KeyboardEvent): void => {
     if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
     e.preventDefault();
     if (e.shiftKey) {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 15 * DEG));
-      this.view?.requestRender();
+      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, VIEW_STEP));
+      this.requestRender();
       return;
     }
-    const c = this.toCamera(this.target);
-    const dx = e.key === "ArrowLeft" ? -KEY_MOVE : e.key === "ArrowRight" ? KEY_MOVE : 0;
-    const dy = e.key === "ArrowDown" ? -KEY_MOVE : e.key === "ArrowUp" ? KEY_MOVE : 0;
-    this.setValues({ target: round2(this.fromCamera(V.vec3(c.x + dx, c.y + dy, c.z))) });
-  }
+    this.setValues({ target: keyMoved(this.viewQuat, this.target, e.key) });
+  };
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  private readonly onPointerDown = (e: PointerEvent): Drag | undefined => {
     if (!this.view?.drawing) return undefined;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
-    const c = this.toCamera(this.target);
+    const c = toCamera(this.viewQuat, this.target);
     const near = Math.hypot(c.x - p.x, c.y - p.y) < GRAB;
     return {
       pointer: e.pointerId,
@@ -318,18 +243,18 @@ class IkCcd extends WidgetElement<"ik-ccd"> {
       start: this.viewQuat,
       depth: c.z,
     };
-  }
+  };
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  private readonly onPointerMove = (e: PointerEvent, d: Drag): void => {
     if (!this.view) return;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     if (d.kind === "target") {
-      this.setValues({ target: round2(this.fromCamera(V.vec3(p.x, p.y, d.depth))) });
+      this.setValues({ target: round2(fromCamera(this.viewQuat, V.vec3(p.x, p.y, d.depth))) });
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, HALF_HEIGHT));
-      this.view.requestRender();
+      this.requestRender();
     }
-  }
+  };
 }
 
 defineWidget("ik-ccd", IkCcd);

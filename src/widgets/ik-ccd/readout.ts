@@ -4,8 +4,7 @@
  * at the base, in words.
  */
 import type { Vec3 } from "../../math/vec3";
-import { showNumber } from "../rotation-average/cluster";
-import { showVec } from "../fk-chain/readout";
+import { showNumber, showVec } from "../kit/format";
 import type { Solution } from "./ccd";
 import { REACH } from "./ccd";
 

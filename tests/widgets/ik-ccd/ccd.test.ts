@@ -1,8 +1,9 @@
 import { describe, expect, it } from "vitest";
-import { isFiniteQuat, rotate } from "../../src/math/quat";
-import * as V from "../../src/math/vec3";
-import { OFFSETS, REACH, START, TOLERANCE, ccdStep, jointOf, solve } from "../../src/widgets/ik-ccd/ccd";
-import { status } from "../../src/widgets/ik-ccd/readout";
+import { isFiniteQuat, rotate } from "../../../src/math/quat";
+import * as V from "../../../src/math/vec3";
+import { ARM_OFFSETS } from "../../../src/scene/arm-layout";
+import { REACH, START, TOLERANCE, ccdStep, jointOf, solve } from "../../../src/widgets/ik-ccd/ccd";
+import { status } from "../../../src/widgets/ik-ccd/readout";
 
 /** Fifteen passes of three joints: CCD on this arm gets within 1e-3 of a reachable target in fewer. */
 const ENOUGH = 45;
@@ -76,6 +77,6 @@ describe("CCD on a three-link arm", () => {
     const { locals, turned } = ccdStep(straight, V.vec3(0, -1, 0), 0);
     expect(turned).toBe(true);
     expect(locals.every(isFiniteQuat)).toBe(true);
-    expect(rotate(locals[0] ?? straight[0]!, OFFSETS[0] ?? V.ZERO).y).toBeCloseTo(-1.2, 12);
+    expect(rotate(locals[0] ?? straight[0]!, ARM_OFFSETS[0] ?? V.ZERO).y).toBeCloseTo(-1.2, 12);
   });
 });
