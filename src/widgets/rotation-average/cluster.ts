@@ -7,36 +7,36 @@ import { markleyMean, naiveMean } from "../../math/average";
 import type { Quat } from "../../math/quat";
 import { angleBetween, dot, fromAxisAngle, mul, neg, normalize, normSq } from "../../math/quat";
 import { vec3 } from "../../math/vec3";
+import { DEG_PER_RAD, RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
 
-export const DEG = Math.PI / 180;
 export const MEMBERS = 6;
 export type Preset = "tight" | "wide" | "straddle";
 export const PRESETS: readonly Preset[] = ["tight", "wide", "straddle"];
 
 /** The orientation every preset clusters around: 40° about (1, 1, 0), a turn the eye can read. */
-export const CENTRE: Quat = fromAxisAngle(vec3(1, 1, 0), 40 * DEG);
+export const CENTRE: Quat = fromAxisAngle(vec3(1, 1, 0), 40 * RAD_PER_DEG);
 
 /**
  * The tight cluster: the centre turned by ±8° about each of the three axes. Pairs of
  * opposite turns cancel, so its mean is exactly CENTRE: a known answer to test against.
  */
 const TIGHT_OFFSETS: readonly Quat[] = [
-  fromAxisAngle(vec3(1, 0, 0), 8 * DEG),
-  fromAxisAngle(vec3(1, 0, 0), -8 * DEG),
-  fromAxisAngle(vec3(0, 1, 0), 8 * DEG),
-  fromAxisAngle(vec3(0, 1, 0), -8 * DEG),
-  fromAxisAngle(vec3(0, 0, 1), 8 * DEG),
-  fromAxisAngle(vec3(0, 0, 1), -8 * DEG),
+  fromAxisAngle(vec3(1, 0, 0), 8 * RAD_PER_DEG),
+  fromAxisAngle(vec3(1, 0, 0), -8 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0, 1, 0), 8 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0, 1, 0), -8 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0, 0, 1), 8 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0, 0, 1), -8 * RAD_PER_DEG),
 ];
 
 /** The wide cluster: turns of 25° to 60° about uneven axes, so its mean is no member's. */
 const WIDE_OFFSETS: readonly Quat[] = [
-  fromAxisAngle(vec3(1, 0.2, 0), 55 * DEG),
-  fromAxisAngle(vec3(-0.3, 1, 0.1), 40 * DEG),
-  fromAxisAngle(vec3(0, 0.4, 1), 60 * DEG),
-  fromAxisAngle(vec3(-1, -0.5, 0.2), 30 * DEG),
-  fromAxisAngle(vec3(0.2, -1, 0.6), 45 * DEG),
-  fromAxisAngle(vec3(0.5, 0.5, -1), 25 * DEG),
+  fromAxisAngle(vec3(1, 0.2, 0), 55 * RAD_PER_DEG),
+  fromAxisAngle(vec3(-0.3, 1, 0.1), 40 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0, 0.4, 1), 60 * RAD_PER_DEG),
+  fromAxisAngle(vec3(-1, -0.5, 0.2), 30 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0.2, -1, 0.6), 45 * RAD_PER_DEG),
+  fromAxisAngle(vec3(0.5, 0.5, -1), 25 * RAD_PER_DEG),
 ];
 
 /** The members of a preset, as stored: the straddling one keeps members 2, 4, 6 as −q. */
@@ -72,31 +72,13 @@ export function meansOf(members: readonly Quat[]): Means {
   } catch {
     naive = undefined;
   }
-  const spread = Math.max(...members.map((q) => angleBetween(markley, q))) / DEG;
+  const spread = Math.max(...members.map((q) => angleBetween(markley, q))) * DEG_PER_RAD;
   return {
     markley,
     naive,
-    between: naive === undefined ? undefined : angleBetween(markley, naive) / DEG,
+    between: naive === undefined ? undefined : angleBetween(markley, naive) * DEG_PER_RAD,
     spread,
   };
-}
-
-/** Four decimals: enough to see cos 45° = 0.7071, few enough to read aloud. */
-const DIGITS = 4;
-const MINUS = "\u2212";
-
-export function showNumber(n: number): string {
-  const t = n.toFixed(DIGITS);
-  if (Number(t) === 0) return (0).toFixed(DIGITS);
-  return t.replace("-", MINUS);
-}
-
-export function showQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})`;
-}
-
-export function showDegrees(deg: number): string {
-  return `${showNumber(deg)}°`;
 }
 
 /** The sign of a stored member in words: which of q and −q the list holds. */

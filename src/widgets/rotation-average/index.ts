@@ -6,36 +6,25 @@
  * colours, with the angle between them in the readout.
  */
 import "./rotation-average.css";
-import { Group, Mesh, MeshLambertMaterial } from "three";
 import type { Quat } from "../../math/quat";
 import { conj, mul, neg, normalize, quat } from "../../math/quat";
 import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
-import { toThree } from "../../scene/convert";
-import { disposeWhenGone, wireStage } from "../../scene/stage";
-import { SceneView } from "../../scene/view";
-import { WidgetElement, defineWidget } from "../base";
+import { wireStage } from "../../scene/stage";
+import { defineWidget } from "../base";
+import type { RadioGroup } from "../kit/controls";
+import { radioGroup } from "../kit/controls";
+import { button, el } from "../kit/dom";
+import { RAD_PER_DEG } from "../kit/format";
+import { SceneWidget } from "../kit/scene-widget";
 import type { Preset } from "./cluster";
-import { DEG, MEMBERS, PRESETS, countOtherSide, describe, meansOf, memberOf, readoutLines } from "./cluster";
-import {
-  HALF_HEIGHT,
-  MARKLEY_AT,
-  MEAN_SCALE,
-  MEMBER_AT,
-  MEMBER_BALL,
-  MEMBER_SCALE,
-  NAIVE_AT,
-  START_VIEW,
-  memberAt,
-} from "./layout";
+import { MEMBERS, PRESETS, countOtherSide, describe, meansOf, memberOf, readoutLines } from "./cluster";
 import type { Point } from "./layout";
-import { aeroplaneGeometry } from "./merged";
+import { HALF_HEIGHT, MARKLEY_AT, MEMBER_AT, MEMBER_BALL, NAIVE_AT, START_VIEW, memberAt } from "./layout";
+import { ClusterScene } from "./scene";
 
 /** One arrow key turns the selected member by 5°: 18 presses make a quarter turn. */
-const KEY_STEP = 5 * DEG;
+const KEY_STEP = 5 * RAD_PER_DEG;
 const ZERO: Quat = quat(0, 0, 0, 0);
-/** Markley's mean in teal, the naive one in magenta: apart in hue for every common colour vision. */
-const MARKLEY_COLOUR = 0x0f8b8d;
-const NAIVE_COLOUR = 0xc2185b;
 const PRESET_LABELS: Readonly<Record<Preset, string>> = {
   tight: "Tight cluster",
   wide: "Wide cluster",
@@ -43,7 +32,13 @@ const PRESET_LABELS: Readonly<Record<Preset, string>> = {
 };
 
 /** What a drag on the stage remembers. */
-type Drag = { pointer: number; member: number | undefined; from: Point; start: Quat; centre: Point };
+interface Drag {
+  readonly pointer: number;
+  readonly member: number | undefined;
+  readonly from: Point;
+  readonly start: Quat;
+  readonly centre: Point;
+}
 
 /** The attribute that stores member i (from 0): q1 … q6. */
 const MEMBER_NAMES = ["q1", "q2", "q3", "q4", "q5", "q6"] as const;
@@ -55,19 +50,30 @@ function memberName(i: number): MemberName {
   return name;
 }
 
-class RotationAverage extends WidgetElement<"rotation-average"> {
-  private view: SceneView | undefined;
-  private readonly stage = document.createElement("div");
-  private readonly readout = document.createElement("ul");
-  private readonly labels: HTMLSpanElement[] = [];
-  private readonly radios: HTMLInputElement[] = [];
+/** A label over the picture, for the eye: the readout says the same in words. */
+function overlay(className: string, text: string, at: Point, dy: number): HTMLSpanElement {
+  const label = el("span", { className, text, attrs: { "aria-hidden": "true" } });
+  // Placed in units of the stage's height (cqh), as the camera's scene units are.
+  const unit = 100 / (2 * HALF_HEIGHT);
+  label.style.left = `calc(50% + ${(at.x * unit).toFixed(3)}cqh)`;
+  label.style.top = `calc(50% - ${((at.y + dy) * unit).toFixed(3)}cqh)`;
+  return label;
+}
+
+class RotationAverage extends SceneWidget<"rotation-average"> {
+  // scene-stage: the look every 3D stage shares (src/scene/stage.css).
+  private readonly stage = el("div", { className: "ra-stage kit-stage scene-stage" });
+  private readonly readout = el("ul", {
+    className: "ra-readout kit-values",
+    attrs: { "aria-label": "Values" },
+  });
+  private readonly labels = MEMBER_AT.map((at, i) => overlay("ra-label", String(i + 1), at, -0.62));
+  private readonly naiveLabel = overlay("ra-label ra-label-naive", "", NAIVE_AT, -0.8);
   private readonly presetButtons = new Map<Preset, HTMLButtonElement>();
-  private readonly naiveLabel = document.createElement("span");
+  private pick: RadioGroup<string> | undefined;
   private selected = 0;
   private viewQuat: Quat = START_VIEW;
-  private planes: Mesh[] = [];
-  private markleyPlane: Mesh | undefined;
-  private naivePlane: Mesh | undefined;
+  private objects: ClusterScene | undefined;
 
   constructor() {
     super("rotation-average");
@@ -75,178 +81,84 @@ class RotationAverage extends WidgetElement<"rotation-average"> {
 
   private get preset(): Preset {
     const p = this.state.preset;
-    return (PRESETS as readonly string[]).includes(p) ? (p) : "tight";
+    return (PRESETS as readonly string[]).includes(p) ? p : "tight";
   }
 
   private members(): Quat[] {
     return Array.from({ length: MEMBERS }, (_, i) => memberOf(this.preset, this.state[memberName(i)], i));
   }
 
-  override connectedCallback(): void {
-    super.connectedCallback();
-    if (this.view === undefined && this.stage.isConnected) this.buildScene();
-  }
-
-  override disconnectedCallback(): void {
-    super.disconnectedCallback();
-    disposeWhenGone(this, () => {
-      this.view?.dispose();
-      this.view = undefined;
-    });
-  }
-
   protected setup(): void {
-    const id = this.widgetId;
-    const controls = document.createElement("div");
-    controls.className = "ra-controls";
-    const presets = document.createElement("div");
-    presets.className = "ra-presets";
-    presets.setAttribute("role", "group");
-    presets.setAttribute("aria-label", "Preset clusters");
+    const presets = el("div", {
+      className: "ra-presets",
+      attrs: { role: "group", "aria-label": "Preset clusters" },
+    });
     for (const p of PRESETS) {
-      const b = document.createElement("button");
-      b.type = "button";
-      b.textContent = PRESET_LABELS[p];
-      b.dataset.preset = p;
-      b.addEventListener("click", () => {
+      const b = button(PRESET_LABELS[p], "", () => {
         this.choosePreset(p);
       });
+      b.dataset.preset = p;
       this.presetButtons.set(p, b);
       presets.append(b);
     }
-
-    const pick = document.createElement("fieldset");
-    pick.className = "ra-pick";
-    const legend = document.createElement("legend");
-    legend.textContent = "Member to turn";
-    pick.append(legend);
-    for (let i = 0; i < MEMBERS; i++) {
-      const label = document.createElement("label");
-      const radio = document.createElement("input");
-      radio.type = "radio";
-      radio.name = `${id}-member`;
-      radio.value = String(i);
-      radio.checked = i === this.selected;
-      radio.addEventListener("change", () => {
-        if (radio.checked) this.select(i);
-      });
-      this.radios.push(radio);
-      label.append(radio, ` ${i + 1}`);
-      pick.append(label);
-    }
-    const negate = document.createElement("button");
-    negate.type = "button";
-    negate.className = "ra-negate";
-    negate.textContent = "Store it as −q";
-    negate.addEventListener("click", () => {
-      const i = this.selected;
-      const q = this.members()[i];
-      if (q) this.setValues({ [memberName(i)]: neg(q) });
+    this.pick = radioGroup({
+      name: `${this.widgetId}-member`,
+      legend: "Member to turn",
+      className: "ra-pick",
+      choices: MEMBER_AT.map((_, i) => ({ value: String(i), label: String(i + 1) })),
+      onChange: (value) => {
+        this.select(Number(value));
+      },
     });
-    pick.append(negate);
-    controls.append(presets, pick);
-
-    // scene-stage: the look every 3D stage shares (src/scene/stage.css).
-    this.stage.className = "ra-stage scene-stage";
-    for (let i = 0; i < MEMBERS; i++) {
-      const label = document.createElement("span");
-      label.className = "ra-label";
-      label.setAttribute("aria-hidden", "true");
-      label.textContent = String(i + 1);
-      place(label, MEMBER_AT[i] ?? { x: 0, y: 0 }, -0.62);
-      this.labels.push(label);
-      this.stage.append(label);
-    }
-    const markleyLabel = document.createElement("span");
-    markleyLabel.className = "ra-label ra-label-markley";
-    markleyLabel.setAttribute("aria-hidden", "true");
-    markleyLabel.textContent = "Markley";
-    place(markleyLabel, MARKLEY_AT, -0.8);
-    this.naiveLabel.className = "ra-label ra-label-naive";
-    this.naiveLabel.setAttribute("aria-hidden", "true");
-    place(this.naiveLabel, NAIVE_AT, -0.8);
-    this.stage.append(markleyLabel, this.naiveLabel);
-
+    this.pick.set(String(this.selected));
+    this.pick.fieldset.append(
+      button("Store it as −q", "ra-negate", () => {
+        const i = this.selected;
+        const q = this.members()[i];
+        if (q) this.setValues({ [memberName(i)]: neg(q) });
+      }),
+    );
+    const controls = el("div", { className: "ra-controls kit-controls" }, presets, this.pick.fieldset);
+    this.stage.append(
+      ...this.labels,
+      overlay("ra-label ra-label-markley", "Markley", MARKLEY_AT, -0.8),
+      this.naiveLabel,
+    );
+    this.body.append(controls, el("div", { className: "ra-layout" }, this.stage, this.readout));
     wireStage<Drag>(this.stage, {
       label: "Six aeroplanes on a ring and their two means in the middle",
-      key: (e) => {
-        this.onKey(e);
-      },
-      press: (e) => this.onPointerDown(e),
-      move: (e, d) => {
-        this.onPointerMove(e, d);
-      },
+      key: this.onKey,
+      press: this.onPointerDown,
+      move: this.onPointerMove,
     });
-
-    this.readout.className = "ra-readout";
-    this.readout.setAttribute("aria-label", "Values");
-    const layout = document.createElement("div");
-    layout.className = "ra-layout";
-    layout.append(this.stage, this.readout);
-    this.body.append(controls, layout);
     this.keepsArrowKeys(
       this.stage,
       "Arrow keys turn the chosen member by 5°; Shift+arrows turn the view. Drag a plane to turn it, drag elsewhere to turn the view.",
     );
-    this.buildScene();
-  }
-
-  private buildScene(): void {
-    const geometry = aeroplaneGeometry();
-    const world = new Group();
-    const coloured = new MeshLambertMaterial({ vertexColors: true });
-    this.planes = MEMBER_AT.map((at) => {
-      const m = new Mesh(geometry, coloured);
-      m.position.set(at.x, at.y, 0);
-      m.scale.setScalar(MEMBER_SCALE);
-      world.add(m);
-      return m;
-    });
-    this.markleyPlane = new Mesh(geometry, new MeshLambertMaterial({ color: MARKLEY_COLOUR }));
-    this.markleyPlane.position.set(MARKLEY_AT.x, MARKLEY_AT.y, 0);
-    this.markleyPlane.scale.setScalar(MEAN_SCALE);
-    this.naivePlane = new Mesh(geometry, new MeshLambertMaterial({ color: NAIVE_COLOUR }));
-    this.naivePlane.position.set(NAIVE_AT.x, NAIVE_AT.y, 0);
-    this.naivePlane.scale.setScalar(MEAN_SCALE);
-    world.add(this.markleyPlane, this.naivePlane);
-    this.view = new SceneView(this.stage, {
-      name: "rotation-average",
-      halfHeight: HALF_HEIGHT,
-      label:
-        "Six aeroplanes, the members of the cluster, on a ring; in the middle Markley's mean in teal and the naive mean in magenta",
-      beforeRender: () => {
-        this.place();
+    this.addScene(
+      this.stage,
+      {
+        name: "rotation-average",
+        halfHeight: HALF_HEIGHT,
+        label:
+          "Six aeroplanes, the members of the cluster, on a ring; in the middle Markley's mean in teal and the naive mean in magenta",
+        beforeRender: () => {
+          const members = this.members();
+          this.objects?.place(this.viewQuat, members, meansOf(members));
+        },
       },
-    });
-    this.view.scene.add(world);
-    this.view.requestRender();
-  }
-
-  /** Turns the planes to the current state: runs inside a frame, only when one is drawn. */
-  private place(): void {
-    const members = this.members();
-    const m = meansOf(members);
-    members.forEach((q, i) => {
-      const plane = this.planes[i];
-      if (plane) toThree(mul(this.viewQuat, q), plane.quaternion);
-    });
-    if (this.markleyPlane) toThree(mul(this.viewQuat, m.markley), this.markleyPlane.quaternion);
-    if (this.naivePlane) {
-      this.naivePlane.visible = m.naive !== undefined;
-      if (m.naive) toThree(mul(this.viewQuat, m.naive), this.naivePlane.quaternion);
-    }
+      (view) => {
+        this.objects = new ClusterScene();
+        view.scene.add(this.objects.world);
+      },
+    );
   }
 
   protected update(): void {
     const members = this.members();
     const m = meansOf(members);
     this.readout.replaceChildren(
-      ...readoutLines(members, m).map((l) => {
-        const li = document.createElement("li");
-        li.dataset.value = l.name;
-        li.textContent = l.text;
-        return li;
-      }),
+      ...readoutLines(members, m).map((l) => el("li", { text: l.text, attrs: { "data-value": l.name } })),
     );
     this.labels.forEach((l, i) => l.classList.toggle("is-selected", i === this.selected));
     this.naiveLabel.textContent = m.naive === undefined ? "naive: none" : "naive";
@@ -254,7 +166,7 @@ class RotationAverage extends WidgetElement<"rotation-average"> {
       const fromPreset = this.preset === p && members.every((_, i) => this.text(memberName(i)) === "0");
       b.setAttribute("aria-pressed", String(fromPreset));
     }
-    this.view?.requestRender();
+    this.requestRender();
   }
 
   protected describe(): string {
@@ -271,8 +183,7 @@ class RotationAverage extends WidgetElement<"rotation-average"> {
 
   private select(i: number): void {
     this.selected = i;
-    const radio = this.radios[i];
-    if (radio && !radio.checked) radio.checked = true;
+    this.pick?.set(String(i));
     this.labels.forEach((l, k) => l.classList.toggle("is-selected", k === i));
   }
 
@@ -282,19 +193,19 @@ class RotationAverage extends WidgetElement<"rotation-average"> {
     this.setValues({ [memberName(i)]: normalize(mul(world, start)) });
   }
 
-  private onKey(e: KeyboardEvent): void {
+  private readonly onKey = (e: KeyboardEvent): void => {
     if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
     e.preventDefault();
     if (e.shiftKey) {
       this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.view?.requestRender();
+      this.requestRender();
       return;
     }
     const q = this.members()[this.selected];
     if (q) this.turnMember(this.selected, q, keyTurn(e.key, KEY_STEP));
-  }
+  };
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  private readonly onPointerDown = (e: PointerEvent): Drag | undefined => {
     if (!this.view?.drawing) return undefined;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     const member = memberAt(p);
@@ -304,9 +215,9 @@ class RotationAverage extends WidgetElement<"rotation-average"> {
       return { pointer: e.pointerId, member, from: p, start, centre: MEMBER_AT[member] ?? p };
     }
     return { pointer: e.pointerId, member, from: p, start: this.viewQuat, centre: { x: 0, y: 0 } };
-  }
+  };
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  private readonly onPointerMove = (e: PointerEvent, d: Drag): void => {
     if (!this.view) return;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     if (d.member !== undefined) {
@@ -314,16 +225,9 @@ class RotationAverage extends WidgetElement<"rotation-average"> {
       this.turnMember(d.member, d.start, arcballTurn(rel(d.from), rel(p), MEMBER_BALL));
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, HALF_HEIGHT));
-      this.view.requestRender();
+      this.requestRender();
     }
-  }
-}
-
-/** Puts an overlay label at camera point `at`, `dy` units below it, in units of the stage's height. */
-function place(el: HTMLElement, at: Point, dy: number): void {
-  const unit = 100 / (2 * HALF_HEIGHT);
-  el.style.left = `calc(50% + ${(at.x * unit).toFixed(3)}cqh)`;
-  el.style.top = `calc(50% - ${((at.y + dy) * unit).toFixed(3)}cqh)`;
+  };
 }
 
 defineWidget("rotation-average", RotationAverage);

@@ -7,9 +7,9 @@
 import type { Quat } from "../../math/quat";
 import { fromAxisAngle, mul } from "../../math/quat";
 import { X_AXIS, Y_AXIS } from "../../math/vec3";
+import { RAD_PER_DEG } from "../kit/format";
 import { MEMBERS } from "./cluster";
 
-const DEG = Math.PI / 180;
 /** Half the height the camera sees: the ring and a member's wings with a margin. */
 export const HALF_HEIGHT = 3.3;
 /** The ring is wider than tall, to fill a 4:3 stage. */
@@ -29,7 +29,7 @@ export interface Point {
 }
 
 export const MEMBER_AT: readonly Point[] = Array.from({ length: MEMBERS }, (_, i) => {
-  const a = (90 - 60 * i) * DEG;
+  const a = (90 - 60 * i) * RAD_PER_DEG;
   return { x: RING_X * Math.cos(a), y: RING_Y * Math.sin(a) };
 });
 
@@ -37,7 +37,10 @@ export const MARKLEY_AT: Point = { x: -0.85, y: 0 };
 export const NAIVE_AT: Point = { x: 0.85, y: 0 };
 
 /** A three-quarter look from above, so that each plane's depth reads. */
-export const START_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 20 * DEG), fromAxisAngle(Y_AXIS, -30 * DEG));
+export const START_VIEW: Quat = mul(
+  fromAxisAngle(X_AXIS, 20 * RAD_PER_DEG),
+  fromAxisAngle(Y_AXIS, -30 * RAD_PER_DEG),
+);
 
 /** The member nearest to camera point p, if p is close enough to grab it. */
 export function memberAt(p: Point): number | undefined {

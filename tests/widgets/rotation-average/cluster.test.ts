@@ -1,7 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { toMat3 } from "../../src/math/mat3";
-import type { Quat } from "../../src/math/quat";
+import { toMat3 } from "../../../src/math/mat3";
+import type { Quat } from "../../../src/math/quat";
 import {
   angleBetween,
   dot,
@@ -11,20 +11,19 @@ import {
   normalize,
   quat,
   sameRotation,
-} from "../../src/math/quat";
-import { vec3 } from "../../src/math/vec3";
+} from "../../../src/math/quat";
+import { vec3 } from "../../../src/math/vec3";
 import {
   CENTRE,
-  DEG,
   countOtherSide,
   meansOf,
   memberOf,
   presetMembers,
   readoutLines,
-  showNumber,
-} from "../../src/widgets/rotation-average/cluster";
-import { MEMBER_AT, memberAt } from "../../src/widgets/rotation-average/layout";
-import { CHAIN, unitQuat } from "../math/support";
+} from "../../../src/widgets/rotation-average/cluster";
+import { MEMBER_AT, memberAt } from "../../../src/widgets/rotation-average/layout";
+import { DEG_PER_RAD, RAD_PER_DEG, showNumber } from "../../../src/widgets/kit/format";
+import { CHAIN, unitQuat } from "../../math/support";
 
 /** Degrees, from a Jacobi eigenvector: a few ulps of a unit vector, times 180/π and the acos-free angle. */
 const ANGLE_DEG = 1e-9;
@@ -79,7 +78,7 @@ describe("Markley's mean against the naive one", () => {
         fc.double({ min: 0.1, max: 1, noNaN: true }),
         fc.double({ min: 0, max: 40, noNaN: true }),
       )
-      .map(([x, y, z, deg]) => fromAxisAngle(vec3(x, y, z), deg * DEG));
+      .map(([x, y, z, deg]) => fromAxisAngle(vec3(x, y, z), deg * RAD_PER_DEG));
     fc.assert(
       fc.property(
         unitQuat,
@@ -96,7 +95,7 @@ describe("Markley's mean against the naive one", () => {
     const flipped = members.map((q, i) => (i === 1 || i === 4 ? neg(q) : q));
     const before = meansOf(members);
     const after = meansOf(flipped);
-    expect(angleBetween(before.markley, after.markley) / DEG).toBeLessThan(ANGLE_DEG);
+    expect(angleBetween(before.markley, after.markley) * DEG_PER_RAD).toBeLessThan(ANGLE_DEG);
     expect(after.between, "the naive mean moved").toBeGreaterThan(10);
   });
 
@@ -107,7 +106,7 @@ describe("Markley's mean against the naive one", () => {
     const best = cost(mean);
     for (let i = 0; i < 60; i++) {
       const axis = vec3(Math.sin(i * 1.7), Math.cos(i * 2.3), Math.sin(i * 0.9 + 1));
-      expect(cost(mul(fromAxisAngle(axis, 0.5 * DEG), mean))).toBeGreaterThan(best);
+      expect(cost(mul(fromAxisAngle(axis, 0.5 * RAD_PER_DEG), mean))).toBeGreaterThan(best);
     }
   });
 
