@@ -1,33 +1,147 @@
 /**
  * What the checked exercises (<exercise-product>, <exercise-rotation>, <exercise-interp>)
  * share, so that a fix to how an answer is judged on screen, how hints unfold or how a score
- * is kept happens once: the answer field with its message and echo, the Check / hint /
- * "another" buttons, the hint list, the best-score record and the seed read from the URL.
- * Each widget keeps its own problems, checker and solution text.
+ * is kept happens once: the question and its variant line, the answer field with its
+ * message and echo, the Check / hint / "another" buttons, the hint list, the score line,
+ * the best-score record and the seed read from the URL. Each widget keeps its own problems,
+ * checker and solution text.
  *
  * Every part gets two classes: `ex-<part>`, styled once in exercise.css, and the widget's own
  * `<prefix>-<part>` (ep-, er-, ei-), which its tests and its own stylesheet read.
  */
-import { renderProse } from "../core/katex-lazy";
 import { recordExercise, read as readProgress } from "../core/progress";
+import type { StateName } from "../core/schema";
 import { WidgetElement } from "./base";
+import type { HintOptions, HintStep } from "./exercise-hints";
+import { HintList, partClass } from "./exercise-hints";
+import { button, el } from "./kit/dom";
 
-export function partClass(prefix: string, part: string): string {
-  return `ex-${part} ${prefix}-${part}`;
-}
-
-/** The base of a checked exercise: Reset rebuilds the problem, and a Check keeps the best score. */
 /** The widgets that are checked exercises. */
 export type ExerciseName = "exercise-product" | "exercise-rotation" | "exercise-interp";
 
+/** The verdicts every checker gives before its own mistakes: nothing typed, unreadable, right, right but too coarse. */
+export type CommonVerdict =
+  | { readonly kind: "empty" }
+  | { readonly kind: "syntax"; readonly message: string; readonly start: number; readonly end: number }
+  | { readonly kind: "correct" }
+  /** Right to the decimals typed, but too few of them: "right to 2 decimals: give 3". */
+  | {
+      readonly kind: "coarse";
+      readonly decimals: number;
+      readonly typed: number;
+      readonly cutOff: boolean;
+    };
+
+/** What the score line needs of a Check. */
+export interface Score {
+  /** Every answer could be read (else nothing is scored). */
+  readonly readable: boolean;
+  readonly score: number;
+  readonly max: number;
+}
+
+/** The base of a checked exercise: Reset rebuilds the problem, and a Check keeps the best score. */
 export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElement<N> {
   /** True during Reset: update() must rebuild even when the seed did not change, to clear the answers. */
   protected resetting = false;
+  /** The problem, in words. */
+  protected readonly given: HTMLParagraphElement;
+  /** Whose numbers these are: the lesson's, a link's or a variant's. */
+  protected readonly variantLabel: HTMLParagraphElement;
+  /** The score of the last Check, read out as it changes. */
+  protected readonly summary: HTMLParagraphElement;
+
+  /** `partPrefix` is the widget's own class prefix (ep-, er-, ei-). */
+  protected constructor(
+    name: N,
+    protected readonly partPrefix: string,
+  ) {
+    super(name);
+    this.given = el("p", { className: partClass(partPrefix, "given") });
+    this.variantLabel = el("p", { className: partClass(partPrefix, "variant") });
+    this.summary = el("p", { className: partClass(partPrefix, "summary"), attrs: { role: "status" } });
+  }
+
+  /** Checks the answers; `record` (a press of Check) stores the score, a restore from a link does not. */
+  protected abstract check(record: boolean): void;
 
   override reset(): void {
     this.resetting = true;
     super.reset();
     this.resetting = false;
+  }
+
+  /**
+   * Builds the exercise into the body: the question and its variant line, the form (the
+   * `fields`, then Check, the hint button and the "another" button labelled `another`),
+   * the score line when `summary`, and the hints.
+   */
+  protected layout(o: {
+    readonly fields: readonly Node[];
+    readonly hints: { readonly button: HTMLButtonElement; readonly list: HTMLOListElement };
+    readonly another: string;
+    readonly onAnother: () => void;
+    readonly summary: boolean;
+  }): void {
+    const form = exerciseForm(this.partPrefix, () => {
+      this.check(true);
+    });
+    form.append(...o.fields, exerciseActions(this.partPrefix, o.hints.button, o.another, o.onAnother));
+    this.body.append(this.given, this.variantLabel, form, ...(o.summary ? [this.summary] : []), o.hints.list);
+  }
+
+  /** The answer field of attribute `attr`; `onStopTyping` runs when the answer may go in the URL. */
+  protected answerField(attr: string, onStopTyping: () => void): AnswerField {
+    return answerField(this.partPrefix, `${this.widgetId}-${attr}`, onStopTyping);
+  }
+
+  /** Shows a verdict under `f`; returns the unreadable span, if any (see showVerdict). */
+  protected verdict(
+    f: AnswerField,
+    text: string,
+    right: boolean,
+    v: Judged,
+  ): { start: number; end: number } | undefined {
+    return showVerdict(this.partPrefix, f, text, right, v);
+  }
+
+  protected clearVerdict(f: AnswerField): void {
+    clearVerdict(this.partPrefix, f);
+  }
+
+  /** An answer attribute's text for its field: `none` (the "nothing typed" value) is an empty field. */
+  protected answerText(attr: StateName<N>, none: string): string {
+    const text = this.text(attr);
+    return text === none ? "" : text;
+  }
+
+  /** "The lesson's numbers." or "Variant 3: new numbers.": the variant line of a seeded exercise. */
+  protected variantWords(seed: number): string {
+    return seed === 0 ? "The lesson's numbers." : `Variant ${seed}: new numbers.`;
+  }
+
+  /**
+   * The score line after a Check of several answers; with `record`, the best score is kept
+   * and `store` puts the answers in the URL. `unreadable` says what is missing, `allRight`
+   * what a full score is.
+   */
+  protected scoreLine(
+    result: Score,
+    record: boolean,
+    words: { unreadable: string; allRight: string },
+    store: () => void,
+  ): void {
+    if (!result.readable) {
+      this.summary.textContent = words.unreadable;
+    } else if (result.score === result.max) {
+      this.summary.textContent = words.allRight;
+    } else {
+      this.summary.textContent = `${result.score} of ${result.max} right. The message under each answer says where to look.`;
+    }
+    if (result.readable && record) {
+      this.recordBest(result.score, result.max);
+      store();
+    }
   }
 
   /** The variant's seed: 0 is the lesson's own problem; a fraction from a hand-typed URL counts as its whole part. */
@@ -42,9 +156,10 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
   }
 
   /** A hint list whose steps are read out through this widget's throttled announcements. */
-  protected hintsFor<S extends HintStep>(o: Omit<HintOptions<S>, "announce">): HintList<S> {
+  protected hintsFor<S extends HintStep>(o: Omit<HintOptions<S>, "announce" | "prefix">): HintList<S> {
     return new HintList({
       ...o,
+      prefix: this.partPrefix,
       item: (step, li) => {
         o.item(
           step,
@@ -91,8 +206,7 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
 
 /** The form the fields and buttons sit in; the browser's own validation bubbles are off, the messages say it in words. */
 export function exerciseForm(prefix: string, onCheck: () => void): HTMLFormElement {
-  const form = document.createElement("form");
-  form.className = partClass(prefix, "form");
+  const form = el("form", { className: partClass(prefix, "form") });
   form.noValidate = true;
   form.addEventListener("submit", (e) => {
     e.preventDefault();
@@ -113,32 +227,27 @@ export interface AnswerField {
 /**
  * A labelled text field with its message and echo under it, both read out with the field.
  * `onStopTyping` runs on change (leaving the field or Enter), when the answer may go in the URL.
+ * (Not the kit's field(): an answer is judged on Check, against the problem, not parsed on Enter.)
  */
 export function answerField(prefix: string, id: string, onStopTyping: () => void): AnswerField {
-  const wrap = document.createElement("div");
-  wrap.className = partClass(prefix, "field");
-  const label = document.createElement("label");
+  const label = el("label");
   label.htmlFor = id;
-  const input = document.createElement("input");
-  input.id = id;
-  input.className = partClass(prefix, "input");
+  const input = el("input", {
+    id,
+    className: partClass(prefix, "input"),
+    attrs: { "aria-describedby": `${id}-message ${id}-echo` },
+  });
   input.autocomplete = "off";
   input.spellcheck = false;
-  input.setAttribute("aria-describedby", `${id}-message ${id}-echo`);
-  const message = document.createElement("p");
-  message.id = `${id}-message`;
-  message.className = partClass(prefix, "message");
-  const echo = document.createElement("p");
-  echo.id = `${id}-echo`;
-  echo.className = partClass(prefix, "echo");
-  echo.hidden = true;
+  const message = el("p", { id: `${id}-message`, className: partClass(prefix, "message") });
+  const echo = el("p", { id: `${id}-echo`, className: partClass(prefix, "echo"), hidden: true });
+  const wrap = el("div", { className: partClass(prefix, "field") }, label, input, message, echo);
   const f: AnswerField = { wrap, label, input, message, echo };
   input.addEventListener("input", () => {
     // The verdict was on what was typed before: it no longer applies.
     clearVerdict(prefix, f);
   });
   input.addEventListener("change", onStopTyping);
-  wrap.append(label, input, message, echo);
   return f;
 }
 
@@ -179,12 +288,12 @@ export function showVerdict(
   const typed = f.input.value;
   const start = Math.min(v.start, typed.length);
   const end = Math.max(start, Math.min(v.end, typed.length));
-  const mark = document.createElement("mark");
-  mark.textContent = end > start ? typed.slice(start, end) : " ";
-  const here = document.createElement("span");
-  here.className = "visually-hidden";
-  here.textContent = "Here: ";
-  f.echo.append(here, typed.slice(0, start), mark, typed.slice(end));
+  f.echo.append(
+    el("span", { className: "visually-hidden", text: "Here: " }),
+    typed.slice(0, start),
+    el("mark", { text: end > start ? typed.slice(start, end) : " " }),
+    typed.slice(end),
+  );
   f.echo.hidden = false;
   return { start, end };
 }
@@ -196,112 +305,10 @@ export function exerciseActions(
   anotherText: string,
   onAnother: () => void,
 ): HTMLDivElement {
-  const actions = document.createElement("div");
-  actions.className = partClass(prefix, "actions");
-  const check = document.createElement("button");
+  const check = el("button", { className: partClass(prefix, "check"), text: "Check" });
   check.type = "submit";
-  check.className = partClass(prefix, "check");
-  check.textContent = "Check";
   hintButton.type = "button";
   hintButton.className = partClass(prefix, "hint");
-  const another = document.createElement("button");
-  another.type = "button";
-  another.className = partClass(prefix, "another");
-  another.textContent = anotherText;
-  another.addEventListener("click", onAnother);
-  actions.append(check, hintButton, another);
-  return actions;
-}
-
-export interface HintStep {
-  readonly title: string;
-  readonly text: string;
-}
-
-export interface HintOptions<S extends HintStep> {
-  readonly prefix: string;
-  /** The button's words before the last step: "Show the worked solution", or just "Show the solution". */
-  readonly solutionLabel: string;
-  /** Read afresh each time: the problem changes with the seed. */
-  readonly steps: () => readonly S[];
-  /** Draws one step into its list item, from the build's typesetting when there is one. */
-  readonly item: (step: S, li: HTMLLIElement, prerendered?: DocumentFragment) => void;
-  /** The widget's throttled announcement, so a screen reader hears the step that appeared. */
-  readonly announce: (text: string) => void;
-}
-
-/** Hints one at a time behind one button, the last being the solution. */
-export class HintList<S extends HintStep> {
-  readonly button = document.createElement("button");
-  readonly list = document.createElement("ol");
-  private shown = 0;
-
-  constructor(private readonly o: HintOptions<S>) {
-    this.list.className = partClass(o.prefix, "hints");
-    this.list.setAttribute("aria-label", "Hints");
-    this.button.addEventListener("click", () => {
-      this.reveal();
-    });
-  }
-
-  private reveal(): void {
-    const all = this.o.steps();
-    if (this.shown >= all.length) return;
-    this.shown++;
-    this.render();
-    const last = this.list.lastElementChild;
-    if (last instanceof HTMLElement) last.scrollIntoView({ block: "nearest" });
-    const step = all[this.shown - 1];
-    if (step) this.o.announce(`${step.title}: ${step.text}`);
-  }
-
-  /** Back to no hints, for a new problem. */
-  clear(): void {
-    this.shown = 0;
-    this.list.replaceChildren();
-    this.render();
-  }
-
-  private render(): void {
-    const all = this.o.steps();
-    while (this.list.children.length > this.shown) this.list.lastElementChild?.remove();
-    for (let n = this.list.children.length; n < this.shown; n++) {
-      const step = all[n];
-      if (!step) break;
-      const li = document.createElement("li");
-      li.className =
-        n === all.length - 1
-          ? `${partClass(this.o.prefix, "step")} ${partClass(this.o.prefix, "solution")}`
-          : partClass(this.o.prefix, "step");
-      this.o.item(step, li);
-      this.list.append(li);
-    }
-    const total = all.length;
-    const done = this.shown >= total;
-    this.button.textContent = done
-      ? "Solution shown"
-      : this.shown === total - 1
-        ? this.o.solutionLabel
-        : `Show a hint (${this.shown + 1} of ${total})`;
-    this.button.setAttribute("aria-disabled", String(done));
-    this.list.hidden = this.shown === 0;
-  }
-}
-
-/** A step whose words carry inline math: `tex` is the same as `text`, with $…$ for KaTeX. */
-export interface TexStep extends HintStep {
-  readonly tex: string;
-}
-
-/**
- * A typeset step: its title in bold, then its words with the math set by KaTeX, as the
- * build set it (`prerendered`) or else loaded when the first hint is shown.
- */
-export function texStep(step: TexStep, li: HTMLLIElement, prerendered?: DocumentFragment): void {
-  const title = document.createElement("strong");
-  title.textContent = `${step.title}. `;
-  const body = document.createElement("span");
-  body.className = "ex-tex";
-  li.append(title, body);
-  void renderProse(body, step.tex, step.text, prerendered);
+  const another = button(anotherText, partClass(prefix, "another"), onAnother);
+  return el("div", { className: partClass(prefix, "actions") }, check, hintButton, another);
 }

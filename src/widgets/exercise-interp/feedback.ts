@@ -8,34 +8,29 @@ import type { Quat } from "../../math/quat";
 import { dot } from "../../math/quat";
 import * as V from "../../math/vec3";
 import type { Vec3 } from "../../math/vec3";
+import { DEG_PER_RAD, showRounded, texNumber } from "../kit/format";
 import type { Verdict } from "./checker";
 import type { Kind, Problem } from "./problems";
 import { averageAnswer, gimbalAnswer, shortWayAnswer, shortestArcAnswer, unitPair } from "./problems";
 
-/** A number to four decimals at most, trailing zeros dropped, with the Unicode minus. */
-export function num(v: number, decimals = 4): string {
-  const r = Number(v.toFixed(decimals));
-  const text = String(Math.abs(r) < 0.5 * 10 ** -decimals ? 0 : Math.abs(r));
-  return r < 0 && text !== "0" ? `−${text}` : text;
-}
-
 export function showQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map((c) => num(c)).join(", ")})`;
+  return `(${[q.w, q.x, q.y, q.z].map((c) => showRounded(c).text).join(", ")})`;
 }
 
 function showVec(v: Vec3): string {
-  return `(${[v.x, v.y, v.z].map((c) => num(c)).join(", ")})`;
+  return `(${[v.x, v.y, v.z].map((c) => showRounded(c).text).join(", ")})`;
 }
 
 function deg(v: number): string {
-  return `${num(v, 1)}°`;
+  return `${showRounded(v, 1).text}°`;
 }
 
 const T_NAMES: Record<string, string> = { "0.25": "¼", "0.5": "½", "0.75": "¾" };
 
 export function showT(t: number): string {
   return (
-    T_NAMES[String(t)] ?? (Math.abs(t - 1 / 3) < 1e-12 ? "⅓" : Math.abs(t - 2 / 3) < 1e-12 ? "⅔" : num(t))
+    T_NAMES[String(t)] ??
+    (Math.abs(t - 1 / 3) < 1e-12 ? "⅓" : Math.abs(t - 2 / 3) < 1e-12 ? "⅔" : showRounded(t).text)
   );
 }
 
@@ -128,10 +123,10 @@ export function message(v: Verdict, p: Problem, field: string): string {
     case "mistake":
       return (MISTAKES[v.id] ?? (() => "Not quite."))(p);
     case "not-normalized":
-      return `The direction is right, but |answer| = ${num(v.norm)}: a rotation needs a unit quaternion. Divide by the norm.`;
+      return `The direction is right, but |answer| = ${showRounded(v.norm).text}: a rotation needs a unit quaternion. Divide by the norm.`;
     case "wrong":
       return v.norm !== undefined
-        ? `Not right, and not a unit quaternion either (|answer| = ${num(v.norm)}). The hints can help.`
+        ? `Not right, and not a unit quaternion either (|answer| = ${showRounded(v.norm).text}). The hints can help.`
         : "Not right. The hints can help.";
   }
 }
@@ -145,12 +140,8 @@ export interface Step {
 
 /* TeX of the shown numbers: the same four decimals, with TeX's minus. */
 
-function numTex(v: number, decimals = 4): string {
-  return num(v, decimals).replace("−", "-");
-}
-
 function tupleTex(c: readonly number[]): string {
-  return `\\left(${c.map((v) => numTex(v)).join(",\\ ")}\\right)`;
+  return `\\left(${c.map((v) => texNumber(v)).join(",\\ ")}\\right)`;
 }
 
 function quatTex(q: Quat): string {
@@ -162,7 +153,7 @@ function vecTex(v: Vec3): string {
 }
 
 function degTex(v: number): string {
-  return `${numTex(v, 1)}^\\circ`;
+  return `${texNumber(v, 1)}^\\circ`;
 }
 
 const T_TEX: Record<string, string> = {
@@ -188,7 +179,7 @@ export function hints(p: Problem): Step[] {
       const d = V.dot(ah, bh);
       const q = shortestArcAnswer(p);
       const theta = Math.atan2(V.length(c), d);
-      const thetaDeg = (theta * 180) / Math.PI;
+      const thetaDeg = theta * DEG_PER_RAD;
       return [
         {
           title: "Normalize first",
@@ -197,8 +188,8 @@ export function hints(p: Problem): Step[] {
         },
         {
           title: "Axis and angle",
-          text: `The axis is â × b̂ = ${showVec(c)}, normalized; cos θ = â·b̂ = ${num(d)}, so θ = ${deg(thetaDeg)}. Or Melax: s = √(2(1 + â·b̂)), q = (s/2, (â × b̂)/s).`,
-          tex: `The axis is $\\hat a \\times \\hat b = ${vecTex(c)}$, normalized; $\\cos\\theta = \\hat a\\cdot\\hat b = ${numTex(d)}$, so $\\theta = ${degTex(thetaDeg)}$. Or Melax: $s = \\sqrt{2(1 + \\hat a\\cdot\\hat b)}$, $q = \\left(\\tfrac{s}{2},\\ \\tfrac{\\hat a \\times \\hat b}{s}\\right)$.`,
+          text: `The axis is â × b̂ = ${showVec(c)}, normalized; cos θ = â·b̂ = ${showRounded(d).text}, so θ = ${deg(thetaDeg)}. Or Melax: s = √(2(1 + â·b̂)), q = (s/2, (â × b̂)/s).`,
+          tex: `The axis is $\\hat a \\times \\hat b = ${vecTex(c)}$, normalized; $\\cos\\theta = \\hat a\\cdot\\hat b = ${texNumber(d)}$, so $\\theta = ${degTex(thetaDeg)}$. Or Melax: $s = \\sqrt{2(1 + \\hat a\\cdot\\hat b)}$, $q = \\left(\\tfrac{s}{2},\\ \\tfrac{\\hat a \\times \\hat b}{s}\\right)$.`,
         },
         {
           title: "Solution",
@@ -243,17 +234,17 @@ export function hints(p: Problem): Step[] {
       const a = shortWayAnswer(p);
       const d = dot(from, q);
       const alpha = Math.acos(Math.min(1, Math.abs(d)));
-      const alphaDeg = (alpha * 180) / Math.PI;
+      const alphaDeg = alpha * DEG_PER_RAD;
       return [
         {
           title: "Which end",
-          text: `p·q = ${num(d)}. When it is negative, q is more than 90° away on the sphere and −q, the same rotation, is nearer.`,
-          tex: `$p\\cdot q = ${numTex(d)}$. When it is negative, $q$ is more than $90^\\circ$ away on the sphere and $-q$, the same rotation, is nearer.`,
+          text: `p·q = ${showRounded(d).text}. When it is negative, q is more than 90° away on the sphere and −q, the same rotation, is nearer.`,
+          tex: `$p\\cdot q = ${texNumber(d)}$. When it is negative, $q$ is more than $90^\\circ$ away on the sphere and $-q$, the same rotation, is nearer.`,
         },
         {
           title: "slerp",
-          text: `With the near end q′, cos α = |p·q| = ${num(Math.abs(d))}, α = ${deg(alphaDeg)}; slerp = sin((1 − t)α)/sin α · p + sin(tα)/sin α · q′.`,
-          tex: `With the near end $q'$, $\\cos\\alpha = |p\\cdot q| = ${numTex(Math.abs(d))}$, $\\alpha = ${degTex(alphaDeg)}$; $\\operatorname{slerp} = \\frac{\\sin((1 - t)\\alpha)}{\\sin\\alpha}\\, p + \\frac{\\sin(t\\alpha)}{\\sin\\alpha}\\, q'$.`,
+          text: `With the near end q′, cos α = |p·q| = ${showRounded(Math.abs(d)).text}, α = ${deg(alphaDeg)}; slerp = sin((1 − t)α)/sin α · p + sin(tα)/sin α · q′.`,
+          tex: `With the near end $q'$, $\\cos\\alpha = |p\\cdot q| = ${texNumber(Math.abs(d))}$, $\\alpha = ${degTex(alphaDeg)}$; $\\operatorname{slerp} = \\frac{\\sin((1 - t)\\alpha)}{\\sin\\alpha}\\, p + \\frac{\\sin(t\\alpha)}{\\sin\\alpha}\\, q'$.`,
         },
         {
           title: "Solution",

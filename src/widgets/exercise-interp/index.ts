@@ -14,17 +14,9 @@ import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
-import {
-  ExerciseElement,
-  answerField,
-  clearVerdict,
-  exerciseActions,
-  exerciseForm,
-  messageClass,
-  partClass,
-  texStep,
-  showVerdict,
-} from "../exercise-kit";
+import { texStep } from "../exercise-hints";
+import { ExerciseElement, messageClass } from "../exercise-kit";
+import { el } from "../kit/dom";
 import { WIDGETS } from "../../core/schema";
 import type { GimbalAnswers, Result, Verdict } from "./checker";
 import { checkGimbal, checkQuatAnswers, readDegrees } from "./checker";
@@ -52,14 +44,10 @@ interface Choice {
 }
 
 class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
-  private readonly given = document.createElement("p");
-  private readonly variantLabel = document.createElement("p");
-  private readonly fieldsBox = document.createElement("div");
+  private readonly fieldsBox = el("div", { className: "ei-fields" });
   private fields: Field[] = [];
   private choices: Choice[] = [];
-  private readonly summary = document.createElement("p");
   private readonly hintList = this.hintsFor({
-    prefix: P,
     solutionLabel: "Show the solution",
     steps: () => hints(this.problem),
     item: texStep,
@@ -69,7 +57,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   private problem: Problem = problemFor("shortest-arc", 0);
 
   constructor() {
-    super("exercise-interp");
+    super("exercise-interp", P);
   }
 
   private get kind(): Kind {
@@ -82,30 +70,25 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   protected setup(): void {
-    this.given.className = partClass(P, "given");
-    this.variantLabel.className = partClass(P, "variant");
-    const form = exerciseForm(P, () => {
-      this.check(true);
+    this.layout({
+      fields: [this.fieldsBox],
+      hints: this.hintList,
+      another: "New numbers",
+      onAnother: () => {
+        this.setValues(
+          {
+            variant: nextSeed(this.seed),
+            a1: NONE,
+            a2: NONE,
+            locked: UNANSWERED,
+            combination: UNANSWERED,
+            deg: 0,
+          },
+          { a1: NO_ANSWER, a2: NO_ANSWER, deg: NO_DEG },
+        );
+      },
+      summary: true,
     });
-    this.fieldsBox.className = "ei-fields";
-    const actions = exerciseActions(P, this.hintList.button, "New numbers", () => {
-      this.setValues(
-        {
-          variant: nextSeed(this.seed),
-          a1: NONE,
-          a2: NONE,
-          locked: UNANSWERED,
-          combination: UNANSWERED,
-          deg: 0,
-        },
-        { a1: NO_ANSWER, a2: NO_ANSWER, deg: NO_DEG },
-      );
-    });
-    form.append(this.fieldsBox, actions);
-
-    this.summary.className = partClass(P, "summary");
-    this.summary.setAttribute("role", "status");
-    this.body.append(this.given, this.variantLabel, form, this.summary, this.hintList.list);
   }
 
   /* ---------------------------------------------------------------- the form */
@@ -134,19 +117,15 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   private choice(attr: Choice["attr"], legendText: string, options: [string, string][]): HTMLFieldSetElement {
-    const group = document.createElement("fieldset");
-    group.className = "ei-choice";
-    const legend = document.createElement("legend");
-    legend.textContent = legendText;
-    group.append(legend);
+    const msg = el("p", { className: messageClass(P, "none"), id: `${this.widgetId}-${attr}-message` });
+    const group = el(
+      "fieldset",
+      { className: "ei-choice", attrs: { "aria-describedby": msg.id } },
+      el("legend", { text: legendText }),
+    );
     const radios: HTMLInputElement[] = [];
-    const msg = document.createElement("p");
-    msg.className = messageClass(P, "none");
-    msg.id = `${this.widgetId}-${attr}-message`;
-    group.setAttribute("aria-describedby", msg.id);
     for (const [value, text] of options) {
-      const label = document.createElement("label");
-      const radio = document.createElement("input");
+      const radio = el("input");
       radio.type = "radio";
       radio.name = `${this.widgetId}-${attr}`;
       radio.value = value;
@@ -155,9 +134,8 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
         this.syncGimbal();
         this.setValues({ [attr]: value });
       });
-      label.append(radio, ` ${text}`);
       radios.push(radio);
-      group.append(label);
+      group.append(el("label", {}, radio, ` ${text}`));
     }
     group.append(msg);
     this.choices.push({ attr, group, radios, message: msg });
@@ -166,7 +144,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
 
   private field(attr: Field["attr"], placeholder: string): HTMLDivElement {
     const f: Field = {
-      ...answerField(P, `${this.widgetId}-${attr}`, () => {
+      ...this.answerField(attr, () => {
         this.storeAnswers();
       }),
       attr,
@@ -207,7 +185,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   private clearVerdicts(): void {
-    for (const f of this.fields) clearVerdict(P, f);
+    for (const f of this.fields) this.clearVerdict(f);
     for (const c of this.choices) {
       c.message.textContent = "";
       c.message.className = messageClass(P, "none");
@@ -258,7 +236,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   /** Checks the answers; `record` (a press of Check) stores the score, a URL restore does not. */
-  private check(record: boolean): void {
+  protected check(record: boolean): void {
     const result = this.result();
     let firstBad: HTMLElement | undefined;
     // A wrong toggle answers another question than the angle: the angle is not judged then.
@@ -267,7 +245,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
       const v = result.fields[f.attr];
       if (!v) continue;
       if (toggleWrong && v.kind !== "syntax") {
-        clearVerdict(P, f);
+        this.clearVerdict(f);
         continue;
       }
       this.showVerdict(f, v);
@@ -281,17 +259,17 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
       c.message.className = messageClass(P, v?.kind === "right" ? "none" : "wrong");
       if (v?.kind === "empty" && !firstBad) firstBad = c.radios[0];
     }
-    if (!result.readable) {
-      this.summary.textContent = "Not checked yet: every answer must be given, in a form I can read.";
-    } else if (result.score === result.max) {
-      this.summary.textContent = result.max === 1 ? "Right." : "All right.";
-    } else {
-      this.summary.textContent = `${result.score} of ${result.max} right. The message under each answer says where to look.`;
-    }
-    if (result.readable && record) {
-      this.recordBest(result.score, result.max);
-      this.storeAnswers();
-    }
+    this.scoreLine(
+      result,
+      record,
+      {
+        unreadable: "Not checked yet: every answer must be given, in a form I can read.",
+        allRight: result.max === 1 ? "Right." : "All right.",
+      },
+      () => {
+        this.storeAnswers();
+      },
+    );
     if (record && firstBad) firstBad.focus();
     this.announce(
       [
@@ -305,7 +283,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   private showVerdict(f: Field, v: Verdict): void {
-    showVerdict(P, f, message(v, this.problem, f.attr), v.kind === "right", v);
+    this.verdict(f, message(v, this.problem, f.attr), v.kind === "right", v);
   }
 
   /* ---------------------------------------------------------------- state */
@@ -320,13 +298,11 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     this.problem = problemFor(kind, seed);
     if (kind !== this.builtKind) this.buildForm(kind);
     this.given.textContent = question(this.problem);
-    this.variantLabel.textContent = seed === 0 ? "The lesson's numbers." : `Variant ${seed}: new numbers.`;
+    this.variantLabel.textContent = this.variantWords(seed);
     this.hintList.clear();
     this.clearVerdicts();
-    for (const f of this.fields) {
-      const text = this.text(f.attr);
-      f.input.value = text === (f.attr === "deg" ? NO_DEG : NO_ANSWER) ? "" : text;
-    }
+    for (const f of this.fields)
+      f.input.value = this.answerText(f.attr, f.attr === "deg" ? NO_DEG : NO_ANSWER);
     for (const c of this.choices) {
       const value = this.text(c.attr);
       for (const r of c.radios) r.checked = r.value === value;

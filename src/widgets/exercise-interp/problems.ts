@@ -9,22 +9,13 @@ import { markleyMean, naiveMean } from "../../math/average";
 import { fromEuler, toEuler } from "../../math/euler";
 import { lerp, nlerp, slerp } from "../../math/interpolate";
 import type { Quat } from "../../math/quat";
-import {
-  dot,
-  fromAxisAngle,
-  fromTo,
-  maxAbsDiff,
-  mul,
-  neg,
-  norm,
-  normalize,
-  quat,
-  scale,
-} from "../../math/quat";
+import { dot, fromTo, maxAbsDiff, neg, norm, normalize, quat, scale } from "../../math/quat";
 import { mulberry32 } from "../../math/random";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { vec3 } from "../../math/vec3";
+import { RAD_PER_DEG } from "../kit/format";
+import { DRAW } from "./draw";
 
 export const KINDS = ["shortest-arc", "gimbal", "short-way", "average"] as const;
 export type Kind = (typeof KINDS)[number];
@@ -43,8 +34,6 @@ export const MARGIN = 1.5 * CEILING;
 export const DISTINCT = 10 * MARGIN;
 /** Degrees: the angles asked for are whole; their mistakes are a degree apart at least. */
 export const DISTINCT_DEGREES = 1;
-
-const RAD = Math.PI / 180;
 
 export interface ShortestArcProblem {
   readonly kind: "shortest-arc";
@@ -93,24 +82,6 @@ export const LESSON_CASES: { readonly [K in Kind]: Extract<Problem, { kind: K }>
   },
 };
 
-/** Rounded to four decimals, as shown; −0 becomes 0 so that it never shows as "−0". */
-export function round4(v: number): number {
-  const r = Math.round(v * 1e4) / 1e4;
-  return r === 0 ? 0 : r;
-}
-
-function round4Quat(q: Quat): Quat {
-  return quat(round4(q.w), round4(q.x), round4(q.y), round4(q.z));
-}
-
-function int(next: () => number, lo: number, hi: number): number {
-  return lo + Math.floor(next() * (hi - lo + 1));
-}
-
-function pick<T>(next: () => number, items: readonly T[]): T {
-  return items[Math.floor(next() * items.length)] ?? (items[0] as T);
-}
-
 /* ---------------------------------------------------------------- the answers */
 
 /** The right answers of a problem, from src/math. */
@@ -128,13 +99,15 @@ export interface GimbalAnswer {
 }
 
 export function gimbalAnswer(p: GimbalProblem): GimbalAnswer {
-  const reading = toEuler(fromEuler({ yaw: p.yaw * RAD, pitch: p.pitch * RAD, roll: p.roll * RAD }));
-  if (!reading.locked) return { locked: false, value: 90 - Math.abs(reading.pitch / RAD) };
+  const reading = toEuler(
+    fromEuler({ yaw: p.yaw * RAD_PER_DEG, pitch: p.pitch * RAD_PER_DEG, roll: p.roll * RAD_PER_DEG }),
+  );
+  if (!reading.locked) return { locked: false, value: 90 - Math.abs(reading.pitch / RAD_PER_DEG) };
   // toEuler puts all of the one angle left in yaw (roll = 0): that is the combination.
   return {
     locked: true,
     combination: reading.pitch > 0 ? "difference" : "sum",
-    value: reading.yaw / RAD,
+    value: reading.yaw / RAD_PER_DEG,
   };
 }
 
@@ -174,58 +147,6 @@ export function alignedMean(p: AverageProblem): Quat {
       quat(0, 0, 0, 0),
     ),
   );
-}
-
-/* ---------------------------------------------------------------- drawing */
-
-function drawShortestArc(next: () => number): ShortestArcProblem {
-  const v = (): Vec3 => vec3(int(next, -2, 2), int(next, -2, 2), int(next, -2, 2));
-  return { kind: "shortest-arc", a: v(), b: v() };
-}
-
-const LOCK_PITCHES = [90, -90, 90, -90, 89, -89, 88, -88, 60, -45];
-
-function drawGimbal(next: () => number): GimbalProblem {
-  // Multiples of 5° in (−180, 180): easy to add and subtract in one's head.
-  const angle = (): number => 5 * int(next, -35, 35);
-  return { kind: "gimbal", yaw: angle(), pitch: pick(next, LOCK_PITCHES), roll: angle() };
-}
-
-const AXES: readonly Vec3[] = [
-  vec3(1, 0, 0),
-  vec3(0, 1, 0),
-  vec3(0, 0, 1),
-  vec3(1, 1, 0),
-  vec3(0, 1, 1),
-  vec3(1, 0, 1),
-  vec3(1, 1, 1),
-  vec3(1, -1, 1),
-];
-const TS = [0.25, 0.5, 0.75, 1 / 3, 2 / 3];
-
-function drawShortWay(next: () => number): ShortWayProblem {
-  const turn = (): Quat => fromAxisAngle(pick(next, AXES), 30 * int(next, 1, 11) * RAD);
-  let p = turn();
-  let q = mul(p, turn());
-  // Half the variants have p·q < 0, where the short way needs −q; written with either sign.
-  if (next() < 0.5) p = neg(p);
-  if (next() < 0.5) q = neg(q);
-  return { kind: "short-way", p: round4Quat(p), q: round4Quat(q), t: pick(next, TS) };
-}
-
-function drawAverage(next: () => number): AverageProblem {
-  const centre = fromAxisAngle(pick(next, AXES), 30 * int(next, 0, 11) * RAD);
-  const member = (): Quat =>
-    mul(centre, fromAxisAngle(vec3(next() - 0.5, next() - 0.5, next() - 0.5), 0.15 + 0.25 * next()));
-  // Mixed signs, as a sensor or a file would give them: at least one of each.
-  const signs = pick(next, [
-    [1, -1, 1],
-    [-1, 1, 1],
-    [1, 1, -1],
-    [-1, -1, 1],
-  ]);
-  const qs = [member(), member(), member()].map((q, n) => round4Quat(signs[n] === 1 ? q : neg(q)));
-  return { kind: "average", qs: qs as unknown as readonly [Quat, Quat, Quat] };
 }
 
 /* ---------------------------------------------------------------- mistakes */
@@ -412,13 +333,6 @@ export function angleDistance(a: number, b: number): number {
   const d = Math.abs(((((a - b) % 360) + 540) % 360) - 180);
   return d;
 }
-
-const DRAW: { readonly [K in Kind]: (next: () => number) => Extract<Problem, { kind: K }> } = {
-  "shortest-arc": drawShortestArc,
-  gimbal: drawGimbal,
-  "short-way": drawShortWay,
-  average: drawAverage,
-};
 
 /** Draws are retried until the problem is usable; this many always suffice in practice (a test sweeps every seed). */
 const MAX_DRAWS = 500;

@@ -10,6 +10,7 @@ import type { TypedNumber } from "../../math/answer";
 import { CEILING, compare, readQuat, roundsFrom, values } from "../../math/answer";
 import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
+import type { CommonVerdict } from "../exercise-kit";
 import { mul, neg, quat, sub } from "../../math/quat";
 
 /*
@@ -126,16 +127,7 @@ function firstWrong(answer: readonly TypedNumber[], expected: Quat): Component |
 export type Which = "pq" | "qp";
 
 export type Verdict =
-  | { readonly kind: "empty" }
-  | { readonly kind: "syntax"; readonly message: string; readonly start: number; readonly end: number }
-  | { readonly kind: "correct" }
-  /** Right to the decimals typed, but too few of them: "right to 2 decimals: give 3". */
-  | {
-      readonly kind: "coarse";
-      readonly decimals: number;
-      readonly typed: number;
-      readonly cutOff: boolean;
-    }
+  | CommonVerdict
   /** The other product: the order of the factors was reversed. */
   | { readonly kind: "swapped" }
   /** Every component has the wrong sign. */

@@ -15,26 +15,19 @@ import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
-import {
-  ExerciseElement,
-  answerField,
-  clearVerdict,
-  exerciseActions,
-  exerciseForm,
-  partClass,
-  showVerdict,
-} from "../exercise-kit";
+import { ExerciseElement } from "../exercise-kit";
+import { el } from "../kit/dom";
 import { WIDGETS } from "../../core/schema";
 import type { Check, Which } from "./checker";
 import { checkExercise } from "./checker";
-import { feedback, productName, showTuple, solve, withExact } from "./solution";
+import { feedback } from "./feedback";
+import { productName, showTuple, solve, withExact } from "./solution";
 import type { Problem } from "./variants";
 import { MAX_VARIANT, nextSeed, variant } from "./variants";
 
 /** The answers' attribute value that means "nothing typed": 0 is never a product of two unit quaternions. */
 const NO_ANSWER = WIDGETS["exercise-product"].attributes.a1.default;
 const NONE = quat(0, 0, 0, 0);
-const P = "ep";
 
 interface Field extends AnswerField {
   readonly which: Which;
@@ -42,20 +35,13 @@ interface Field extends AnswerField {
 }
 
 class ExerciseProduct extends ExerciseElement<"exercise-product"> {
-  private readonly given = document.createElement("p");
-  private readonly variantLabel = document.createElement("p");
   private readonly fields: Field[] = [];
-  private readonly summary = document.createElement("p");
   private readonly hintList = this.hintsFor({
-    prefix: P,
     solutionLabel: "Show the worked solution",
     steps: () => solve(this.problem).steps,
     item: (step, li, prerendered) => {
-      const title = document.createElement("strong");
-      title.textContent = step.title;
-      const math = document.createElement("div");
-      math.className = "ep-tex";
-      li.append(title, math);
+      const math = el("div", { className: "ep-tex" });
+      li.append(el("strong", { text: step.title }), math);
       // The lesson's own pair was typeset by the build: then KaTeX is not even loaded.
       if (prerendered) math.append(prerendered);
       void (prerendered ? Promise.resolve() : renderTex(math, step.tex, true, step.text)).then(() => {
@@ -73,7 +59,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   private problem: Problem = { q1: { w: 1, x: 0, y: 0, z: 0 }, q2: { w: 1, x: 0, y: 0, z: 0 } };
 
   constructor() {
-    super("exercise-product");
+    super("exercise-product", "ep");
   }
 
   /** 0 is the lesson's own q1 and q2. */
@@ -97,18 +83,12 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   }
 
   protected setup(): void {
-    this.given.className = partClass(P, "given");
-    this.variantLabel.className = partClass(P, "variant");
-
-    const form = exerciseForm(P, () => {
-      this.check(true);
-    });
     for (const [which, attr] of [
       ["pq", "a1"],
       ["qp", "a2"],
     ] as const) {
       const f: Field = {
-        ...answerField(P, `${this.widgetId}-${attr}`, () => {
+        ...this.answerField(attr, () => {
           this.storeAnswers();
         }),
         which,
@@ -117,17 +97,16 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
       f.label.textContent = `${productName(which).text} =`;
       f.input.placeholder = "w + xi + yj + zk, or (w, x, y, z)";
       this.fields.push(f);
-      form.append(f.wrap);
     }
-    form.append(
-      exerciseActions(P, this.hintList.button, "Try another", () => {
+    this.layout({
+      fields: this.fields.map((f) => f.wrap),
+      hints: this.hintList,
+      another: "Try another",
+      onAnother: () => {
         this.tryAnother();
-      }),
-    );
-
-    this.summary.className = partClass(P, "summary");
-    this.summary.setAttribute("role", "status");
-    this.body.append(this.given, this.variantLabel, form, this.summary, this.hintList.list);
+      },
+      summary: true,
+    });
   }
 
   /** The answers that parse go in the URL (a typo is kept on screen, never in a link). */
@@ -152,7 +131,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   }
 
   /** Checks both answers; `record` (a press of Check) stores the score, a URL restore does not. */
-  private check(record: boolean): void {
+  protected check(record: boolean): void {
     const [pqField, qpField] = this.fields;
     if (!pqField || !qpField) return;
     const result = checkExercise(this.problem.q1, this.problem.q2, pqField.input.value, qpField.input.value);
@@ -160,17 +139,17 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     this.showVerdict(qpField, result.qp);
     const readable = [result.pq, result.qp].every((c) => c.value !== undefined);
     const firstBad = [pqField, qpField].find((f) => f.input.getAttribute("aria-invalid") === "true");
-    if (!readable) {
-      this.summary.textContent = "Not checked yet: both answers must be quaternions I can read.";
-    } else if (result.score === result.max) {
-      this.summary.textContent = "Both products are right.";
-    } else {
-      this.summary.textContent = `${result.score} of ${result.max} right. The message under each answer says where to look.`;
-    }
-    if (readable && record) {
-      this.recordBest(result.score, result.max);
-      this.storeAnswers();
-    }
+    this.scoreLine(
+      { readable, score: result.score, max: result.max },
+      record,
+      {
+        unreadable: "Not checked yet: both answers must be quaternions I can read.",
+        allRight: "Both products are right.",
+      },
+      () => {
+        this.storeAnswers();
+      },
+    );
     if (record && firstBad) {
       firstBad.input.focus();
       const span = this.spans.get(firstBad);
@@ -185,7 +164,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
 
   private showVerdict(f: Field, c: Check): void {
     const v = c.verdict;
-    const span = showVerdict(P, f, feedback(v, f.which, this.problem), v.kind === "correct", v);
+    const span = this.verdict(f, feedback(v, f.which, this.problem), v.kind === "correct", v);
     if (span) this.spans.set(f, span);
     else this.spans.delete(f);
   }
@@ -213,9 +192,8 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     this.hintList.clear();
     this.summary.textContent = "";
     for (const f of this.fields) {
-      clearVerdict(P, f);
-      const text = this.text(f.attr);
-      f.input.value = text === NO_ANSWER ? "" : text;
+      this.clearVerdict(f);
+      f.input.value = this.answerText(f.attr, NO_ANSWER);
     }
     // Answers restored from a link are checked again, so the page shows what its sender saw.
     if (!fresh && this.fields.every((f) => f.input.value !== "")) this.check(false);

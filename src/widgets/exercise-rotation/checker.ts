@@ -22,11 +22,13 @@ import {
 } from "../../math/answer";
 import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
+import type { CommonVerdict } from "../exercise-kit";
 import { conj, fromAxisAngle, mul, pure, quat, rotate, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import { cross, length } from "../../math/vec3";
 import type { AxisAngleProblem, ComplexRotate, Compose, Cross, Problem, Turn } from "./problems";
-import { AXES, DEG } from "./problems";
+import { RAD_PER_DEG } from "../kit/format";
+import { AXES } from "./problems";
 
 /*
  * Whether a typed answer is a value is src/math/answer.ts's to say, as for every checked
@@ -86,20 +88,20 @@ const ofQuat = (q: Quat): Answer => [q.w, q.x, q.y, q.z];
 const ofVec = (v: Vec3): Answer => [v.x, v.y, v.z];
 
 export function turnQuat(t: Turn): Quat {
-  return fromAxisAngle(AXES[t.axis], t.degrees * DEG);
+  return fromAxisAngle(AXES[t.axis], t.degrees * RAD_PER_DEG);
 }
 
 /** The rotation the problem is about: e^{iθ} as a complex number, or the quaternion q (q2q1 for compose). */
 export function rotationOf(p: AxisAngleProblem | Compose): Quat {
   return p.kind === "axis-angle"
-    ? fromAxisAngle(p.axis, p.degrees * DEG)
+    ? fromAxisAngle(p.axis, p.degrees * RAD_PER_DEG)
     : mul(turnQuat(p.q2), turnQuat(p.q1));
 }
 
 export function rightAnswer(p: Problem): Answer {
   switch (p.kind) {
     case "complex-rotate":
-      return ofComplex(cmul(complex(p.re, p.im), expi(p.degrees * DEG)));
+      return ofComplex(cmul(complex(p.re, p.im), expi(p.degrees * RAD_PER_DEG)));
     case "axis-angle":
       return ofQuat(rotationOf(p));
     case "compose":
@@ -123,12 +125,12 @@ function crossMistakes(p: Cross): Candidate[] {
 
 function complexMistakes(p: ComplexRotate): Candidate[] {
   const z = complex(p.re, p.im);
-  const right = cmul(z, expi(p.degrees * DEG));
+  const right = cmul(z, expi(p.degrees * RAD_PER_DEG));
   return [
-    { mistake: "wrong-way", value: ofComplex(cmul(z, expi(-p.degrees * DEG))) },
+    { mistake: "wrong-way", value: ofComplex(cmul(z, expi(-p.degrees * RAD_PER_DEG))) },
     // The degrees fed to cos and sin as if they were radians: a calculator in the wrong mode.
     { mistake: "wrong-unit", value: ofComplex(cmul(z, expi(p.degrees))) },
-    { mistake: "added", value: ofComplex(add(z, expi(p.degrees * DEG))) },
+    { mistake: "added", value: ofComplex(add(z, expi(p.degrees * RAD_PER_DEG))) },
     { mistake: "swapped-parts", value: [right.im, right.re] },
   ];
 }
@@ -138,7 +140,7 @@ function axisAngleMistakes(p: AxisAngleProblem): Candidate[] {
   const r = length(p.axis);
   return [
     // fromAxisAngle halves its angle: twice θ gives (cos θ, sin θ · r̂), the full angle.
-    { mistake: "full-angle", value: ofQuat(fromAxisAngle(p.axis, 2 * p.degrees * DEG)) },
+    { mistake: "full-angle", value: ofQuat(fromAxisAngle(p.axis, 2 * p.degrees * RAD_PER_DEG)) },
     { mistake: "unnormalized", value: [q.w, q.x * r, q.y * r, q.z * r] },
     // (x, y, z, w) typed where (w, x, y, z) is read.
     { mistake: "xyzw", value: [q.x, q.y, q.z, q.w] },
@@ -236,17 +238,9 @@ export function distinct(p: Problem): boolean {
   );
 }
 
+/** "coarse" includes −q: right to the decimals typed, but too few of them. */
 export type Verdict =
-  | { readonly kind: "empty" }
-  | { readonly kind: "syntax"; readonly message: string; readonly start: number; readonly end: number }
-  | { readonly kind: "correct" }
-  /** Right (or −q) to the decimals typed, but too few of them: "right to 2 decimals: give 3". */
-  | {
-      readonly kind: "coarse";
-      readonly decimals: number;
-      readonly typed: number;
-      readonly cutOff: boolean;
-    }
+  | CommonVerdict
   /** −q: the same rotation as q, so right, with a note (lesson 3, "q and −q"). */
   | { readonly kind: "negated" }
   | { readonly kind: "mistake"; readonly mistake: Mistake }
@@ -268,16 +262,15 @@ export interface Check {
 
 /** The typed text as an answer of the problem's kind, with its precision; throws parse.ts's errors, with their positions. */
 export function readAnswer(p: Problem, text: string): TypedNumber[] {
-  switch (p.kind) {
-    case "complex-rotate":
-      return readComplex(text);
-    case "axis-angle":
-      return readQuat(text);
-    case "compose":
-    case "cross":
-      return readVec3(text);
-  }
+  return READERS[p.kind](text);
 }
+
+const READERS: Readonly<Record<Problem["kind"], (text: string) => TypedNumber[]>> = {
+  "complex-rotate": readComplex,
+  "axis-angle": readQuat,
+  compose: readVec3,
+  cross: readVec3,
+};
 
 /** The typed text as an answer of the problem's kind; throws parse.ts's errors, with their positions. */
 export function parseAnswer(p: Problem, text: string): Answer {

@@ -13,16 +13,8 @@ import "../exercise.css";
 import "./exercise-rotation.css";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
-import {
-  ExerciseElement,
-  answerField,
-  clearVerdict,
-  exerciseActions,
-  exerciseForm,
-  partClass,
-  texStep,
-  showVerdict,
-} from "../exercise-kit";
+import { texStep } from "../exercise-hints";
+import { ExerciseElement } from "../exercise-kit";
 import type { AttrValue } from "../../core/schema";
 import { WIDGETS } from "../../core/schema";
 import type { Verdict } from "./checker";
@@ -35,15 +27,11 @@ const SPEC = WIDGETS["exercise-rotation"].attributes;
 /** The answer attributes' "nothing typed" values: 0 is never a rotated point or a rotation quaternion, (0, 0, 0) never a rotated non-zero p, nor a × b here (a and b are never parallel: b × a would be no mistake). */
 const NO_ANSWER = SPEC.answer.default;
 const NO_VECTOR = SPEC.vector.default;
-const P = "er";
 
 class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
-  private readonly given = document.createElement("p");
-  private readonly variantLabel = document.createElement("p");
   /** Built in setup(): its id comes from the widget's id, which a constructor cannot read yet. */
   private answer!: AnswerField;
   private readonly hintList = this.hintsFor({
-    prefix: P,
     solutionLabel: "Show the worked solution",
     steps: () => steps(this.problem),
     item: texStep,
@@ -52,7 +40,7 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   private problem: Problem = LESSON_PROBLEMS["complex-rotate"];
 
   constructor() {
-    super("exercise-rotation");
+    super("exercise-rotation", "er");
   }
 
   private get kind(): Kind {
@@ -70,24 +58,20 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   }
 
   protected setup(): void {
-    this.given.className = partClass(P, "given");
-    this.variantLabel.className = partClass(P, "variant");
-
-    const form = exerciseForm(P, () => {
-      this.check(true);
-    });
-    this.answer = answerField(P, `${this.widgetId}-answer`, () => {
+    this.answer = this.answerField("answer", () => {
       this.storeAnswer();
     });
     // A phone's keyboard would capitalise the first letter, an i or a j here.
     this.answer.input.setAttribute("autocapitalize", "off");
-    form.append(
-      this.answer.wrap,
-      exerciseActions(P, this.hintList.button, "New numbers", () => {
+    this.layout({
+      fields: [this.answer.wrap],
+      hints: this.hintList,
+      another: "New numbers",
+      onAnother: () => {
         this.newNumbers();
-      }),
-    );
-    this.body.append(this.given, this.variantLabel, form, this.hintList.list);
+      },
+      summary: false,
+    });
   }
 
   /** An answer that parses goes in the URL; a typo stays on screen, never in a link. */
@@ -116,7 +100,7 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   }
 
   /** Checks the answer; `record` (a press of Check) stores the score, a restore from a link does not. */
-  private check(record: boolean): void {
+  protected check(record: boolean): void {
     const result = check(this.problem, this.answer.input.value);
     this.showVerdict(result.verdict);
     const readable = result.value !== undefined;
@@ -136,7 +120,7 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   }
 
   private showVerdict(v: Verdict): void {
-    showVerdict(P, this.answer, feedback(this.problem, v), v.kind === "correct" || v.kind === "negated", v);
+    this.verdict(this.answer, feedback(this.problem, v), v.kind === "correct" || v.kind === "negated", v);
   }
 
   private newNumbers(): void {
@@ -157,11 +141,11 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
     this.problem = seed === 0 ? LESSON_PROBLEMS[kind] : variant(kind, seed, distinct);
     this.dataset.kind = kind;
     this.given.textContent = question(this.problem);
-    this.variantLabel.textContent = seed === 0 ? "The lesson's numbers." : `Variant ${seed}: new numbers.`;
+    this.variantLabel.textContent = this.variantWords(seed);
     this.answer.label.textContent = answerLabel(this.problem);
     this.answer.input.placeholder = placeholder(this.problem);
     this.hintList.clear();
-    clearVerdict(P, this.answer);
+    this.clearVerdict(this.answer);
     const text = this.text(this.answerAttr);
     this.answer.input.value = text === NO_ANSWER || text === NO_VECTOR ? "" : text;
     // An answer restored from a link is checked again, so the page shows what its sender saw.

@@ -79,10 +79,12 @@ export const LESSON_PROBLEMS: Readonly<Record<Kind, Problem>> = {
   cross: { kind: "cross", a: vec3(1, 2, 0), b: vec3(0, 1, 3) },
 };
 
-export const DEG = Math.PI / 180;
-
 function pick<T>(next: () => number, items: readonly T[]): T {
   return items[Math.floor(next() * items.length)] ?? (items[0] as T);
+}
+
+function vec3s(rows: readonly (readonly [number, number, number])[]): Vec3[] {
+  return rows.map(([x, y, z]) => vec3(x, y, z));
 }
 
 /**
@@ -98,35 +100,24 @@ const SMALL = [-3, -2, -1, 1, 2, 3];
  */
 const QUAT_ANGLES = [60, 90, 120, 240, 270, 300];
 /** Axes with integer components whose normalization is exact: lengths 1, √2, √3, 2, 3 and 5. */
-const QUAT_AXES: readonly Vec3[] = [
-  vec3(1, 0, 0),
-  vec3(0, 1, 0),
-  vec3(0, 0, 1),
-  vec3(1, 1, 0),
-  vec3(1, 0, 1),
-  vec3(0, 1, 1),
-  vec3(1, 1, 1),
-  vec3(0, 0, 2),
-  vec3(2, 0, 0),
-  vec3(1, 2, 2),
-  vec3(2, 1, 2),
-  vec3(2, 2, 1),
-  vec3(0, 3, 4),
-  vec3(3, 0, 4),
-];
+// A table, a row per length, the order the seeds pick from.
+// prettier-ignore
+const QUAT_AXES: readonly Vec3[] = vec3s([
+  [1, 0, 0], [0, 1, 0], [0, 0, 1],
+  [1, 1, 0], [1, 0, 1], [0, 1, 1],
+  [1, 1, 1],
+  [0, 0, 2], [2, 0, 0],
+  [1, 2, 2], [2, 1, 2], [2, 2, 1],
+  [0, 3, 4], [3, 0, 4],
+]);
 
 const TURN_ANGLES = [90, -90, 180];
-const POINTS: readonly Vec3[] = [
-  vec3(1, 0, 0),
-  vec3(0, 1, 0),
-  vec3(0, 0, 1),
-  vec3(1, 2, 0),
-  vec3(0, 1, 2),
-  vec3(2, 0, 1),
-  vec3(1, 1, 0),
-  vec3(1, 0, 2),
-  vec3(0, 2, 1),
-];
+// prettier-ignore
+const POINTS: readonly Vec3[] = vec3s([
+  [1, 0, 0], [0, 1, 0], [0, 0, 1],
+  [1, 2, 0], [0, 1, 2], [2, 0, 1],
+  [1, 1, 0], [1, 0, 2], [0, 2, 1],
+]);
 
 function withSigns(next: () => number, v: Vec3): Vec3 {
   const s = (): number => (next() < 0.5 ? -1 : 1);

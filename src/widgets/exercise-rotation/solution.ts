@@ -5,71 +5,23 @@
  * problem has round numbers; a test checks each exact value against the checker's doubles.
  */
 import type { Exact, ExactQuat } from "../../math/exact";
-import {
-  E0,
-  E1,
-  eAdd,
-  eDiv,
-  eMul,
-  eNeg,
-  eQuat,
-  eSub,
-  eToTex,
-  eToText,
-  eqMul,
-  eqToTex,
-  eqToText,
-  rational,
-  sqrtOf,
-} from "../../math/exact";
+import { E0, eNeg, eQuat, eToTex, eToText, eqToTex, eqToText, rational } from "../../math/exact";
 import { coarseText } from "../../math/answer";
-import { showNumber } from "../quat-calculator/readout";
+import { showAngle, showSurd } from "../kit/format";
+import {
+  cosOf,
+  exactAxisAngle,
+  exactComplexAnswer,
+  exactComposite,
+  exactTurn,
+  sinOf,
+  unitAxis,
+} from "./exact";
 import type { Mistake, Verdict } from "./checker";
 import { rightAnswer, rotationOf, turnQuat } from "./checker";
 import type { AxisAngleProblem, ComplexRotate, Compose, Cross, Problem, Turn } from "./problems";
 import { rotate } from "../../math/quat";
 import { cross, dot } from "../../math/vec3";
-
-/* ---------------------------------------------------------------- exact values */
-
-const HALF = rational(1, 2);
-/** cos of 0°, 30°, 45°, 60°, 90°: the table every exact value here is built from. */
-const FIRST_QUADRANT: Readonly<Record<number, Exact>> = {
-  0: E1,
-  30: eMul(sqrtOf(3), HALF),
-  45: eMul(sqrtOf(2), HALF),
-  60: HALF,
-  90: E0,
-};
-
-/** cos d for d a multiple of 30° or 45° (any sign); undefined for other angles. */
-export function exactCos(degrees: number): Exact | undefined {
-  const d = ((degrees % 360) + 360) % 360;
-  const fold = (a: number): Exact | undefined => FIRST_QUADRANT[a];
-  if (d <= 90) return fold(d);
-  if (d <= 180) {
-    const c = fold(180 - d);
-    return c && eNeg(c);
-  }
-  if (d <= 270) {
-    const c = fold(d - 180);
-    return c && eNeg(c);
-  }
-  return fold(360 - d);
-}
-
-export function exactSin(degrees: number): Exact | undefined {
-  return exactCos(90 - degrees);
-}
-
-function must<T>(v: T | undefined): T {
-  // The problems use only multiples of 30° and 45° (problems.ts): a test sweeps them all.
-  if (v === undefined) throw new RangeError("an angle without an exact cosine");
-  return v;
-}
-
-const cosOf = (d: number): Exact => must(exactCos(d));
-const sinOf = (d: number): Exact => must(exactSin(d));
 
 function complexText(re: Exact, im: Exact): string {
   return eqToText(eQuat(re, im, E0, E0));
@@ -89,47 +41,7 @@ export function givenComplex(p: ComplexRotate): string {
 }
 
 export function showVec(v: { readonly x: number; readonly y: number; readonly z: number }): string {
-  return `(${[v.x, v.y, v.z].map((c) => showNumber(c).text).join(", ")})`;
-}
-
-function showDegrees(d: number): string {
-  return `${d < 0 ? "−" : ""}${Math.abs(d)}°`;
-}
-
-/** The exact product z·e^{iθ}, part by part. */
-export function exactComplexAnswer(p: ComplexRotate): { re: Exact; im: Exact } {
-  const c = cosOf(p.degrees);
-  const s = sinOf(p.degrees);
-  const a = rational(p.re);
-  const b = rational(p.im);
-  return { re: eSub(eMul(a, c), eMul(b, s)), im: eAdd(eMul(a, s), eMul(b, c)) };
-}
-
-/** |r|² for the integer axis, and r̂ = r/|r| exactly. */
-function unitAxis(p: AxisAngleProblem): { lengthSq: number; length: Exact; unit: [Exact, Exact, Exact] } {
-  const { x, y, z } = p.axis;
-  const lengthSq = x * x + y * y + z * z;
-  const length = sqrtOf(lengthSq);
-  const over = (v: number): Exact => must(eDiv(rational(v), length));
-  return { lengthSq, length, unit: [over(x), over(y), over(z)] };
-}
-
-export function exactAxisAngle(p: AxisAngleProblem): ExactQuat {
-  const half = p.degrees / 2;
-  const s = sinOf(half);
-  const [x, y, z] = unitAxis(p).unit;
-  return eQuat(cosOf(half), eMul(s, x), eMul(s, y), eMul(s, z));
-}
-
-export function exactTurn(t: Turn): ExactQuat {
-  const c = cosOf(t.degrees / 2);
-  const s = sinOf(t.degrees / 2);
-  return eQuat(c, t.axis === "x" ? s : E0, t.axis === "y" ? s : E0, t.axis === "z" ? s : E0);
-}
-
-/** q2q1, exactly. */
-export function exactComposite(p: Compose): ExactQuat {
-  return eqMul(exactTurn(p.q2), exactTurn(p.q1));
+  return `(${[v.x, v.y, v.z].map((c) => showSurd(c).text).join(", ")})`;
 }
 
 /** The right answer as the student could type it. */
@@ -154,7 +66,7 @@ function axisText(v: { readonly x: number; readonly y: number; readonly z: numbe
 }
 
 function turnText(t: Turn): string {
-  return `${showDegrees(t.degrees)} about the ${t.axis} axis`;
+  return `${showAngle(t.degrees)} about the ${t.axis} axis`;
 }
 
 /* ---------------------------------------------------------------- the question */
@@ -171,9 +83,9 @@ export function question(p: Problem): string {
 function questionText(p: Problem): string {
   switch (p.kind) {
     case "complex-rotate":
-      return `Rotate the point z = ${givenComplex(p)} by θ = ${showDegrees(p.degrees)} about 0. Type the result as a complex number a + bi.`;
+      return `Rotate the point z = ${givenComplex(p)} by θ = ${showAngle(p.degrees)} about 0. Type the result as a complex number a + bi.`;
     case "axis-angle":
-      return `Build the unit quaternion q for a rotation by θ = ${showDegrees(p.degrees)} about the axis r = ${axisText(p.axis)}. Type q = (w, x, y, z), w first, or w + xi + yj + zk.`;
+      return `Build the unit quaternion q for a rotation by θ = ${showAngle(p.degrees)} about the axis r = ${axisText(p.axis)}. Type q = (w, x, y, z), w first, or w + xi + yj + zk.`;
     case "compose":
       return `q1 is the rotation by ${turnText(p.q1)}, q2 the rotation by ${turnText(p.q2)}. Where does the composite q2q1 send p = ${showVec(p.p)}? Type the vector (x, y, z).`;
     case "cross":
@@ -182,29 +94,26 @@ function questionText(p: Problem): string {
 }
 
 /** The placeholder of the answer field: the form, never a value. */
+const PLACEHOLDERS: Readonly<Record<Problem["kind"], string>> = {
+  "complex-rotate": "a + bi, e.g. √3/2 + 1/2 i",
+  "axis-angle": "(w, x, y, z) or w + xi + yj + zk",
+  compose: "(x, y, z)",
+  cross: "(x, y, z)",
+};
+
 export function placeholder(p: Problem): string {
-  switch (p.kind) {
-    case "complex-rotate":
-      return "a + bi, e.g. √3/2 + 1/2 i";
-    case "axis-angle":
-      return "(w, x, y, z) or w + xi + yj + zk";
-    case "compose":
-    case "cross":
-      return "(x, y, z)";
-  }
+  return PLACEHOLDERS[p.kind];
 }
 
+const ANSWER_LABELS: Readonly<Record<Problem["kind"], string>> = {
+  "complex-rotate": "z′ =",
+  "axis-angle": "q =",
+  compose: "p′ =",
+  cross: "a × b =",
+};
+
 export function answerLabel(p: Problem): string {
-  switch (p.kind) {
-    case "complex-rotate":
-      return "z′ =";
-    case "axis-angle":
-      return "q =";
-    case "compose":
-      return "p′ =";
-    case "cross":
-      return "a × b =";
-  }
+  return ANSWER_LABELS[p.kind];
 }
 
 /* ---------------------------------------------------------------- feedback */
@@ -217,7 +126,7 @@ const PART_NAMES: Readonly<Record<Problem["kind"], readonly string[]>> = {
 };
 
 function fixed(v: number): string {
-  return showNumber(Number(v.toFixed(3))).text;
+  return showSurd(Number(v.toFixed(3))).text;
 }
 
 /** The feedback on one answer, in words: right, or which mistake it looks like and what to do. */
@@ -333,7 +242,7 @@ function qTupleTex(q: ExactQuat): string {
 }
 
 function vecTex(v: { readonly x: number; readonly y: number; readonly z: number }): string {
-  return `\\left(${[v.x, v.y, v.z].map((c) => showNumber(c).tex).join(",\\ ")}\\right)`;
+  return `\\left(${[v.x, v.y, v.z].map((c) => showSurd(c).tex).join(",\\ ")}\\right)`;
 }
 
 function degreesTex(d: number): string {
@@ -347,7 +256,7 @@ function turnTex(t: Turn): string {
 function complexSteps(p: ComplexRotate): Step[] {
   const c = cosOf(p.degrees);
   const s = sinOf(p.degrees);
-  const d = showDegrees(p.degrees);
+  const d = showAngle(p.degrees);
   const dt = degreesTex(p.degrees);
   const { re, im } = exactComplexAnswer(p);
   const approx = `${fixed(rightAnswer(p)[0] ?? 0)} + ${fixed(rightAnswer(p)[1] ?? 0)}i`.replace(
@@ -397,7 +306,7 @@ function axisAngleSteps(p: AxisAngleProblem): Step[] {
     lengthSq === 1
       ? `The axis $r = ${vecTex(p.axis)}$ already has length 1: $\\hat r = r$.`
       : `Normalize the axis: $|r| = ${lengthTex(lengthSq, length)}$, so $\\hat r = r/|r| = ${tupleTex(unit)}$.`;
-  const h = showDegrees(half);
+  const h = showAngle(half);
   const ht = degreesTex(half);
   return [
     { title: "The unit axis", text: normalize, tex: normalizeTex },

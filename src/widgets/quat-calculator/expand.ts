@@ -8,7 +8,7 @@ import type { Exact, ExactQuat } from "../../math/exact";
 import { E0, eAdd, eIsNegative, eIsZero, eMul, eNeg, eQuat, eqToTex, eToTex } from "../../math/exact";
 import type { Quat } from "../../math/quat";
 import { mul, quat } from "../../math/quat";
-import { showNumber, showQuat } from "./readout";
+import { showQuatSum, showSurd } from "../kit/format";
 
 export const UNITS = ["1", "i", "j", "k"] as const;
 export type Unit = (typeof UNITS)[number];
@@ -53,10 +53,10 @@ export const DOUBLES: Numbers<number> = {
   mul: (a, b) => a * b,
   neg: (a) => -a,
   // The display's own zero: rounding noise such as 1e-17 is not a term worth writing.
-  isZero: (a) => showNumber(a).text === "0",
+  isZero: (a) => showSurd(a).text === "0",
   isNegative: (a) => a < 0,
   isSum: () => false,
-  tex: (a) => showNumber(a).tex,
+  tex: (a) => showSurd(a).tex,
 };
 
 export const EXACT: Numbers<Exact> = {
@@ -251,5 +251,5 @@ export function productSteps(p: Quat, q: Quat, exact?: { p: ExactQuat; q: ExactQ
   }
   const e = expand(DOUBLES, components(p), components(q));
   const [w, x, y, z] = e.collected;
-  return expansionTex(DOUBLES, e, showQuat(p).tex, showQuat(q).tex, showQuat(quat(w, x, y, z)).tex);
+  return expansionTex(DOUBLES, e, showQuatSum(p).tex, showQuatSum(q).tex, showQuatSum(quat(w, x, y, z)).tex);
 }

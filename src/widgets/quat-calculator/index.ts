@@ -14,7 +14,8 @@ import { errorSpan, parseQuat, parseQuatExact } from "../../math/parse";
 import { renderTex } from "../../core/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
 import { productSteps } from "./expand";
-import { OPS, exactOperands, isOp, readout, results, showQuat, staleText } from "./readout";
+import { showQuatSum } from "../kit/format";
+import { OPS, exactOperands, isOp, readout, results, staleText } from "./readout";
 import type { ExactOperands, Op } from "./readout";
 
 interface Field {
@@ -137,7 +138,7 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
     } catch {
       // The state's text always parses; the double below is the fallback regardless.
     }
-    return showQuat(this.state[name]).text;
+    return showQuatSum(this.state[name]).text;
   }
 
   private showStale(): void {

@@ -23,6 +23,8 @@ import {
 import { parseQuatExact } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { add, conj, inverse, mul, norm } from "../../math/quat";
+import type { Shown } from "../kit/format";
+import { showQuatSum, showSurd } from "../kit/format";
 
 /** The operands in exact form, when both have one. */
 export interface ExactOperands {
@@ -54,65 +56,6 @@ export function showExactQuat(q: ExactQuat): Shown {
   return { text: eqToText(q), tex: eqToTex(q) };
 }
 
-/** Below this a component is shown as 0: rounding noise of the products, not a value. */
-const SHOW_AS_ZERO = 5e-13;
-/** How close a component must be to √2/2 or √3/2 to be written that way (double rounding is ~1e-16). */
-const EXACT_MATCH = 1e-12;
-
-export interface Shown {
-  readonly text: string;
-  readonly tex: string;
-}
-
-const NAMED: readonly { value: number; text: string; tex: string }[] = [
-  { value: Math.SQRT2, text: "√2", tex: "\\sqrt{2}" },
-  { value: Math.SQRT1_2, text: "√2/2", tex: "\\tfrac{\\sqrt{2}}{2}" },
-  { value: Math.sqrt(3) / 2, text: "√3/2", tex: "\\tfrac{\\sqrt{3}}{2}" },
-];
-
-function magnitude(v: number): Shown {
-  const named = NAMED.find((n) => Math.abs(v - n.value) < EXACT_MATCH);
-  if (named) return { text: named.text, tex: named.tex };
-  const s = String(Number(v.toFixed(4)));
-  return { text: s, tex: s };
-}
-
-/** A real number as text and TeX: "−0.5", "√2/2". */
-export function showNumber(v: number): Shown {
-  if (Math.abs(v) < SHOW_AS_ZERO) return { text: "0", tex: "0" };
-  const m = magnitude(Math.abs(v));
-  return v < 0 ? { text: `−${m.text}`, tex: `-${m.tex}` } : m;
-}
-
-/** A quaternion as w + xi + yj + zk, zero terms left out: "√2/2 + √2/2k". */
-export function showQuat(q: Quat): Shown {
-  const terms: { sign: 1 | -1; m: Shown; unit: string }[] = [];
-  for (const [c, unit] of [
-    [q.w, ""],
-    [q.x, "i"],
-    [q.y, "j"],
-    [q.z, "k"],
-  ] as const) {
-    if (Math.abs(c) < SHOW_AS_ZERO) continue;
-    const m = magnitude(Math.abs(c));
-    // "1i" reads as a typo: a unit coefficient is left out.
-    const bare = unit !== "" && m.text === "1";
-    terms.push({ sign: c < 0 ? -1 : 1, m: bare ? { text: "", tex: "" } : m, unit });
-  }
-  if (terms.length === 0) return { text: "0", tex: "0" };
-  let text = "";
-  let tex = "";
-  terms.forEach(({ sign, m, unit }, n) => {
-    const op = n === 0 ? (sign < 0 ? "−" : "") : sign < 0 ? " − " : " + ";
-    const texOp = n === 0 ? (sign < 0 ? "-" : "") : sign < 0 ? " - " : " + ";
-    // "√2/2k" could be read as √2 over 2k, and "√2i" as √(2i): such a coefficient goes in brackets.
-    const coefficient = unit !== "" && /[/√]/u.test(m.text) ? `(${m.text})` : m.text;
-    text += `${op}${coefficient}${unit}`;
-    tex += `${texOp}${m.tex}${unit === "" ? "" : ` ${unit}`}`;
-  });
-  return { text, tex };
-}
-
 export type Op = "add" | "mul" | "conj" | "norm" | "inverse";
 export const OPS: readonly { value: Op; label: string }[] = [
   { value: "add", label: "p + q" },
@@ -134,7 +77,7 @@ const NO_INVERSE: Shown = { text: "none: 0 has no inverse", tex: "\\text{none: }
 
 function floatInverse(p: Quat): Shown {
   try {
-    return showQuat(inverse(p));
+    return showQuatSum(inverse(p));
   } catch {
     return NO_INVERSE;
   }
@@ -151,11 +94,11 @@ interface Values {
 
 function floatValues(p: Quat, q: Quat): Values {
   return {
-    sum: showQuat(add(p, q)),
-    pq: showQuat(mul(p, q)),
-    qp: showQuat(mul(q, p)),
-    conj: showQuat(conj(p)),
-    norm: showNumber(norm(p)),
+    sum: showQuatSum(add(p, q)),
+    pq: showQuatSum(mul(p, q)),
+    qp: showQuatSum(mul(q, p)),
+    conj: showQuatSum(conj(p)),
+    norm: showSurd(norm(p)),
     inverse: floatInverse(p),
   };
 }
@@ -175,7 +118,7 @@ function exactValues(p: Quat, { p: ep, q: eq }: ExactOperands): Values {
     pq: showExactQuat(eqMul(ep, eq)),
     qp: showExactQuat(eqMul(eq, ep)),
     conj: showExactQuat(eqConj(ep)),
-    norm: root ? { text: eToText(root), tex: eToTex(root) } : showNumber(norm(p)),
+    norm: root ? { text: eToText(root), tex: eToTex(root) } : showSurd(norm(p)),
     inverse: inv,
   };
 }

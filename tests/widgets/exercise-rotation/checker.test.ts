@@ -1,10 +1,10 @@
 import fc from "fast-check";
-import { CEILING } from "../../src/math/answer";
+import { CEILING } from "../../../src/math/answer";
 import { describe, expect, test } from "vitest";
-import { eToNumber } from "../../src/math/exact";
-import { eqToQuat } from "../../src/math/exact";
-import { parseComplex, parseQuat, parseVec3 } from "../../src/math/parse";
-import type { Candidate } from "../../src/widgets/exercise-rotation/checker";
+import { eToNumber } from "../../../src/math/exact";
+import { eqToQuat } from "../../../src/math/exact";
+import { parseComplex, parseQuat, parseVec3 } from "../../../src/math/parse";
+import type { Candidate } from "../../../src/widgets/exercise-rotation/checker";
 import {
   MAX_SCORE,
   MISTAKES,
@@ -12,24 +12,22 @@ import {
   check,
   distinct,
   rightAnswer,
-} from "../../src/widgets/exercise-rotation/checker";
-import type { Kind, Problem } from "../../src/widgets/exercise-rotation/problems";
+} from "../../../src/widgets/exercise-rotation/checker";
+import type { Kind, Problem } from "../../../src/widgets/exercise-rotation/problems";
 import {
   KINDS,
   LESSON_PROBLEMS,
   MAX_VARIANT,
   nextSeed,
   variant,
-} from "../../src/widgets/exercise-rotation/problems";
+} from "../../../src/widgets/exercise-rotation/problems";
 import {
-  answerText,
   exactAxisAngle,
   exactComplexAnswer,
   exactComposite,
-  feedback,
-  steps,
-} from "../../src/widgets/exercise-rotation/solution";
-import { rotationOf } from "../../src/widgets/exercise-rotation/checker";
+} from "../../../src/widgets/exercise-rotation/exact";
+import { answerText, feedback, steps } from "../../../src/widgets/exercise-rotation/solution";
+import { rotationOf } from "../../../src/widgets/exercise-rotation/checker";
 
 /** Exact values and the math's doubles differ by rounding only: a few ulps of cos, sin and products. */
 const ROUNDING = 1e-12;

@@ -1,9 +1,9 @@
 import fc from "fast-check";
 import { describe, expect, test } from "vitest";
-import type { ExactQuat } from "../../src/math/exact";
-import { E0, eMul, eQuat, eqEquals, eqMul, eqToQuat, rational, sqrtOf } from "../../src/math/exact";
-import type { Quat } from "../../src/math/quat";
-import { mul, quat } from "../../src/math/quat";
+import type { ExactQuat } from "../../../src/math/exact";
+import { E0, eMul, eQuat, eqEquals, eqMul, eqToQuat, rational, sqrtOf } from "../../../src/math/exact";
+import type { Quat } from "../../../src/math/quat";
+import { mul, quat } from "../../../src/math/quat";
 import {
   DOUBLES,
   EXACT,
@@ -13,8 +13,8 @@ import {
   productSteps,
   unitProduct,
   UNITS,
-} from "../../src/widgets/quat-calculator/expand";
-import { anyQuat, RUNS } from "../math/support";
+} from "../../../src/widgets/quat-calculator/expand";
+import { anyQuat, RUNS } from "../../math/support";
 
 const half = rational(1, 2);
 const r2half = eMul(sqrtOf(2), half);

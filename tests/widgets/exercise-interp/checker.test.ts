@@ -5,17 +5,17 @@
  */
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
-import { markleyMean } from "../../src/math/average";
-import { fromEuler, toEuler } from "../../src/math/euler";
-import { slerp } from "../../src/math/interpolate";
-import type { Quat } from "../../src/math/quat";
-import * as Q from "../../src/math/quat";
-import { mulberry32 } from "../../src/math/random";
-import * as V from "../../src/math/vec3";
-import type { Verdict } from "../../src/widgets/exercise-interp/checker";
-import { checkGimbal, checkQuatAnswers } from "../../src/widgets/exercise-interp/checker";
-import { hints, message, showQuat } from "../../src/widgets/exercise-interp/feedback";
-import type { GimbalProblem, Kind, Problem } from "../../src/widgets/exercise-interp/problems";
+import { markleyMean } from "../../../src/math/average";
+import { fromEuler, toEuler } from "../../../src/math/euler";
+import { slerp } from "../../../src/math/interpolate";
+import type { Quat } from "../../../src/math/quat";
+import * as Q from "../../../src/math/quat";
+import { mulberry32 } from "../../../src/math/random";
+import * as V from "../../../src/math/vec3";
+import type { Verdict } from "../../../src/widgets/exercise-interp/checker";
+import { checkGimbal, checkQuatAnswers } from "../../../src/widgets/exercise-interp/checker";
+import { hints, message, showQuat } from "../../../src/widgets/exercise-interp/feedback";
+import type { GimbalProblem, Kind, Problem } from "../../../src/widgets/exercise-interp/problems";
 import {
   LESSON_CASES,
   MAX_VARIANT,
@@ -28,7 +28,7 @@ import {
   shortestArcAnswer,
   unitPair,
   usable,
-} from "../../src/widgets/exercise-interp/problems";
+} from "../../../src/widgets/exercise-interp/problems";
 
 /** Variants sampled per property: each check is a few µs, so hundreds cost nothing. */
 const RUNS = 300;

@@ -5,19 +5,20 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { eToNumber, eqToQuat } from "../../src/math/exact";
-import { mul, norm, quat } from "../../src/math/quat";
-import type { Quat } from "../../src/math/quat";
-import { CEILING, FLOOR } from "../../src/math/answer";
-import { checkExercise, checkOne, expansion, sumTerms } from "../../src/widgets/exercise-product/checker";
-import { feedback, solve, withExact } from "../../src/widgets/exercise-product/solution";
+import { eToNumber, eqToQuat } from "../../../src/math/exact";
+import { mul, norm, quat } from "../../../src/math/quat";
+import type { Quat } from "../../../src/math/quat";
+import { CEILING, FLOOR } from "../../../src/math/answer";
+import { checkExercise, checkOne, expansion, sumTerms } from "../../../src/widgets/exercise-product/checker";
+import { feedback } from "../../../src/widgets/exercise-product/feedback";
+import { solve, withExact } from "../../../src/widgets/exercise-product/solution";
 import {
   MAX_VARIANT,
   distinctMistakes,
   nextSeed,
   variant,
-} from "../../src/widgets/exercise-product/variants";
-import { mulberry32 as random } from "../../src/math/random";
+} from "../../../src/widgets/exercise-product/variants";
+import { mulberry32 as random } from "../../../src/math/random";
 
 /** Products of doubles built from √2/2 and √3/2 agree with the exact values to rounding: a few ulps. */
 const ROUNDING = 1e-12;

@@ -1,6 +1,6 @@
 import { describe, expect, test } from "vitest";
-import { parseQuat } from "../../src/math/parse";
-import { exactOperands, readout, results } from "../../src/widgets/quat-calculator/readout";
+import { parseQuat } from "../../../src/math/parse";
+import { exactOperands, readout, results } from "../../../src/widgets/quat-calculator/readout";
 
 function shown(p: string, q: string): Record<string, string> {
   const r = results(parseQuat(p), parseQuat(q), exactOperands(p, q));
