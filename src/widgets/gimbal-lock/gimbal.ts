@@ -12,12 +12,12 @@ import { angleBetween, conj, fromAxisAngle, mul, normalize, rotate, toAxisAngle 
 import type { Vec3 } from "../../math/vec3";
 import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
 import { parseAttr, WIDGETS } from "../../core/schema";
+import { DIGITS, MINUS, RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
 
-export const DEG = Math.PI / 180;
+/** π/180 under its old name, for the browser tests that import it: new code uses RAD_PER_DEG. */
+export const DEG = RAD_PER_DEG;
 /** Four decimals, as every readout of the course: enough to see 89.9999° is not 90°. */
-const DIGITS = 4;
 const SCALE = 10 ** DIGITS;
-const MINUS = "\u2212";
 
 export type AngleName = "yaw" | "pitch" | "roll";
 export const ANGLE_NAMES: readonly AngleName[] = ["yaw", "pitch", "roll"];
@@ -44,7 +44,7 @@ export const RANGE: Readonly<Record<AngleName, { readonly min: number; readonly 
 };
 
 export function toRadians(a: Angles): Euler {
-  return { yaw: a.yaw * DEG, pitch: a.pitch * DEG, roll: a.roll * DEG };
+  return { yaw: a.yaw * RAD_PER_DEG, pitch: a.pitch * RAD_PER_DEG, roll: a.roll * RAD_PER_DEG };
 }
 
 /** The orientation the three angles build: src/math's fromEuler. */
@@ -61,9 +61,9 @@ export function round4(n: number): number {
 export function anglesOf(q: Quat): Angles & { readonly split: boolean } {
   const e = toEuler(q);
   return {
-    yaw: round4(e.yaw / DEG),
-    pitch: round4(e.pitch / DEG),
-    roll: round4(e.roll / DEG),
+    yaw: round4(e.yaw / RAD_PER_DEG),
+    pitch: round4(e.pitch / RAD_PER_DEG),
+    roll: round4(e.roll / RAD_PER_DEG),
     split: e.locked,
   };
 }
@@ -84,9 +84,9 @@ export interface RingTurns {
 
 export function ringTurns(a: Angles): RingTurns {
   return {
-    yaw: fromAxisAngle(Y_AXIS, a.yaw * DEG),
-    pitch: fromAxisAngle(X_AXIS, a.pitch * DEG),
-    roll: fromAxisAngle(Z_AXIS, a.roll * DEG),
+    yaw: fromAxisAngle(Y_AXIS, a.yaw * RAD_PER_DEG),
+    pitch: fromAxisAngle(X_AXIS, a.pitch * RAD_PER_DEG),
+    roll: fromAxisAngle(Z_AXIS, a.roll * RAD_PER_DEG),
   };
 }
 
@@ -142,7 +142,7 @@ export function isNearLock(pitchDeg: number): boolean {
  * Y · (X' × Z'') = cos ϑ, and X' × Z'' is a unit vector; likewise for φ'.) Infinite at the lock.
  */
 export function rateFactor(pitchDeg: number): number {
-  const c = Math.abs(Math.cos(pitchDeg * DEG));
+  const c = Math.abs(Math.cos(pitchDeg * RAD_PER_DEG));
   return isLocked(pitchDeg) ? Infinity : 1 / c;
 }
 
@@ -211,33 +211,29 @@ export function parseTypedAngle(name: AngleName, text: string): number {
       name === "pitch"
         ? "; past ±90° the same orientation is pitch 180° − ϑ with yaw and roll turned by 180°"
         : "; that is once round";
-    throw new RangeError(`${label} goes from ${showDegrees(min)} to ${showDegrees(max)}${why}`);
+    throw new RangeError(`${label} goes from ${exactDegrees(min)} to ${exactDegrees(max)}${why}`);
   }
   return n + 0;
 }
 
-function capital(s: string): string {
+/** "yaw" → "Yaw", for a sentence or a label that starts with the name. */
+export function capital(s: string): string {
   return s.charAt(0).toUpperCase() + s.slice(1);
 }
 
 /* ------------------------------------------------------------------ the readout */
 
-/** A number as the readout shows it: four decimals, a true minus, no "−0.0000". */
-export function showNumber(n: number): string {
-  const r = round4(n);
-  const t = r.toFixed(DIGITS);
-  return r === 0 ? (0).toFixed(DIGITS) : t.replace("-", MINUS);
-}
-
-/** An angle with four decimals and a degree sign: "−30.0000°". */
-export function showDegrees4(deg: number): string {
-  return `${showNumber(deg)}°`;
+/**
+ * An angle to four decimals, rounded as isLocked rounds: 89.99995° reads 90.0000°, locked,
+ * never 89.9999° (toFixed's rounding of the binary value).
+ */
+export function readoutDegrees(deg: number): string {
+  return showDegrees(round4(deg));
 }
 
 /** An angle as short as it is exact, for sliders and sentences: "30°", "89.9°", "−0.0001°". */
-export function showDegrees(deg: number): string {
-  const t = String(round4(deg));
-  return `${t.replace("-", MINUS)}°`;
+export function exactDegrees(deg: number): string {
+  return `${fieldText(deg)}°`;
 }
 
 /** The text for a typed field: the angle with no trailing zeros and no degree sign. */
@@ -273,17 +269,17 @@ export function lockSentence(s: GimbalState): string {
   const lock = lockReading(angles);
   if (lock) {
     const where = lock.sign > 0 ? "+90°" : `${MINUS}90°`;
-    const what = `only ${lock.combination} = ${showDegrees4(lock.value)} matters`;
+    const what = `only ${lock.combination} = ${readoutDegrees(lock.value)} matters`;
     return mode === "quaternion"
       ? `yes: the Euler reading is singular at pitch ${where}; ${what}, so it reports roll 0 and puts it all in yaw`
       : `yes: at pitch ${where}, ${what}; yaw and roll turn the plane about the same vertical axis`;
   }
-  const away = showDegrees4(90 - Math.abs(angles.pitch));
+  const away = readoutDegrees(90 - Math.abs(angles.pitch));
   if (isNearLock(angles.pitch)) {
     const f = rateFactor(angles.pitch).toFixed(1);
     return mode === "quaternion"
       ? `no, but near: pitch is ${away} from ±90°, where the reading becomes singular; a small turn of the plane can move yaw or roll ${f} times as far`
-      : `no, but near: pitch is ${away} from ±90°; the yaw and roll axes are only ${showDegrees(90 - Math.abs(angles.pitch))} from parallel`;
+      : `no, but near: pitch is ${away} from ±90°; the yaw and roll axes are only ${exactDegrees(90 - Math.abs(angles.pitch))} from parallel`;
   }
   return `no: pitch is ${away} from ±90°`;
 }
@@ -292,7 +288,7 @@ export function readoutLines(s: GimbalState): ReadoutLine[] {
   const { angles, q } = s;
   const angleLine = (n: AngleName): ReadoutLine => ({
     name: n,
-    text: `${n} ${SYMBOL[n]} = ${showDegrees4(angles[n])}`,
+    text: `${n} ${SYMBOL[n]} = ${readoutDegrees(angles[n])}`,
     exact: String(angles[n]),
   });
   return [
@@ -301,7 +297,7 @@ export function readoutLines(s: GimbalState): ReadoutLine[] {
     angleLine("roll"),
     {
       name: "q",
-      text: `q = (${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})`,
+      text: `q = ${showQuat(q)}`,
       exact: [q.w, q.x, q.y, q.z].map(String).join(","),
     },
     { name: "locked", text: `locked: ${lockSentence(s)}`, exact: String(isLocked(angles.pitch)) },
@@ -311,9 +307,9 @@ export function readoutLines(s: GimbalState): ReadoutLine[] {
 /** The state in one sentence, for the screen reader's live status. */
 export function describeState(s: GimbalState): string {
   const { angles } = s;
-  const head = `Yaw ${showDegrees(angles.yaw)}, pitch ${showDegrees(angles.pitch)}, roll ${showDegrees(angles.roll)}.`;
+  const head = `Yaw ${exactDegrees(angles.yaw)}, pitch ${exactDegrees(angles.pitch)}, roll ${exactDegrees(angles.roll)}.`;
   const lock = lockReading(angles);
-  if (lock) return `${head} Gimbal lock: only ${lock.combination} = ${showDegrees(lock.value)} matters.`;
+  if (lock) return `${head} Gimbal lock: only ${lock.combination} = ${exactDegrees(lock.value)} matters.`;
   if (isNearLock(angles.pitch)) return `${head} Near gimbal lock.`;
   return head;
 }
@@ -342,7 +338,7 @@ export function turnSeenThrough(view: Quat, turn: Quat, q: Quat): Quat {
  * the plane (1/cos ϑ < 10 for |ϑ| < 84°), so a jump this size marks the singular region.
  */
 export function ringJump(before: Angles, after: Angles, qBefore: Quat, qAfter: Quat): Jump | undefined {
-  const turned = angleBetween(qBefore, qAfter) / DEG;
+  const turned = angleBetween(qBefore, qAfter) / RAD_PER_DEG;
   const yaw = Math.abs(wrap180(after.yaw - before.yaw));
   const roll = Math.abs(wrap180(after.roll - before.roll));
   const most = Math.max(yaw, roll);
@@ -350,7 +346,7 @@ export function ringJump(before: Angles, after: Angles, qBefore: Quat, qAfter: Q
 }
 
 export function jumpSentence(j: Jump): string {
-  return `the rings jumped: yaw by ${showDegrees(round1(j.yaw))} and roll by ${showDegrees(round1(j.roll))} while the plane turned ${showDegrees(round1(j.turned))}`;
+  return `the rings jumped: yaw by ${exactDegrees(round1(j.yaw))} and roll by ${exactDegrees(round1(j.roll))} while the plane turned ${exactDegrees(round1(j.turned))}`;
 }
 
 function round1(n: number): number {

@@ -10,7 +10,11 @@ import { angleBetween, rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import type { Angles } from "./gimbal";
-import { DEG, anglesOf, isLocked, orientation, showDegrees, showDegrees4, showNumber } from "./gimbal";
+import { RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
+import { anglesOf, exactDegrees, isLocked, orientation, readoutDegrees } from "./gimbal";
+
+/** Lengths and gaps to a tenth of a degree: "30.0°". */
+const showTenth = (deg: number): string => showDegrees(deg, 1);
 
 export type PresetId = "pole" | "over" | "far";
 export const PRESET_IDS: readonly PresetId[] = ["pole", "over", "far"];
@@ -88,14 +92,14 @@ export function sample(at: (t: number) => Quat, n: number): Quat[] {
 export function turnLength(path: readonly Quat[]): number {
   let sum = 0;
   for (let i = 1; i < path.length; i++) sum += angleBetween(path[i - 1]!, path[i]!);
-  return sum / DEG;
+  return sum / RAD_PER_DEG;
 }
 
 /** How far the nose tip travels on its sphere, in degrees of arc. */
 export function noseLength(path: readonly Quat[]): number {
   let sum = 0;
   for (let i = 1; i < path.length; i++) sum += V.angleBetween(nose(path[i - 1]!), nose(path[i]!));
-  return sum / DEG;
+  return sum / RAD_PER_DEG;
 }
 
 /** Enough samples that the sums above are within 0.1° of the true lengths for the presets. */
@@ -132,20 +136,12 @@ export interface CompareLine {
   readonly exact: string;
 }
 
-function showQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})`;
-}
-
 function exactQuat(q: Quat): string {
   return [q.w, q.x, q.y, q.z].map(String).join(",");
 }
 
 function showReading(a: Angles): string {
-  return `ψ = ${showDegrees4(a.yaw)}, ϑ = ${showDegrees4(a.pitch)}, φ = ${showDegrees4(a.roll)}`;
-}
-
-function tenth(deg: number): string {
-  return `${(Math.round(deg * 10) / 10).toFixed(1)}°`;
+  return `ψ = ${readoutDegrees(a.yaw)}, ϑ = ${readoutDegrees(a.pitch)}, φ = ${readoutDegrees(a.roll)}`;
 }
 
 /** The panel's readout at t: both orientations, how far apart they are, and both paths' lengths. */
@@ -154,7 +150,7 @@ export function compareLines(p: Preset, t: number, s: PathSummary): CompareLine[
   const qe = orientation(angles);
   const qs = slerpAt(p, t);
   const reading = anglesOf(qs);
-  const apart = angleBetween(qe, qs) / DEG;
+  const apart = angleBetween(qe, qs) / RAD_PER_DEG;
   return [
     { name: "t", text: `t = ${t.toFixed(2)}`, exact: String(t) },
     {
@@ -167,10 +163,10 @@ export function compareLines(p: Preset, t: number, s: PathSummary): CompareLine[
       text: `slerp: q = ${showQuat(qs)}, which reads as ${showReading(reading)}${isLocked(reading.pitch) ? " (at the lock, where slerp passes without noticing)" : ""}`,
       exact: exactQuat(qs),
     },
-    { name: "apart", text: `The two are ${tenth(apart)} apart at this t.`, exact: String(apart) },
+    { name: "apart", text: `The two are ${showTenth(apart)} apart at this t.`, exact: String(apart) },
     {
       name: "lengths",
-      text: `From A to B the plane turns through ${tenth(s.eulerTurn)} in all along the Euler path and ${tenth(s.slerpTurn)} along slerp's; the nose tip travels ${tenth(s.eulerNose)} and ${tenth(s.slerpNose)}.`,
+      text: `From A to B the plane turns through ${showTenth(s.eulerTurn)} in all along the Euler path and ${showTenth(s.slerpTurn)} along slerp's; the nose tip travels ${showTenth(s.eulerNose)} and ${showTenth(s.slerpNose)}.`,
       exact: [s.eulerTurn, s.slerpTurn, s.eulerNose, s.slerpNose].map(String).join(","),
     },
   ];
@@ -183,6 +179,6 @@ export function compareSentence(p: Preset, t: number): string {
   const qs = slerpAt(p, t);
   const r = anglesOf(qs);
   const short = (a: Angles): string =>
-    `yaw ${showDegrees(a.yaw)}, pitch ${showDegrees(a.pitch)}, roll ${showDegrees(a.roll)}`;
-  return `t = ${t.toFixed(2)}. Through the Euler angles: ${short(e)}. By slerp: ${short(r)}. ${tenth(angleBetween(qe, qs) / DEG)} apart.`;
+    `yaw ${exactDegrees(a.yaw)}, pitch ${exactDegrees(a.pitch)}, roll ${exactDegrees(a.roll)}`;
+  return `t = ${t.toFixed(2)}. Through the Euler angles: ${short(e)}. By slerp: ${short(r)}. ${showTenth(angleBetween(qe, qs) / RAD_PER_DEG)} apart.`;
 }

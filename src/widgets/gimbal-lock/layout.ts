@@ -9,9 +9,8 @@
 import type { Quat } from "../../math/quat";
 import { fromAxisAngle, mul } from "../../math/quat";
 import { X_AXIS, Y_AXIS } from "../../math/vec3";
+import { RAD_PER_DEG } from "../kit/format";
 import type { AngleName } from "./gimbal";
-
-const DEG = Math.PI / 180;
 
 /** Ring radii, outermost first; the aeroplane's wing tips reach 1.22. */
 export const RADIUS: Readonly<Record<AngleName, number>> = { yaw: 1.9, pitch: 1.64, roll: 1.38 };
@@ -48,7 +47,10 @@ export const RING_CSS: Readonly<Record<AngleName, string>> = {
 };
 
 /** The starting view: from the front right and a little above, so all three rings read as rings. */
-export const START_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 22 * DEG), fromAxisAngle(Y_AXIS, -40 * DEG));
+export const START_VIEW: Quat = mul(
+  fromAxisAngle(X_AXIS, 22 * RAD_PER_DEG),
+  fromAxisAngle(Y_AXIS, -40 * RAD_PER_DEG),
+);
 
 /* ------------------------------------------------------------ the comparison panel */
 
@@ -58,6 +60,9 @@ export const STATION_X = 1.6;
 /** The sphere the nose's direction is traced on (the aeroplane inside it is drawn smaller). */
 export const NOSE_SPHERE = 1.2;
 /** Looking down from high above the front: the presets' paths run near the top of the sphere. */
-export const COMPARE_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 58 * DEG), fromAxisAngle(Y_AXIS, -30 * DEG));
+export const COMPARE_VIEW: Quat = mul(
+  fromAxisAngle(X_AXIS, 58 * RAD_PER_DEG),
+  fromAxisAngle(Y_AXIS, -30 * RAD_PER_DEG),
+);
 export const EULER_PATH_COLOUR = 0xd55e00;
 export const SLERP_PATH_COLOUR = 0x009e73;

@@ -1,12 +1,11 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { fromEuler, toEuler } from "../../src/math/euler";
-import type { Quat } from "../../src/math/quat";
-import { angleBetween, fromAxisAngle, mul, rotate, sameRotation } from "../../src/math/quat";
-import * as V from "../../src/math/vec3";
-import type { Angles } from "../../src/widgets/gimbal-lock/gimbal";
+import { fromEuler, toEuler } from "../../../src/math/euler";
+import type { Quat } from "../../../src/math/quat";
+import { angleBetween, fromAxisAngle, mul, rotate, sameRotation } from "../../../src/math/quat";
+import * as V from "../../../src/math/vec3";
+import type { Angles } from "../../../src/widgets/gimbal-lock/gimbal";
 import {
-  DEG,
   anglesOf,
   canonical,
   describeState,
@@ -21,14 +20,14 @@ import {
   ringFrames,
   ringJump,
   ringTurns,
-  showNumber,
   stateOf,
   stepPitch,
   turnSeenThrough,
   worldTurn,
   wrap180,
-} from "../../src/widgets/gimbal-lock/gimbal";
-import { START_VIEW } from "../../src/widgets/gimbal-lock/layout";
+} from "../../../src/widgets/gimbal-lock/gimbal";
+import { START_VIEW } from "../../../src/widgets/gimbal-lock/layout";
+import { RAD_PER_DEG, showQuat } from "../../../src/widgets/kit/format";
 
 /** A few products of unit quaternions: rounding only. */
 const ROUNDING = 1e-14;
@@ -49,7 +48,11 @@ describe("the gimbal's rings", () => {
       fc.property(anglesArb, (a) => {
         const t = ringTurns(a);
         const nested = mul(mul(t.yaw, t.pitch), t.roll);
-        const q = fromEuler({ yaw: a.yaw * DEG, pitch: a.pitch * DEG, roll: a.roll * DEG });
+        const q = fromEuler({
+          yaw: a.yaw * RAD_PER_DEG,
+          pitch: a.pitch * RAD_PER_DEG,
+          roll: a.roll * RAD_PER_DEG,
+        });
         for (const k of ["w", "x", "y", "z"] as const)
           expect(Math.abs(nested[k] - q[k])).toBeLessThan(ROUNDING);
         expect(ringFrames(a).roll).toEqual(nested);
@@ -67,7 +70,10 @@ describe("the gimbal's rings", () => {
         // The pitch axis is the plane's wing axis before roll, and stays horizontal.
         expect(Math.abs(axes.pitch.y)).toBeLessThan(ROUNDING);
         expect(
-          V.maxAbsDiff(axes.pitch, rotate(fromEuler({ yaw: a.yaw * DEG, pitch: 0, roll: 0 }), V.X_AXIS)),
+          V.maxAbsDiff(
+            axes.pitch,
+            rotate(fromEuler({ yaw: a.yaw * RAD_PER_DEG, pitch: 0, roll: 0 }), V.X_AXIS),
+          ),
         ).toBeLessThan(ROUNDING);
         // The roll axis is the nose, wherever the plane points.
         expect(V.maxAbsDiff(axes.roll, rotate(q, V.Z_AXIS))).toBeLessThan(ROUNDING);
@@ -85,7 +91,7 @@ describe("the gimbal's rings", () => {
       ROUNDING,
     );
     const away = ringAxes({ yaw: 30, pitch: 89.9, roll: 10 });
-    expect(V.angleBetween(away.yaw, V.neg(away.roll)) / DEG).toBeCloseTo(0.1, 9);
+    expect(V.angleBetween(away.yaw, V.neg(away.roll)) / RAD_PER_DEG).toBeCloseTo(0.1, 9);
   });
 });
 
@@ -159,8 +165,8 @@ describe("the lock", () => {
       const byYaw = worldTurn(q, orientation({ ...a, yaw: a.yaw + step }));
       const byRoll = worldTurn(q, orientation({ ...a, roll: a.roll + step }));
       // Both are turns by 7° about the vertical: yaw about +Y, roll about ∓Y.
-      expect(byYaw.angle / DEG).toBeCloseTo(step, 9);
-      expect(byRoll.angle / DEG).toBeCloseTo(step, 9);
+      expect(byYaw.angle / RAD_PER_DEG).toBeCloseTo(step, 9);
+      expect(byRoll.angle / RAD_PER_DEG).toBeCloseTo(step, 9);
       expect(V.length(V.cross(byYaw.axis, byRoll.axis))).toBeLessThan(1e-9);
       expect(V.maxAbsDiff(byYaw.axis, V.Y_AXIS)).toBeLessThan(1e-9);
       expect(V.dot(byRoll.axis, V.Y_AXIS)).toBeCloseTo(p > 0 ? -1 : 1, 9);
@@ -172,7 +178,7 @@ describe("the lock", () => {
     const q = orientation(a);
     const byYaw = worldTurn(q, orientation({ ...a, yaw: a.yaw + 1 }));
     const byRoll = worldTurn(q, orientation({ ...a, roll: a.roll + 1 }));
-    const between = V.angleBetween(byYaw.axis, V.neg(byRoll.axis)) / DEG;
+    const between = V.angleBetween(byYaw.axis, V.neg(byRoll.axis)) / RAD_PER_DEG;
     expect(between).toBeCloseTo(1, 6);
   });
 
@@ -182,11 +188,11 @@ describe("the lock", () => {
       const axes = ringAxes(a);
       // The worst axis for yaw is pitch-axis × roll-axis (a unit vector, the two are perpendicular).
       const worst = V.cross(axes.pitch, axes.roll);
-      const delta = 1e-4 * DEG;
+      const delta = 1e-4 * RAD_PER_DEG;
       const turned = mul(fromAxisAngle(worst, delta), orientation(a));
       const e = toEuler(turned);
-      const dYaw = wrap180(e.yaw / DEG - a.yaw);
-      expect(Math.abs(dYaw) / (delta / DEG)).toBeCloseTo(rateFactor(p), 3);
+      const dYaw = wrap180(e.yaw / RAD_PER_DEG - a.yaw);
+      expect(Math.abs(dYaw) / (delta / RAD_PER_DEG)).toBeCloseTo(rateFactor(p), 3);
     }
     expect(rateFactor(90)).toBe(Infinity);
   });
@@ -199,7 +205,7 @@ describe("quaternion mode", () => {
         const q = orientation(a);
         const r = anglesOf(q);
         const e = toEuler(q);
-        expect(Math.abs(r.pitch - e.pitch / DEG)).toBeLessThanOrEqual(SHOWN);
+        expect(Math.abs(r.pitch - e.pitch / RAD_PER_DEG)).toBeLessThanOrEqual(SHOWN);
         // Four decimals of degrees are 9e-7 rad: the rebuilt orientation is that close.
         expect(angleBetween(orientation(r), q)).toBeLessThan(4e-6);
       }),
@@ -208,18 +214,18 @@ describe("quaternion mode", () => {
 
   it("turns q by a screen turn seen through the view: the arcball's turn in world terms", () => {
     const q = orientation({ yaw: 30, pitch: 20, roll: 10 });
-    const turn = fromAxisAngle(V.Y_AXIS, 10 * DEG);
+    const turn = fromAxisAngle(V.Y_AXIS, 10 * RAD_PER_DEG);
     const after = turnSeenThrough(START_VIEW, turn, q);
     // On the screen (through the view) the plane turned by exactly the turn.
     expectSameRotation(mul(START_VIEW, after), mul(turn, mul(START_VIEW, q)), ROUNDING);
     // A turn about the screen's vertical moves the nose on screen about that vertical.
-    expect(angleBetween(q, after) / DEG).toBeCloseTo(10, 9);
+    expect(angleBetween(q, after) / RAD_PER_DEG).toBeCloseTo(10, 9);
   });
 
   it("flags a jump of the rings when yaw and roll leap while the plane barely turns", () => {
     const before = orientation({ yaw: 10, pitch: 89.5, roll: 0 });
     // Turning the plane by 1° about the wing's horizontal axis near the lock: over the pole.
-    const after = mul(fromAxisAngle(V.X_AXIS, 1 * DEG), before);
+    const after = mul(fromAxisAngle(V.X_AXIS, 1 * RAD_PER_DEG), before);
     const a = anglesOf(before);
     const b = anglesOf(after);
     const jump = ringJump(a, b, before, after);
@@ -227,7 +233,7 @@ describe("quaternion mode", () => {
     expect(jump?.turned).toBeCloseTo(1, 9);
     // Far from the lock the same turn moves the angles by about as much as the plane.
     const calm = orientation({ yaw: 10, pitch: 20, roll: 0 });
-    const calmAfter = mul(fromAxisAngle(V.X_AXIS, 1 * DEG), calm);
+    const calmAfter = mul(fromAxisAngle(V.X_AXIS, 1 * RAD_PER_DEG), calm);
     expect(ringJump(anglesOf(calm), anglesOf(calmAfter), calm, calmAfter)).toBeUndefined();
   });
 });
@@ -260,7 +266,7 @@ describe("typing, the readout and the clicker", () => {
     expect(lines.map((l) => l.name)).toEqual(["yaw", "pitch", "roll", "q", "locked"]);
     expect(lines[1]?.text).toBe("pitch ϑ = 90.0000°");
     const q = orientation({ yaw: 30, pitch: 90, roll: 0 });
-    expect(lines[3]?.text).toBe(`q = (${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})`);
+    expect(lines[3]?.text).toBe(`q = ${showQuat(q)}`);
     expect(lines[4]?.text).toMatch(/^locked: yes: at pitch \+90°, only ψ − φ = 30\.0000° matters/u);
     expect(readoutLines(stateOf({ yaw: 30, pitch: -90, roll: 10 }))[4]?.text).toMatch(
       /only ψ \+ φ = 40\.0000° matters/u,

@@ -1,8 +1,8 @@
 import { describe, expect, it } from "vitest";
-import { toEuler } from "../../src/math/euler";
-import { angleBetween, sameRotation } from "../../src/math/quat";
-import * as V from "../../src/math/vec3";
-import { DEG, orientation } from "../../src/widgets/gimbal-lock/gimbal";
+import { toEuler } from "../../../src/math/euler";
+import { angleBetween, sameRotation } from "../../../src/math/quat";
+import * as V from "../../../src/math/vec3";
+import { orientation } from "../../../src/widgets/gimbal-lock/gimbal";
 import {
   PRESETS,
   PRESET_IDS,
@@ -16,7 +16,8 @@ import {
   slerpAt,
   summarize,
   turnLength,
-} from "../../src/widgets/gimbal-lock/interp";
+} from "../../../src/widgets/gimbal-lock/interp";
+import { RAD_PER_DEG } from "../../../src/widgets/kit/format";
 
 /** A few products and a slerp: rounding only. */
 const ROUNDING = 1e-12;
@@ -43,7 +44,7 @@ describe("interpolating from A to B", () => {
   it.each(PRESET_IDS)("%s: slerp turns the plane through the angle from A to B, the shortest way", (id) => {
     const p = PRESETS[id];
     const s = summarize(p);
-    const direct = angleBetween(orientation(p.a), orientation(p.b)) / DEG;
+    const direct = angleBetween(orientation(p.a), orientation(p.b)) / RAD_PER_DEG;
     expect(s.slerpTurn).toBeCloseTo(direct, 9);
     expect(s.eulerTurn).toBeGreaterThanOrEqual(direct - 1e-9);
   });
@@ -59,27 +60,27 @@ describe("interpolating from A to B", () => {
   it("round the pole, near the lock, the Euler path turns the plane through 356° where slerp needs 30°", () => {
     const p = PRESETS.pole;
     // A and B are 30° apart: B = (180°, −75°, 180°) is (0°, −105°, 0°), a pitch of 30° over the top.
-    expect(angleBetween(orientation(p.a), orientation(p.b)) / DEG).toBeCloseTo(30, 9);
+    expect(angleBetween(orientation(p.a), orientation(p.b)) / RAD_PER_DEG).toBeCloseTo(30, 9);
     const s = summarize(p);
     // Yaw and roll both run at 180° per unit of t, about Y and about the nose, which are 15°
     // from parallel: the plane turns at 180° · |Y + nose| = 180° · √(2 + 2 sin 75°).
-    expect(s.eulerTurn).toBeCloseTo(180 * Math.sqrt(2 + 2 * Math.sin(75 * DEG)), 1);
+    expect(s.eulerTurn).toBeCloseTo(180 * Math.sqrt(2 + 2 * Math.sin(75 * RAD_PER_DEG)), 1);
     expect(s.eulerTurn).toBeGreaterThan(355);
     // Its nose circles the pole at 15° from it, half way round: 180° · sin 15° of arc.
-    expect(s.eulerNose).toBeCloseTo(180 * Math.sin(15 * DEG), 1);
+    expect(s.eulerNose).toBeCloseTo(180 * Math.sin(15 * RAD_PER_DEG), 1);
     expect(s.slerpNose).toBeCloseTo(30, 6);
     // Half way, the two are far apart, though A and B are close.
-    expect(angleBetween(eulerAt(p, 0.5), slerpAt(p, 0.5)) / DEG).toBeGreaterThan(90);
+    expect(angleBetween(eulerAt(p, 0.5), slerpAt(p, 0.5)) / RAD_PER_DEG).toBeGreaterThan(90);
   });
 
   it("over the top, slerp passes the nose straight up through pitch −90° (the lock) at t = ½", () => {
     const p = PRESETS.over;
     const mid = toEuler(slerpAt(p, 0.5));
-    expect(mid.pitch / DEG).toBeCloseTo(-90, 6);
+    expect(mid.pitch / RAD_PER_DEG).toBeCloseTo(-90, 6);
     expect(V.maxAbsDiff(nose(slerpAt(p, 0.5)), V.Y_AXIS)).toBeLessThan(1e-9);
     // The Euler path keeps pitch −60° all the way and swings round the side instead.
     for (const q of sample((t) => eulerAt(p, t), 20)) {
-      expect(toEuler(q).pitch / DEG).toBeCloseTo(-60, 9);
+      expect(toEuler(q).pitch / RAD_PER_DEG).toBeCloseTo(-60, 9);
     }
     const s = summarize(p);
     expect(s.slerpNose).toBeCloseTo(60, 6);
@@ -90,7 +91,7 @@ describe("interpolating from A to B", () => {
   it("far from the lock, the two ways nearly agree (within 6° all the way)", () => {
     const p = PRESETS.far;
     const worst = Math.max(
-      ...sample((t) => eulerAt(p, t), 50).map((q, i) => angleBetween(q, slerpAt(p, i / 50)) / DEG),
+      ...sample((t) => eulerAt(p, t), 50).map((q, i) => angleBetween(q, slerpAt(p, i / 50)) / RAD_PER_DEG),
     );
     expect(worst).toBeLessThan(6);
     const s = summarize(p);
@@ -120,7 +121,7 @@ describe("interpolating from A to B", () => {
   it("says the comparison in one sentence for the screen reader", () => {
     expect(compareSentence(PRESETS.over, 0.5)).toBe(
       "t = 0.50. Through the Euler angles: yaw 0°, pitch −60°, roll 90°. By slerp: yaw −90°, pitch −90°, roll 0°. " +
-        `${(Math.round((angleBetween(eulerAt(PRESETS.over, 0.5), slerpAt(PRESETS.over, 0.5)) / DEG) * 10) / 10).toFixed(1)}° apart.`,
+        `${(Math.round((angleBetween(eulerAt(PRESETS.over, 0.5), slerpAt(PRESETS.over, 0.5)) / RAD_PER_DEG) * 10) / 10).toFixed(1)}° apart.`,
     );
   });
 });
