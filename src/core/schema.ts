@@ -59,6 +59,35 @@ const angle = (
   max,
 });
 
+const quat = (
+  def: string,
+  doc: string,
+): { readonly type: "quat"; readonly default: string; readonly doc: string } => ({
+  type: "quat",
+  default: def,
+  doc,
+});
+
+const vec = (
+  def: string,
+  doc: string,
+): { readonly type: "vec3"; readonly default: string; readonly doc: string } => ({
+  type: "vec3",
+  default: def,
+  doc,
+});
+
+/** An exercise's "New numbers" seed: 0 is the lesson's own problem. */
+const seed = (
+  doc: string,
+): {
+  readonly type: "number";
+  readonly default: "0";
+  readonly doc: string;
+  readonly min: 0;
+  readonly max: 9999;
+} => ({ type: "number", default: "0", doc, min: 0, max: 9999 });
+
 export const WIDGETS = {
   "complex-plane": {
     title: "The complex plane",
@@ -66,8 +95,8 @@ export const WIDGETS = {
       "Two complex numbers z and w that you can drag, with their sum, their product and the conjugate of z drawn live, and a shape turned by e^(iθ).",
     needs3d: false,
     attributes: {
-      z: { type: "vec3", default: "1,0.5,0", doc: "z as re,im,0 — the third component is ignored" },
-      w: { type: "vec3", default: "0.6,0.8,0", doc: "w as re,im,0" },
+      z: vec("1,0.5,0", "z as re,im,0 — the third component is ignored"),
+      w: vec("0.6,0.8,0", "w as re,im,0"),
       theta: angle(30, "the angle θ of e^(iθ) that turns the shape, in degrees"),
       snap: { type: "boolean", default: "false", doc: "snap to the unit circle and to round angles" },
       mode: {
@@ -94,8 +123,8 @@ export const WIDGETS = {
       "Type two quaternions p and q and see p + q, pq, qp, the conjugate, the norm and the inverse.",
     needs3d: false,
     attributes: {
-      p: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "the first operand, w first" },
-      q: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "the second operand, w first" },
+      p: quat("(√2/2, 0, 0, √2/2)", "the first operand, w first"),
+      q: quat("(√2/2, 0, √2/2, 0)", "the second operand, w first"),
       op: {
         type: "enum",
         values: ["add", "mul", "conj", "norm", "inverse"],
@@ -110,17 +139,11 @@ export const WIDGETS = {
       "Compute q1q2 and q2q1 for q1 = (√2/2, 0, 0, √2/2) and q2 = (√2/2, 0, √2/2, 0), then check your answers.",
     needs3d: false,
     attributes: {
-      q1: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "q1, w first" },
-      q2: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "q2, w first" },
-      variant: {
-        type: "number",
-        default: "0",
-        doc: '0: the pair q1, q2 above; 1 to 9999: the seed of a new pair drawn by "Try another"',
-        min: 0,
-        max: 9999,
-      },
-      a1: { type: "quat", default: "0", doc: "the answer typed for q1q2 (0: none yet)" },
-      a2: { type: "quat", default: "0", doc: "the answer typed for q2q1 (0: none yet)" },
+      q1: quat("(√2/2, 0, 0, √2/2)", "q1, w first"),
+      q2: quat("(√2/2, 0, √2/2, 0)", "q2, w first"),
+      variant: seed('0: the pair q1, q2 above; 1 to 9999: the seed of a new pair drawn by "Try another"'),
+      a1: quat("0", "the answer typed for q1q2 (0: none yet)"),
+      a2: quat("0", "the answer typed for q2q1 (0: none yet)"),
     },
   },
   "exercise-rotation": {
@@ -135,23 +158,14 @@ export const WIDGETS = {
         default: "complex-rotate",
         doc: "the exercise: rotate z = a + bi by θ (complex-rotate); the quaternion of θ about an axis (axis-angle); where q2q1 sends p (compose); the cross product a × b (cross)",
       },
-      variant: {
-        type: "number",
-        default: "0",
-        doc: '0: the lesson\'s own numbers; 1 to 9999: the seed of new numbers drawn by "New numbers"',
-        min: 0,
-        max: 9999,
-      },
-      answer: {
-        type: "quat",
-        default: "0",
-        doc: "the answer typed for complex-rotate (a + bi) or axis-angle (q, w first), checked on load (0: none yet)",
-      },
-      vector: {
-        type: "vec3",
-        default: "0,0,0",
-        doc: "the answer typed for compose or cross, x,y,z, checked on load (0,0,0: none yet)",
-      },
+      variant: seed(
+        '0: the lesson\'s own numbers; 1 to 9999: the seed of new numbers drawn by "New numbers"',
+      ),
+      answer: quat(
+        "0",
+        "the answer typed for complex-rotate (a + bi) or axis-angle (q, w first), checked on load (0: none yet)",
+      ),
+      vector: vec("0,0,0", "the answer typed for compose or cross, x,y,z, checked on load (0,0,0: none yet)"),
     },
   },
   "exercise-interp": {
@@ -166,23 +180,14 @@ export const WIDGETS = {
         default: "shortest-arc",
         doc: "the exercise: the quaternion turning a onto b (shortest-arc); locked or not, and the angle left (gimbal); the end slerp heads for and its point at t (short-way); the mean of three rotations (average)",
       },
-      variant: {
-        type: "number",
-        default: "0",
-        doc: '0: the lesson\'s own numbers; 1 to 9999: the seed of new numbers drawn by "New numbers"',
-        min: 0,
-        max: 9999,
-      },
-      a1: {
-        type: "quat",
-        default: "0",
-        doc: "the quaternion typed: q (shortest-arc), the end slerp heads for (short-way), the mean (average); checked on load (0: none yet)",
-      },
-      a2: {
-        type: "quat",
-        default: "0",
-        doc: "short-way: the point at t typed, checked on load (0: none yet)",
-      },
+      variant: seed(
+        '0: the lesson\'s own numbers; 1 to 9999: the seed of new numbers drawn by "New numbers"',
+      ),
+      a1: quat(
+        "0",
+        "the quaternion typed: q (shortest-arc), the end slerp heads for (short-way), the mean (average); checked on load (0: none yet)",
+      ),
+      a2: quat("0", "short-way: the point at t typed, checked on load (0: none yet)"),
       locked: {
         type: "enum",
         values: ["unanswered", "yes", "no"],
@@ -224,8 +229,8 @@ export const WIDGETS = {
     description: "A vector p turned by a quaternion q, step by step through the product q p q⁻¹.",
     needs3d: true,
     attributes: {
-      q: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "the rotation, w first" },
-      p: { type: "vec3", default: "1,0,0", doc: "the vector to turn" },
+      q: quat("(√2/2, 0, 0, √2/2)", "the rotation, w first"),
+      p: vec("1,0,0", "the vector to turn"),
     },
   },
   "compose-order": {
@@ -234,8 +239,8 @@ export const WIDGETS = {
       "Two rotations applied one after the other, in both orders: q2 q1 first applies q1, then q2.",
     needs3d: true,
     attributes: {
-      q1: { type: "quat", default: "(√2/2, 0, 0, √2/2)", doc: "the first rotation, w first" },
-      q2: { type: "quat", default: "(√2/2, 0, √2/2, 0)", doc: "the second rotation, w first" },
+      q1: quat("(√2/2, 0, 0, √2/2)", "the first rotation, w first"),
+      q2: quat("(√2/2, 0, √2/2, 0)", "the second rotation, w first"),
       frame: {
         type: "enum",
         values: ["world", "body"],
@@ -305,8 +310,8 @@ export const WIDGETS = {
     description: "The paths of lerp, slerp and fast slerp between two orientations, side by side, with t.",
     needs3d: true,
     attributes: {
-      p: { type: "quat", default: "1,0,0,0", doc: "the start orientation, w first" },
-      q: { type: "quat", default: "(√2/2, √2/2, 0, 0)", doc: "the end orientation, w first" },
+      p: quat("1,0,0,0", "the start orientation, w first"),
+      q: quat("(√2/2, √2/2, 0, 0)", "the end orientation, w first"),
       t: { type: "number", default: "0.5", doc: "the interpolation parameter", min: 0, max: 1 },
       shortest: { type: "boolean", default: "true", doc: "take the short way (negate q when p·q < 0)" },
       view: {
@@ -335,36 +340,12 @@ export const WIDGETS = {
         default: "tight",
         doc: "the starting cluster: six orientations within 10° of one (tight), up to 60° apart (wide), or the tight one with members 2, 4 and 6 stored as −q (straddle)",
       },
-      q1: {
-        type: "quat",
-        default: "0",
-        doc: "member 1, w first, as stored (its sign kept); 0: the preset's member 1",
-      },
-      q2: {
-        type: "quat",
-        default: "0",
-        doc: "member 2, w first, as stored (its sign kept); 0: the preset's member 2",
-      },
-      q3: {
-        type: "quat",
-        default: "0",
-        doc: "member 3, w first, as stored (its sign kept); 0: the preset's member 3",
-      },
-      q4: {
-        type: "quat",
-        default: "0",
-        doc: "member 4, w first, as stored (its sign kept); 0: the preset's member 4",
-      },
-      q5: {
-        type: "quat",
-        default: "0",
-        doc: "member 5, w first, as stored (its sign kept); 0: the preset's member 5",
-      },
-      q6: {
-        type: "quat",
-        default: "0",
-        doc: "member 6, w first, as stored (its sign kept); 0: the preset's member 6",
-      },
+      q1: quat("0", "member 1, w first, as stored (its sign kept); 0: the preset's member 1"),
+      q2: quat("0", "member 2, w first, as stored (its sign kept); 0: the preset's member 2"),
+      q3: quat("0", "member 3, w first, as stored (its sign kept); 0: the preset's member 3"),
+      q4: quat("0", "member 4, w first, as stored (its sign kept); 0: the preset's member 4"),
+      q5: quat("0", "member 5, w first, as stored (its sign kept); 0: the preset's member 5"),
+      q6: quat("0", "member 6, w first, as stored (its sign kept); 0: the preset's member 6"),
     },
   },
   "fk-chain": {
@@ -384,11 +365,7 @@ export const WIDGETS = {
       "A three-link arm reaching for a target: each CCD iteration turns one joint, last to first, by the shortest arc that points the end of the arm at the target.",
     needs3d: true,
     attributes: {
-      target: {
-        type: "vec3",
-        default: "1.2,1.6,0.8",
-        doc: "the target the arm reaches for, x,y,z (the base is at 0,0,0)",
-      },
+      target: vec("1.2,1.6,0.8", "the target the arm reaches for, x,y,z (the base is at 0,0,0)"),
       steps: {
         type: "number",
         default: "0",
