@@ -6,11 +6,11 @@
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { eqMul, eqToText } from "../../src/math/exact";
-import { parseQuatExact } from "../../src/math/parse";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { ALGEBRA_LESSON, requirePage, withQuery } from "./support/site";
-import { calculatorField, readCalculator, readCalculatorOp } from "./support/widgets";
+import { eqMul, eqToText } from "../../../src/math/exact";
+import { parseQuatExact } from "../../../src/math/parse";
+import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { ALGEBRA_LESSON, requirePage, withQuery } from "../support/site";
+import { calculatorField, readCalculator, readCalculatorOp } from "../support/widgets";
 
 const ID = "product-calculator";
 const MINUS = "\u2212";

@@ -5,10 +5,10 @@
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import type { Complex } from "../../src/math/complex";
-import { complex, mul } from "../../src/math/complex";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { requirePage, sectionState, withQuery } from "./support/site";
+import type { Complex } from "../../../src/math/complex";
+import { complex, mul } from "../../../src/math/complex";
+import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { requirePage, sectionState, withQuery } from "../support/site";
 
 const LESSON = "lessons/01-complex-numbers.html";
 const PLANE = "operations-plane";

@@ -9,20 +9,20 @@ import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
 import type { Locator, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
-import * as Q from "../../src/math/quat";
-import { slerp } from "../../src/math/interpolate";
-import { markleyMean, naiveMean } from "../../src/math/average";
-import type { GimbalProblem, Problem } from "../../src/widgets/exercise-interp/problems";
+import type { Quat } from "../../../src/math/quat";
+import * as Q from "../../../src/math/quat";
+import { slerp } from "../../../src/math/interpolate";
+import { markleyMean, naiveMean } from "../../../src/math/average";
+import type { GimbalProblem, Problem } from "../../../src/widgets/exercise-interp/problems";
 import {
   candidates,
   problemFor,
   shortWayAnswer,
   shortestArcAnswer,
   unitPair,
-} from "../../src/widgets/exercise-interp/problems";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { requirePage, withQuery } from "./support/site";
+} from "../../../src/widgets/exercise-interp/problems";
+import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { requirePage, withQuery } from "../support/site";
 
 const PROGRESS_KEY = "rotations.progress.v1";
 const SHOTS = resolve("test-results", "screenshots");

@@ -9,12 +9,12 @@ import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
 import type { Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { candidates, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
-import type { Kind, Problem } from "../../src/widgets/exercise-rotation/problems";
-import { LESSON_PROBLEMS, variant } from "../../src/widgets/exercise-rotation/problems";
-import { answerText, feedback } from "../../src/widgets/exercise-rotation/solution";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { requirePage, withQuery } from "./support/site";
+import { candidates, distinct, rightAnswer } from "../../../src/widgets/exercise-rotation/checker";
+import type { Kind, Problem } from "../../../src/widgets/exercise-rotation/problems";
+import { LESSON_PROBLEMS, variant } from "../../../src/widgets/exercise-rotation/problems";
+import { answerText, feedback } from "../../../src/widgets/exercise-rotation/solution";
+import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { requirePage, withQuery } from "../support/site";
 
 const PROGRESS_KEY = "rotations.progress.v1";
 const SHOTS = resolve("test-results", "screenshots");

@@ -7,12 +7,12 @@ import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { parseQuat } from "../../src/math/parse";
-import { mul } from "../../src/math/quat";
-import { variant } from "../../src/widgets/exercise-product/variants";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { ALGEBRA_LESSON, requirePage, withQuery } from "./support/site";
-import { readTable, setTable } from "./support/widgets";
+import { parseQuat } from "../../../src/math/parse";
+import { mul } from "../../../src/math/quat";
+import { variant } from "../../../src/widgets/exercise-product/variants";
+import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { ALGEBRA_LESSON, requirePage, withQuery } from "../support/site";
+import { readTable, setTable } from "../support/widgets";
 
 const ID = "exercise-1-check";
 const TABLE = "rules-table";
