@@ -22,10 +22,10 @@ import {
   unitPair,
 } from "../../../src/widgets/exercise-interp/problems";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { SCREENSHOTS as SHOTS } from "../support/screenshots";
 import { requirePage, withQuery } from "../support/site";
 
 const PROGRESS_KEY = "rotations.progress.v1";
-const SHOTS = resolve("test-results", "screenshots");
 
 let open: Watched;
 let page: Page;

@@ -14,10 +14,10 @@ import type { Kind, Problem } from "../../../src/widgets/exercise-rotation/probl
 import { LESSON_PROBLEMS, variant } from "../../../src/widgets/exercise-rotation/problems";
 import { answerText, feedback } from "../../../src/widgets/exercise-rotation/solution";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { SCREENSHOTS as SHOTS } from "../support/screenshots";
 import { requirePage, withQuery } from "../support/site";
 
 const PROGRESS_KEY = "rotations.progress.v1";
-const SHOTS = resolve("test-results", "screenshots");
 /** The exercise is a 2D widget: the lessons' 3D widgets need not be woken for it (they cost seconds each). */
 const NO_WAKE = { wake: false } as const;
 
