@@ -4,7 +4,7 @@
  * for the z and w on screen.
  */
 import type { Page } from "playwright-core";
-import { afterEach, describe, expect, it } from "vitest";
+import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import type { Complex } from "../../../src/math/complex";
 import { complex, mul } from "../../../src/math/complex";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
@@ -77,26 +77,88 @@ async function drag(page: Page, id: string, handle: "z" | "w", dx: number, dy: n
 }
 
 describe(`<complex-plane> on ${LESSON}`, () => {
-  it("dragging z and then w with the mouse moves them, and zw stays mul(z, w)", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await page.locator(`[id="${PLANE}"] svg`).scrollIntoViewIfNeeded();
-    const start = await expectProductRight(page, PLANE);
-    expectClose(start.z, complex(1, 2), "the lesson's z");
+  // The tests that start from the lesson's own state share one load of it; each begins with
+  // both widgets' Reset buttons, and checks that they are back where the lesson put them.
+  describe("from the lesson's state (one load, Reset before each test)", () => {
+    let shared: Watched;
+    let page: Page;
 
-    await drag(page, PLANE, "z", 40, 30);
-    const afterZ = await expectProductRight(page, PLANE);
-    expect(afterZ.z.re, "z moved right").toBeGreaterThan(start.z.re);
-    expect(afterZ.z.im, "z moved down").toBeLessThan(start.z.im);
-    expect(afterZ.w).toEqual(start.w);
+    beforeAll(async () => {
+      shared = await openContext();
+      page = shared.page;
+      await gotoSettled(page, requirePage(LESSON));
+    });
+    afterAll(async () => {
+      await shared.close();
+    });
 
-    await drag(page, PLANE, "w", -30, -50);
-    const afterW = await expectProductRight(page, PLANE);
-    expect(afterW.w.re).toBeLessThan(start.w.re);
-    expect(afterW.w.im).toBeGreaterThan(start.w.im);
-    expect(afterW.z).toEqual(afterZ.z);
-    expect(open.errors()).toEqual([]);
+    beforeEach(async () => {
+      for (const id of [PLANE, EULER])
+        await page.locator(`[id="${id}"]`).getByRole("button", { name: "Reset", exact: true }).click();
+      const { z, w } = await expectProductRight(page, PLANE);
+      expectClose(z, complex(1, 2), "z after Reset");
+      expectClose(w, complex(3, -1), "w after Reset");
+      expect(await page.locator(`[id="${EULER}"] .cp-theta-out`).textContent(), "θ after Reset").toBe("0°");
+      await expect.poll(() => page.evaluate(() => location.search), { timeout: 5000 }).toBe("");
+    });
+
+    it("dragging z and then w with the mouse moves them, and zw stays mul(z, w)", async () => {
+      await page.locator(`[id="${PLANE}"] svg`).scrollIntoViewIfNeeded();
+      const start = await expectProductRight(page, PLANE);
+      expectClose(start.z, complex(1, 2), "the lesson's z");
+
+      await drag(page, PLANE, "z", 40, 30);
+      const afterZ = await expectProductRight(page, PLANE);
+      expect(afterZ.z.re, "z moved right").toBeGreaterThan(start.z.re);
+      expect(afterZ.z.im, "z moved down").toBeLessThan(start.z.im);
+      expect(afterZ.w).toEqual(start.w);
+
+      await drag(page, PLANE, "w", -30, -50);
+      const afterW = await expectProductRight(page, PLANE);
+      expect(afterW.w.re).toBeLessThan(start.w.re);
+      expect(afterW.w.im).toBeGreaterThan(start.w.im);
+      expect(afterW.z).toEqual(afterZ.z);
+      expect(shared.errors()).toEqual([]);
+    });
+
+    it("in the euler mode the plane is no tab stop, and no arrow-key hint shows", async () => {
+      const host = page.locator(`[id="${EULER}"]`);
+      expect(await host.locator("svg").getAttribute("tabindex")).toBe("-1");
+      // Tab from the θ slider onward never lands on the svg.
+      await host.locator('input[type="range"]').focus();
+      for (let n = 0; n < 6; n++) {
+        await page.keyboard.press("Tab");
+        const onSvg = await page.evaluate(() => document.activeElement?.tagName.toLowerCase() === "svg");
+        expect(onSvg).toBe(false);
+      }
+      expect(await host.locator(".widget-hint").isHidden()).toBe(true);
+      // Play says what it does next by its label alone: no aria-pressed besides.
+      const play = host.getByRole("button", { name: /^Play/u });
+      await play.click();
+      await expect.poll(() => host.locator("button", { hasText: "Pause" }).count()).toBe(1);
+      expect(await host.locator("button[aria-pressed]").count()).toBe(0);
+      await host.locator("button", { hasText: "Pause" }).click();
+      expect(await host.locator("button[aria-pressed]").count()).toBe(0);
+      expect(shared.errors()).toEqual([]);
+    });
+
+    it("the arrow keys move the focused point by 0.1 (Shift: 0.5), and zw stays mul(z, w)", async () => {
+      const z = page.locator(`[id="${PLANE}"] .cp-handle.cp-z`);
+      await z.focus();
+      await page.keyboard.press("ArrowRight");
+      await page.keyboard.press("ArrowRight");
+      await page.keyboard.press("Shift+ArrowUp");
+      let now = await expectProductRight(page, PLANE);
+      expectClose(now.z, complex(1.2, 2.5), "z after →, →, Shift+↑ from 1 + 2i");
+      expect(await z.getAttribute("aria-valuetext")).toMatch(/^z = 1\.2 \+ 2\.5i/u);
+
+      await page.locator(`[id="${PLANE}"] .cp-handle.cp-w`).focus();
+      await page.keyboard.press("ArrowDown");
+      await page.keyboard.press("Shift+ArrowLeft");
+      now = await expectProductRight(page, PLANE);
+      expectClose(now.w, complex(2.5, -1.1), "w after ↓, Shift+← from 3 − i");
+      expect(shared.errors()).toEqual([]);
+    });
   });
 
   it("on a phone a finger drags z without scrolling the page, and a swipe beside the points scrolls", async () => {
@@ -140,51 +202,6 @@ describe(`<complex-plane> on ${LESSON}`, () => {
     await swipe(plane.x + plane.width * 0.1, plane.y + plane.height * 0.9, 0, -200);
     expect(await scrollY(), "a swipe beside the points scrolls the page").toBeGreaterThan(top + 50);
     expect(await readValue(page, PLANE, "z")).toEqual(after);
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("in the euler mode the plane is no tab stop, and no arrow-key hint shows", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    const host = page.locator(`[id="${EULER}"]`);
-    expect(await host.locator("svg").getAttribute("tabindex")).toBe("-1");
-    // Tab from the θ slider onward never lands on the svg.
-    await host.locator('input[type="range"]').focus();
-    for (let n = 0; n < 6; n++) {
-      await page.keyboard.press("Tab");
-      const onSvg = await page.evaluate(() => document.activeElement?.tagName.toLowerCase() === "svg");
-      expect(onSvg).toBe(false);
-    }
-    expect(await host.locator(".widget-hint").isHidden()).toBe(true);
-    // Play says what it does next by its label alone: no aria-pressed besides.
-    const play = host.getByRole("button", { name: /^Play/u });
-    await play.click();
-    await expect.poll(() => host.locator("button", { hasText: "Pause" }).count()).toBe(1);
-    expect(await host.locator("button[aria-pressed]").count()).toBe(0);
-    await host.locator("button", { hasText: "Pause" }).click();
-    expect(await host.locator("button[aria-pressed]").count()).toBe(0);
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("the arrow keys move the focused point by 0.1 (Shift: 0.5), and zw stays mul(z, w)", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    const z = page.locator(`[id="${PLANE}"] .cp-handle.cp-z`);
-    await z.focus();
-    await page.keyboard.press("ArrowRight");
-    await page.keyboard.press("ArrowRight");
-    await page.keyboard.press("Shift+ArrowUp");
-    let now = await expectProductRight(page, PLANE);
-    expectClose(now.z, complex(1.2, 2.5), "z after →, →, Shift+↑ from 1 + 2i");
-    expect(await z.getAttribute("aria-valuetext")).toMatch(/^z = 1\.2 \+ 2\.5i/u);
-
-    await page.locator(`[id="${PLANE}"] .cp-handle.cp-w`).focus();
-    await page.keyboard.press("ArrowDown");
-    await page.keyboard.press("Shift+ArrowLeft");
-    now = await expectProductRight(page, PLANE);
-    expectClose(now.w, complex(2.5, -1.1), "w after ↓, Shift+← from 3 − i");
     expect(open.errors()).toEqual([]);
   });
 
