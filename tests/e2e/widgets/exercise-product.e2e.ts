@@ -6,11 +6,12 @@
 import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
 import type { Page } from "playwright-core";
-import { afterEach, describe, expect, it } from "vitest";
+import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import { parseQuat } from "../../../src/math/parse";
 import { mul } from "../../../src/math/quat";
 import { variant } from "../../../src/widgets/exercise-product/variants";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { SCREENSHOTS } from "../support/screenshots";
 import { ALGEBRA_LESSON, requirePage, withQuery } from "../support/site";
 import { readTable, setTable } from "../support/widgets";
 
@@ -63,9 +64,9 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
     };
     expect(stored.exercises[EXERCISE_ID]).toMatchObject({ score: 2, max: 2 });
     expect(Number.isNaN(Date.parse(stored.exercises[EXERCISE_ID]?.at ?? ""))).toBe(false);
-    mkdirSync(resolve("test-results", "screenshots"), { recursive: true });
+    mkdirSync(SCREENSHOTS, { recursive: true });
     await widget(page).screenshot({
-      path: resolve("test-results", "screenshots", "exercise-product-right.png"),
+      path: resolve(SCREENSHOTS, "exercise-product-right.png"),
     });
     expect(open?.errors()).toEqual([]);
   });
@@ -110,7 +111,7 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
     await expect.poll(() => widget(page).locator(".ep-solution .katex").count()).toBeGreaterThan(0);
     expect(await hint.getAttribute("aria-disabled")).toBe("true");
     await widget(page).screenshot({
-      path: resolve("test-results", "screenshots", "exercise-product-solution.png"),
+      path: resolve(SCREENSHOTS, "exercise-product-solution.png"),
     });
     expect(open?.errors()).toEqual([]);
   });
@@ -222,9 +223,9 @@ describe(`Exercise 1 with a pair set in the URL, on ${ALGEBRA_LESSON}`, () => {
     expect(await message(page, "q2q1")).toMatch(/^Right: q2q1 = /u);
     const stored = (await progress(page)) as { exercises: Record<string, { score: number; max: number }> };
     expect(stored.exercises[EXERCISE_ID]).toMatchObject({ score: 2, max: 2 });
-    mkdirSync(resolve("test-results", "screenshots"), { recursive: true });
+    mkdirSync(SCREENSHOTS, { recursive: true });
     await widget(page).screenshot({
-      path: resolve("test-results", "screenshots", "exercise-product-decimal-comma.png"),
+      path: resolve(SCREENSHOTS, "exercise-product-decimal-comma.png"),
     });
     expect(open?.errors()).toEqual([]);
   });
@@ -254,8 +255,24 @@ describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
     }));
   }
 
+  // Both tests on one load of the lesson; each begins with the table's Reset button, which
+  // brings back the lesson's cell.
+  let shared: Watched;
+  let page: Page;
+  beforeAll(async () => {
+    shared = await openContext();
+    page = shared.page;
+    await gotoSettled(page, `${requirePage(ALGEBRA_LESSON)}#exercise-1`);
+  });
+  afterAll(async () => {
+    await shared.close();
+  });
+  beforeEach(async () => {
+    await page.locator(`[id="${TABLE}"]`).getByRole("button", { name: "Reset", exact: true }).click();
+    await expect.poll(() => page.evaluate(() => location.search), { timeout: 5000 }).toBe("");
+  });
+
   it("follows the selected cell: against the cycle for j × i, with it for i × j, none for 1 and squares", async () => {
-    const page = await openLesson();
     // The lesson starts on j × i = −k, the cell its notes ask about.
     expect(await readTable(page, TABLE)).toEqual({ row: "j", col: "i" });
     expect(await cycle(page)).toEqual({
@@ -265,15 +282,11 @@ describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
       on: ["cycle-against is-on"],
     });
     await page.locator(`[id="${TABLE}"]`).scrollIntoViewIfNeeded();
-    await page
-      .locator(`[id="${TABLE}"]`)
-      .screenshot({ path: resolve("test-results", "screenshots", "hamilton-cycle-ji.png") });
+    await page.locator(`[id="${TABLE}"]`).screenshot({ path: resolve(SCREENSHOTS, "hamilton-cycle-ji.png") });
 
     await setTable(page, TABLE, "i", "j");
     expect(await cycle(page)).toMatchObject({ kind: "with", sign: "+k", on: ["cycle-arrow is-on i"] });
-    await page
-      .locator(`[id="${TABLE}"]`)
-      .screenshot({ path: resolve("test-results", "screenshots", "hamilton-cycle-ij.png") });
+    await page.locator(`[id="${TABLE}"]`).screenshot({ path: resolve(SCREENSHOTS, "hamilton-cycle-ij.png") });
 
     // The keyboard moves the cell, and the diagram with it: i × j → i × k (ik = −j).
     await page.keyboard.press("ArrowRight");
@@ -284,11 +297,10 @@ describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
     expect(await cycle(page)).toMatchObject({ kind: "square", sign: "−1", on: [] });
     await setTable(page, TABLE, "1", "j");
     expect(await cycle(page)).toMatchObject({ kind: "identity", sign: "", on: [] });
-    expect(open?.errors()).toEqual([]);
+    expect(shared.errors()).toEqual([]);
   });
 
   it("Ctrl+End goes to the last cell (k × k) and Ctrl+Home to the first (1 × 1), as in an ARIA grid", async () => {
-    const page = await openLesson();
     await setTable(page, TABLE, "i", "j");
     await page.keyboard.press("Control+End");
     expect(await readTable(page, TABLE)).toEqual({ row: "k", col: "k" });
@@ -297,6 +309,6 @@ describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
     // Plain End still stays in the row.
     await page.keyboard.press("End");
     expect(await readTable(page, TABLE)).toEqual({ row: "1", col: "k" });
-    expect(open?.errors()).toEqual([]);
+    expect(shared.errors()).toEqual([]);
   });
 });
