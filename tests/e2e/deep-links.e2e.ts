@@ -3,8 +3,10 @@
  * hostile or broken URL costs nothing but a notice. The fuzz is seeded, so a failure names
  * a URL that fails again.
  */
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
 import type { Page } from "playwright-core";
-import { afterAll, afterEach, beforeAll, describe, expect, it } from "vitest";
+import { afterAll, afterEach, beforeAll, describe, expect, inject, it } from "vitest";
 import { parseQuat } from "../../src/math/parse";
 import type { Quat } from "../../src/math/quat";
 import { WIDGETS, parseAttr, type AttrSpec, type WidgetName } from "../../src/widgets/schema";
@@ -35,6 +37,17 @@ async function firstId(page: Page, name: WidgetName): Promise<string> {
   return ids[0]!;
 }
 
+/**
+ * The id of the first <name> in the built page, as firstId() reads it in the browser: what a
+ * test needs before its first load, to put that widget's state in the URL it loads.
+ */
+function firstIdInBuild(name: WidgetName): string {
+  const html = readFileSync(join(inject("distDir"), requirePage(ALGEBRA_LESSON)), "utf8");
+  const tag = new RegExp(`<${name}(\\s[^>]*)?>`, "u").exec(html);
+  expect(tag, `a <${name}> on ${ALGEBRA_LESSON}`).not.toBeNull();
+  return /\sid="([^"]*)"/u.exec(tag![1] ?? "")?.[1] || name;
+}
+
 async function notices(page: Page): Promise<string> {
   return page.evaluate(() => {
     const box = document.getElementById("notices");
@@ -51,9 +64,9 @@ describe(`deep links on ${ALGEBRA_LESSON}`, () => {
     open = await openContext();
     const { page } = open;
     const path = requirePage(ALGEBRA_LESSON);
-    await gotoSettled(page, path);
-    const id = await firstId(page, "quat-calculator");
+    const id = firstIdInBuild("quat-calculator");
     await gotoSettled(page, withQuery(path, `${id}.p=0.5,0.5,-0.5,0.5&${id}.q=(0,1,0,0)`));
+    expect(await firstId(page, "quat-calculator"), "the first <quat-calculator> in the browser").toBe(id);
     const state = await readCalculator(page, id);
     expect(close(parseQuat(state.p), { w: 0.5, x: 0.5, y: -0.5, z: 0.5 }), `p shows ${state.p}`).toBe(true);
     expect(close(parseQuat(state.q), { w: 0, x: 1, y: 0, z: 0 }), `q shows ${state.q}`).toBe(true);
@@ -64,9 +77,9 @@ describe(`deep links on ${ALGEBRA_LESSON}`, () => {
     open = await openContext();
     const { page } = open;
     const path = requirePage(ALGEBRA_LESSON);
-    await gotoSettled(page, path);
-    const id = await firstId(page, "hamilton-table");
+    const id = firstIdInBuild("hamilton-table");
     await gotoSettled(page, withQuery(path, `${id}.row=k&${id}.col=1`));
+    expect(await firstId(page, "hamilton-table"), "the first <hamilton-table> in the browser").toBe(id);
     expect(await readTable(page, id)).toEqual({ row: "k", col: "1" });
     await setTable(page, id, "i", "k");
     await expect
@@ -368,42 +381,58 @@ describe(`a fuzzed URL on ${ALGEBRA_LESSON} (seed ${SEED})`, () => {
     expect(await chosen.read(), `${label}: the good ?${good} still applies`).toBe(chosen.value);
   }
 
-  it(
-    "hostile parameters: no page error, no injected element, a notice naming each, the good one kept",
-    { timeout: 300_000 },
-    async () => {
-      for (const c of HOSTILE(calc, table)) await check(c);
-    },
-  );
+  // Twelve loads a test; the ids are known only once the page has loaded, the count before.
+  const hostileCount = HOSTILE("", "").length;
+  for (let from = 0; from < hostileCount; from += 12) {
+    it(
+      `hostile parameters, #${from} to #${Math.min(from + 12, hostileCount) - 1}: no page error, no injected element, a notice naming each, the good one kept`,
+      { timeout: 300_000 },
+      async () => {
+        for (const c of HOSTILE(calc, table).slice(from, from + 12)) await check(c);
+      },
+    );
+  }
 
-  it(
-    "60 random queries: no page error, no injected element, a notice naming each bad key, the good one kept",
-    { timeout: 300_000 },
-    async () => {
-      const next = random(SEED);
-      const pick = <T>(xs: readonly T[]): T => xs[Math.floor(next() * xs.length)]!;
-      const keys = [...widgets].flatMap(([id, name]) =>
-        Object.keys(WIDGETS[name].attributes).map((a) => `${id}.${a}`),
-      );
-      for (let n = 0; n < 60; n++) {
-        const entries: string[] = [];
-        for (let e = 1 + Math.floor(next() * 3); e > 0; e--) {
-          const r = next();
-          const key =
-            r < 0.6
-              ? pick(keys)
-              : r < 0.7
-                ? "theme"
-                : r < 0.85
-                  ? `${pick([calc, table])}.${pick(VALUE_PARTS)}`
-                  : pick(VALUE_PARTS);
-          let value = "";
-          for (let p = Math.floor(next() * 6); p > 0; p--) value += pick(VALUE_PARTS);
-          if (next() < 0.05) value = value.repeat(200);
-          entries.push(`${key}=${value}`);
-        }
-        await check({ query: entries.join("&"), why: `random #${n}` });
+  /** The 60 random queries of the seed, made once: each test below checks ten of them. */
+  let randomCases: FuzzCase[] | undefined;
+  function randomQueries(): FuzzCase[] {
+    if (randomCases) return randomCases;
+    const next = random(SEED);
+    const pick = <T>(xs: readonly T[]): T => xs[Math.floor(next() * xs.length)]!;
+    const keys = [...widgets].flatMap(([id, name]) =>
+      Object.keys(WIDGETS[name].attributes).map((a) => `${id}.${a}`),
+    );
+    randomCases = [];
+    for (let n = 0; n < 60; n++) {
+      const entries: string[] = [];
+      for (let e = 1 + Math.floor(next() * 3); e > 0; e--) {
+        const r = next();
+        const key =
+          r < 0.6
+            ? pick(keys)
+            : r < 0.7
+              ? "theme"
+              : r < 0.85
+                ? `${pick([calc, table])}.${pick(VALUE_PARTS)}`
+                : pick(VALUE_PARTS);
+        let value = "";
+        for (let p = Math.floor(next() * 6); p > 0; p--) value += pick(VALUE_PARTS);
+        if (next() < 0.05) value = value.repeat(200);
+        entries.push(`${key}=${value}`);
       }
-    },
-  );
+      randomCases.push({ query: entries.join("&"), why: `random #${n}` });
+    }
+    return randomCases;
+  }
+
+  // Ten loads a test, not sixty: on a loaded machine sixty outlasted any sane time limit.
+  for (let from = 0; from < 60; from += 10) {
+    it(
+      `60 random queries, #${from} to #${from + 9}: no page error, no injected element, a notice naming each bad key, the good one kept`,
+      { timeout: 300_000 },
+      async () => {
+        for (const c of randomQueries().slice(from, from + 10)) await check(c);
+      },
+    );
+  }
 });
