@@ -51,7 +51,10 @@ async function pressAndExpectMove(page: Page, key: string, by: 1 | -1): Promise<
 }
 
 describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
-  it("?present shows one section at a time, the first, marked is-current", async () => {
+  // One load for three facts that read or drive the same page in turn (formerly three tests:
+  // "?present shows one section at a time, the first, marked is-current", "→, PageDown and
+  // space go forward; ← and PageUp go back", "B blanks the screen").
+  it("?present shows one section at a time, the first, marked is-current; →, PageDown and space go forward, ← and PageUp back; B blanks the screen", async () => {
     const page = await present();
     const s = await sectionState(page);
     expect(s.presenting).toBe(true);
@@ -59,16 +62,18 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
     expect(s.current).toEqual([s.ids[0]]);
     expect(s.shown).toEqual([s.ids[0]]);
     expect(open?.errors()).toEqual([]);
-  });
 
-  it("→, PageDown and space go forward; ← and PageUp go back", async () => {
-    const page = await present();
     await pressAndExpectMove(page, "ArrowRight", 1);
     await pressAndExpectMove(page, "PageDown", 1);
     await pressAndExpectMove(page, "Space", 1);
     await pressAndExpectMove(page, "ArrowLeft", -1);
     await pressAndExpectMove(page, "PageUp", -1);
     expect(open?.errors()).toEqual([]);
+
+    expect((await sectionState(page)).blanked, "blanked before B").toBe(false);
+    await page.keyboard.press("b");
+    expect((await sectionState(page)).blanked, "blanked after B").toBe(true);
+    expect((await sectionState(page)).presenting).toBe(true);
   });
 
   it("PageDown moves on while a range slider has focus, and → is left to the slider", async () => {
@@ -97,14 +102,6 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
     expect(await slider.inputValue(), "→ moved the slider").not.toBe(value);
     await page.keyboard.press("PageDown");
     expect(await currentIndex(page), `PageDown on a slider (injected: ${injected})`).toBe(index + 1);
-  });
-
-  it("B blanks the screen", async () => {
-    const page = await present();
-    expect((await sectionState(page)).blanked).toBe(false);
-    await page.keyboard.press("b");
-    expect((await sectionState(page)).blanked).toBe(true);
-    expect((await sectionState(page)).presenting).toBe(true);
   });
 
   it("Esc leaves presentation mode and shows every section again", async () => {
