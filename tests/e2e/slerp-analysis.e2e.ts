@@ -12,7 +12,7 @@
 import { mkdirSync } from "node:fs";
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Locator, Page } from "playwright-core";
-import { afterEach, describe, expect, it } from "vitest";
+import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import { sampleSeries } from "../../src/math/interp-series";
 import type { Quat } from "../../src/math/quat";
 import { WIDGETS, parseAttr } from "../../src/widgets/schema";
@@ -129,61 +129,76 @@ async function benchRows(panel: Locator): Promise<BenchRow[]> {
 }
 
 describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
-  it("prints, for each widget's own p, q and way, the maxima that src/math gives", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    for (const id of IDS) {
-      const w = widget(page, id);
+  // The plots of the lesson's own state, read and then moved along t, on one load; each test
+  // begins with the three widgets' Reset buttons.
+  describe("on one load, from the lesson's state", () => {
+    let shared: Watched;
+    let page: Page;
+    beforeAll(async () => {
+      shared = await openContext();
+      page = shared.page;
+      await gotoSettled(page, requirePage(LESSON));
+    });
+    afterAll(async () => {
+      await shared.close();
+    });
+    beforeEach(async () => {
+      for (const id of IDS)
+        await widget(page, id).getByRole("button", { name: "Reset", exact: true }).click();
+      await expect.poll(() => page.evaluate(() => location.search), { timeout: 5000 }).toBe("");
+    });
+
+    it("prints, for each widget's own p, q and way, the maxima that src/math gives", async () => {
+      for (const id of IDS) {
+        const w = widget(page, id);
+        await w.locator(".ssa-plots").scrollIntoViewIfNeeded();
+        await w.locator('.ssa-maxima li[data-max="nlerp"]').waitFor();
+        const { p, q, shortest } = await startingState(page, id);
+        const s = sampleSeries(p, q, { shortest });
+        for (const m of ["nlerp", "fast"] as const) {
+          const shown = (await w.locator(`.ssa-maxima li[data-max="${m}"]`).textContent()) ?? "";
+          expect(shown, `${id} ${m}`).toContain(maxLabel(s.maxErrorDeg[m]));
+        }
+        // The text alternative says the same, and, once scanned, the worst over the hemisphere.
+        const error = w.locator('figure[data-plot="error"] .ssa-plot-summary');
+        await expect
+          .poll(async () => (await error.textContent()) ?? "")
+          .toContain("the worst are 8.1491° and 1.0554°");
+        expect(await error.textContent()).toContain(
+          `nlerp's largest is ${maxLabel(s.maxErrorDeg.nlerp).slice(4)}`,
+        );
+        const norm = (await w.locator('figure[data-plot="norm"] .ssa-plot-summary').textContent()) ?? "";
+        expect(norm).toContain(`${s.normMin.value.toFixed(4)} = cos(α/2)`);
+        const speed = (await w.locator('figure[data-plot="speed"] .ssa-plot-summary').textContent()) ?? "";
+        expect(speed).toContain(`slerp a constant ${((2 * s.alpha * 180) / Math.PI).toFixed(4)}°`);
+      }
+      expect(shared.errors()).toEqual([]);
+    });
+
+    it("moves only the markers when t changes: the curves are not redrawn", async () => {
+      const w = widget(page, IDS[0]);
       await w.locator(".ssa-plots").scrollIntoViewIfNeeded();
       await w.locator('.ssa-maxima li[data-max="nlerp"]').waitFor();
-      const { p, q, shortest } = await startingState(page, id);
-      const s = sampleSeries(p, q, { shortest });
-      for (const m of ["nlerp", "fast"] as const) {
-        const shown = (await w.locator(`.ssa-maxima li[data-max="${m}"]`).textContent()) ?? "";
-        expect(shown, `${id} ${m}`).toContain(maxLabel(s.maxErrorDeg[m]));
-      }
-      // The text alternative says the same, and, once scanned, the worst over the hemisphere.
-      const error = w.locator('figure[data-plot="error"] .ssa-plot-summary');
-      await expect
-        .poll(async () => (await error.textContent()) ?? "")
-        .toContain("the worst are 8.1491° and 1.0554°");
-      expect(await error.textContent()).toContain(
-        `nlerp's largest is ${maxLabel(s.maxErrorDeg.nlerp).slice(4)}`,
-      );
-      const norm = (await w.locator('figure[data-plot="norm"] .ssa-plot-summary').textContent()) ?? "";
-      expect(norm).toContain(`${s.normMin.value.toFixed(4)} = cos(α/2)`);
-      const speed = (await w.locator('figure[data-plot="speed"] .ssa-plot-summary').textContent()) ?? "";
-      expect(speed).toContain(`slerp a constant ${((2 * s.alpha * 180) / Math.PI).toFixed(4)}°`);
-    }
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("moves only the markers when t changes: the curves are not redrawn", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    const w = widget(page, IDS[0]);
-    await w.locator(".ssa-plots").scrollIntoViewIfNeeded();
-    await w.locator('.ssa-maxima li[data-max="nlerp"]').waitFor();
-    const snapshot = (): Promise<{ curves: string[]; cursor: string | null; marker: string | null }> =>
-      w.locator(".ssa-plots").evaluate((el) => ({
-        curves: [...el.querySelectorAll("path.ssa-curve")].map((c) => c.getAttribute("d") ?? ""),
-        cursor: el.querySelector(".ssa-cursor")?.getAttribute("x1") ?? null,
-        marker:
-          el.querySelector('figure[data-plot="error"] .ssa-marker[data-method="nlerp"]')?.getAttribute("d") ??
-          null,
-      }));
-    const before = await snapshot();
-    const slider = w.locator('input[type="range"]').first();
-    await slider.focus();
-    for (let i = 0; i < 10; i++) await slider.press("ArrowRight");
-    await nextFrames(page);
-    const after = await snapshot();
-    expect(after.curves).toEqual(before.curves);
-    expect(after.cursor).not.toBe(before.cursor);
-    expect(after.marker).not.toBe(before.marker);
-    expect(open.errors()).toEqual([]);
+      const snapshot = (): Promise<{ curves: string[]; cursor: string | null; marker: string | null }> =>
+        w.locator(".ssa-plots").evaluate((el) => ({
+          curves: [...el.querySelectorAll("path.ssa-curve")].map((c) => c.getAttribute("d") ?? ""),
+          cursor: el.querySelector(".ssa-cursor")?.getAttribute("x1") ?? null,
+          marker:
+            el
+              .querySelector('figure[data-plot="error"] .ssa-marker[data-method="nlerp"]')
+              ?.getAttribute("d") ?? null,
+        }));
+      const before = await snapshot();
+      const slider = w.locator('input[type="range"]').first();
+      await slider.focus();
+      for (let i = 0; i < 10; i++) await slider.press("ArrowRight");
+      await nextFrames(page);
+      const after = await snapshot();
+      expect(after.curves).toEqual(before.curves);
+      expect(after.cursor).not.toBe(before.cursor);
+      expect(after.marker).not.toBe(before.marker);
+      expect(shared.errors()).toEqual([]);
+    });
   });
 
   it("the float32 panel shows the textbook formula's cliff (NaN below α ≈ 3.5e-4 rad) and a guard that never fails", async () => {
