@@ -304,37 +304,41 @@ describe(`${LESSON} without WebGL`, () => {
 });
 
 describe(`${LESSON} looks right`, () => {
-  it("screenshots in light, dark, projector, phone and presentation", async () => {
+  // One test per look, each with its own load and its own time limit: on a loaded machine
+  // the seven loads in one test outlasted the limit.
+  const shots = [
+    {
+      name: "light",
+      query: `theme=light&${AVG}.preset=straddle&${IK}.steps=6`,
+      viewport: { width: 1280, height: 800 },
+    },
+    { name: "dark", query: `theme=dark&${IK}.steps=6`, viewport: { width: 1280, height: 800 } },
+    {
+      name: "projector",
+      query: `theme=projector&${IK}.target=5,1,-2&${IK}.steps=60`,
+      viewport: { width: 1280, height: 800 },
+    },
+    { name: "phone", query: "theme=light", viewport: { width: 390, height: 844 } },
+  ];
+  it.each(shots)("screenshots in the $name look", async (s) => {
     mkdirSync("/tmp/closing", { recursive: true });
-    const shots = [
-      {
-        name: "light",
-        query: `theme=light&${AVG}.preset=straddle&${IK}.steps=6`,
-        viewport: { width: 1280, height: 800 },
-      },
-      { name: "dark", query: `theme=dark&${IK}.steps=6`, viewport: { width: 1280, height: 800 } },
-      {
-        name: "projector",
-        query: `theme=projector&${IK}.target=5,1,-2&${IK}.steps=60`,
-        viewport: { width: 1280, height: 800 },
-      },
-      { name: "phone", query: "theme=light", viewport: { width: 390, height: 844 } },
-    ];
-    for (const s of shots) {
-      const open = await openContext({ viewport: s.viewport });
-      try {
-        await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
-        for (const id of [AVG, FK, IK]) {
-          const w = open.page.locator(`[id="${id}"]`);
-          await w.scrollIntoViewIfNeeded();
-          await w.locator("canvas").waitFor();
-          await nextFrames(open.page, 3);
-          writeFileSync(`/tmp/closing/${s.name}-${id}.png`, await w.screenshot());
-        }
-      } finally {
-        await open.close();
+    const open = await openContext({ viewport: s.viewport });
+    try {
+      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      for (const id of [AVG, FK, IK]) {
+        const w = open.page.locator(`[id="${id}"]`);
+        await w.scrollIntoViewIfNeeded();
+        await w.locator("canvas").waitFor();
+        await nextFrames(open.page, 3);
+        writeFileSync(`/tmp/closing/${s.name}-${id}.png`, await w.screenshot());
       }
+    } finally {
+      await open.close();
     }
+  });
+
+  it("screenshots in presentation", async () => {
+    mkdirSync("/tmp/closing", { recursive: true });
     const open = await openContext({ viewport: { width: 1280, height: 720 } });
     try {
       for (const [section, id] of [
