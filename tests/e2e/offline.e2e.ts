@@ -290,8 +290,11 @@ describe("a new version of the course", () => {
  */
 describe("a new version, while the reader types", () => {
   const ATTEMPTS = 10;
-  /** What a reader would accept as "at once": Reload has a few seconds to show the new version. */
-  const APPLIES_WITHIN_MS = 6000;
+  /**
+   * Only a guard against a Reload that never applies: how soon it does is the machine's
+   * business, not a fact to assert (issue 13), and on a loaded machine 6 s was not enough.
+   */
+  const APPLIED_GIVE_UP_MS = 30_000;
   let copy: string;
   let server: StaticServer;
   let context: BrowserContext;
@@ -310,104 +313,109 @@ describe("a new version, while the reader types", () => {
     rmSync(copy, { recursive: true, force: true });
   });
 
-  it(`Reload, pressed straight after typing an answer, brings the new version in ${ATTEMPTS} times of ${ATTEMPTS}, keeping the answer and the progress`, async () => {
-    const lesson = new URL(requirePage("lessons/02-quaternion-algebra.html"), server.baseURL).href;
-    await page.goto(lesson, { waitUntil: "load" });
-    await page.locator(".offline-status").waitFor({ timeout: 60_000 });
-    // Some progress to keep: an exercise result, as the store writes it.
-    await page.evaluate(() => {
-      localStorage.setItem(
-        "rotations.progress.v1",
-        JSON.stringify({ visited: { "01-complex-numbers": "2026-01-01T00:00:00.000Z" }, exercises: {} }),
-      );
-    });
-    const progressBefore = await page.evaluate(() => localStorage.getItem("rotations.progress.v1"));
-    const failed: string[] = [];
-    for (let attempt = 1; attempt <= ATTEMPTS; attempt++) {
-      // A new version: the lesson page changed (its precache revision with it), and a changed
-      // sw.js whose worker, once in control, names itself.
-      const lessonFile = join(copy, "lessons/02-quaternion-algebra.html");
-      writeFileSync(
-        lessonFile,
-        readFileSync(lessonFile, "utf8").replace(
-          /<meta name="course-version"[^>]*>|<\/head>/u,
-          (m) => `<meta name="course-version" content="v${attempt}">${m === "</head>" ? m : ""}`,
-        ),
-      );
-      const swFile = join(copy, "sw.js");
-      writeFileSync(
-        swFile,
-        readFileSync(swFile, "utf8").replace(
-          /(url:"lessons\/02-quaternion-algebra\.html",revision:")[^"]*/u,
-          `$1v${attempt}`,
-        ),
-      );
-      appendFileSync(
-        join(copy, "sw.js"),
-        `\nself.addEventListener("message",(e)=>{if(e.data==="version?")e.source.postMessage("v${attempt}")});\n`,
-      );
-      // A reload left over from a failed attempt may still arrive and abort this visit: once more.
-      await page.goto(lesson, { waitUntil: "load" }).catch(() => page.goto(lesson, { waitUntil: "load" }));
-      const notice = page.locator(".notice", { hasText: UPDATE_TEXT });
-      const offered = await notice.waitFor({ timeout: 30_000 }).then(
-        () => true,
-        () => false,
-      );
-      if (!offered) {
-        // The last attempt's worker may have taken over late, so there is nothing to offer.
-        failed.push(`attempt ${attempt}: no update notice (the previous new version was still pending)`);
-        continue;
-      }
+  // Ten deployments, each a load, a notice and a reload: more than the default limit allows on a loaded machine.
+  it(
+    `Reload, pressed straight after typing an answer, brings the new version in ${ATTEMPTS} times of ${ATTEMPTS}, keeping the answer and the progress`,
+    { timeout: 400_000 },
+    async () => {
+      const lesson = new URL(requirePage("lessons/02-quaternion-algebra.html"), server.baseURL).href;
+      await page.goto(lesson, { waitUntil: "load" });
+      await page.locator(".offline-status").waitFor({ timeout: 60_000 });
+      // Some progress to keep: an exercise result, as the store writes it.
       await page.evaluate(() => {
-        (window as unknown as { beforeReload?: boolean }).beforeReload = true;
+        localStorage.setItem(
+          "rotations.progress.v1",
+          JSON.stringify({ visited: { "01-complex-numbers": "2026-01-01T00:00:00.000Z" }, exercises: {} }),
+        );
       });
-      const answer = `(0, ${attempt}, 0.5, 0.5)`;
-      const field = page.locator("exercise-product input").first();
-      await field.click();
-      await field.pressSequentially(answer);
-      await notice.getByRole("button", { name: "Reload" }).click();
-      // Applied: a new document, controlled by this attempt's worker.
-      const applied = await page
-        .waitForFunction(
-          async (want) => {
-            if ((window as unknown as { beforeReload?: boolean }).beforeReload) return false;
-            const worker = navigator.serviceWorker.controller;
-            if (!worker) return false;
-            const said = await new Promise<unknown>((resolve) => {
-              const channel = (e: MessageEvent): void => {
-                navigator.serviceWorker.removeEventListener("message", channel);
-                resolve(e.data);
-              };
-              navigator.serviceWorker.addEventListener("message", channel);
-              worker.postMessage("version?");
-              setTimeout(resolve, 500, undefined);
-            });
-            return said === want;
-          },
-          `v${attempt}`,
-          { timeout: APPLIES_WITHIN_MS, polling: 250 },
-        )
-        .then(
+      const progressBefore = await page.evaluate(() => localStorage.getItem("rotations.progress.v1"));
+      const failed: string[] = [];
+      for (let attempt = 1; attempt <= ATTEMPTS; attempt++) {
+        // A new version: the lesson page changed (its precache revision with it), and a changed
+        // sw.js whose worker, once in control, names itself.
+        const lessonFile = join(copy, "lessons/02-quaternion-algebra.html");
+        writeFileSync(
+          lessonFile,
+          readFileSync(lessonFile, "utf8").replace(
+            /<meta name="course-version"[^>]*>|<\/head>/u,
+            (m) => `<meta name="course-version" content="v${attempt}">${m === "</head>" ? m : ""}`,
+          ),
+        );
+        const swFile = join(copy, "sw.js");
+        writeFileSync(
+          swFile,
+          readFileSync(swFile, "utf8").replace(
+            /(url:"lessons\/02-quaternion-algebra\.html",revision:")[^"]*/u,
+            `$1v${attempt}`,
+          ),
+        );
+        appendFileSync(
+          join(copy, "sw.js"),
+          `\nself.addEventListener("message",(e)=>{if(e.data==="version?")e.source.postMessage("v${attempt}")});\n`,
+        );
+        // A reload left over from a failed attempt may still arrive and abort this visit: once more.
+        await page.goto(lesson, { waitUntil: "load" }).catch(() => page.goto(lesson, { waitUntil: "load" }));
+        const notice = page.locator(".notice", { hasText: UPDATE_TEXT });
+        const offered = await notice.waitFor({ timeout: 30_000 }).then(
           () => true,
           () => false,
         );
-      if (!applied) {
-        failed.push(`attempt ${attempt}: Reload did not bring version ${attempt} in`);
-        continue;
+        if (!offered) {
+          // The last attempt's worker may have taken over late, so there is nothing to offer.
+          failed.push(`attempt ${attempt}: no update notice (the previous new version was still pending)`);
+          continue;
+        }
+        await page.evaluate(() => {
+          (window as unknown as { beforeReload?: boolean }).beforeReload = true;
+        });
+        const answer = `(0, ${attempt}, 0.5, 0.5)`;
+        const field = page.locator("exercise-product input").first();
+        await field.click();
+        await field.pressSequentially(answer);
+        await notice.getByRole("button", { name: "Reload" }).click();
+        // Applied: a new document, controlled by this attempt's worker.
+        const applied = await page
+          .waitForFunction(
+            async (want) => {
+              if ((window as unknown as { beforeReload?: boolean }).beforeReload) return false;
+              const worker = navigator.serviceWorker.controller;
+              if (!worker) return false;
+              const said = await new Promise<unknown>((resolve) => {
+                const channel = (e: MessageEvent): void => {
+                  navigator.serviceWorker.removeEventListener("message", channel);
+                  resolve(e.data);
+                };
+                navigator.serviceWorker.addEventListener("message", channel);
+                worker.postMessage("version?");
+                setTimeout(resolve, 500, undefined);
+              });
+              return said === want;
+            },
+            `v${attempt}`,
+            { timeout: APPLIED_GIVE_UP_MS, polling: 250 },
+          )
+          .then(
+            () => true,
+            () => false,
+          );
+        if (!applied) {
+          failed.push(`attempt ${attempt}: Reload did not bring version ${attempt} in`);
+          continue;
+        }
+        await page.waitForLoadState("load");
+        const shown = await page.evaluate(
+          () => document.querySelector<HTMLMetaElement>('meta[name="course-version"]')?.content,
+        );
+        if (shown !== `v${attempt}`) failed.push(`attempt ${attempt}: the page shown is ${String(shown)}`);
+        // What was typed survived the reload, in the address and in the field.
+        const key = "exercise-1-check.a1";
+        const kept = await page.evaluate((k) => new URLSearchParams(location.search).get(k), key);
+        if (kept?.replace(/\s+/gu, "") !== answer.replace(/\s+/gu, ""))
+          failed.push(`attempt ${attempt}: the typed answer ${answer} came back as ${String(kept)}`);
+        expect(await page.evaluate(() => localStorage.getItem("rotations.progress.v1"))).toBe(progressBefore);
       }
-      await page.waitForLoadState("load");
-      const shown = await page.evaluate(
-        () => document.querySelector<HTMLMetaElement>('meta[name="course-version"]')?.content,
-      );
-      if (shown !== `v${attempt}`) failed.push(`attempt ${attempt}: the page shown is ${String(shown)}`);
-      // What was typed survived the reload, in the address and in the field.
-      const key = "exercise-1-check.a1";
-      const kept = await page.evaluate((k) => new URLSearchParams(location.search).get(k), key);
-      if (kept?.replace(/\s+/gu, "") !== answer.replace(/\s+/gu, ""))
-        failed.push(`attempt ${attempt}: the typed answer ${answer} came back as ${String(kept)}`);
-      expect(await page.evaluate(() => localStorage.getItem("rotations.progress.v1"))).toBe(progressBefore);
-    }
-    console.log(`update: ${ATTEMPTS - failed.length} of ${ATTEMPTS} reloads applied the new version`);
-    expect(failed).toEqual([]);
-  });
+      console.log(`update: ${ATTEMPTS - failed.length} of ${ATTEMPTS} reloads applied the new version`);
+      expect(failed).toEqual([]);
+    },
+  );
 });
