@@ -5,6 +5,7 @@
 import { AxeBuilder } from "@axe-core/playwright";
 import { afterEach, describe, expect, inject, it } from "vitest";
 import { gotoSettled, openContext, type Watched } from "./support/browser";
+import { withQuery } from "./support/site";
 
 const TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
 
@@ -21,10 +22,6 @@ afterEach(async () => {
   await open?.close();
   open = undefined;
 });
-
-function withQuery(path: string, query: string): string {
-  return path.includes("?") ? `${path}&${query}` : `${path}?${query}`;
-}
 
 describe.each(inject("pages"))("%s", (path) => {
   it.each(THEMES)(
