@@ -7,21 +7,29 @@ import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
 import { gotoSettled, openContext, undefinedElementTexts, type Watched } from "./support/browser";
 import { isBuilt, NOT_BUILT } from "./support/site";
 import { decodePng, distinctColours } from "./support/png";
+import { saveScreenshot, screenshotName } from "./support/screenshots";
 
 const pages = inject("pages");
 
 // One load per page, shared by its tests in the order written: the first asserts the load
-// itself, and the later ones (scrolling, pressing Tab) act on the page it left.
+// itself, and the later ones (scrolling, pressing Tab) act on the page it left. The
+// screenshot in test-results/screenshots/ is taken straight after the load, before any of them.
 describe.each(pages)("%s", (path) => {
   let open: Watched;
   let loaded: string[];
+  let colours: number;
   beforeAll(async () => {
-    open = await openContext();
+    open = await openContext({ viewport: { width: 1280, height: 800 } });
     await gotoSettled(open.page, path);
     loaded = open.problems();
+    colours = saveScreenshot(await open.page.screenshot(), screenshotName(path, "1280x800"));
   });
   afterAll(async () => {
     await open.close();
+  });
+
+  it("at 1280×800 shows something (its screenshot in test-results/screenshots/)", () => {
+    expect(colours, "distinct colours").toBeGreaterThan(2);
   });
 
   it("loads with no console error, no page error and no request outside the site", () => {

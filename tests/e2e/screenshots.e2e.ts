@@ -1,21 +1,12 @@
 /**
- * Screenshots of every page and of presentation mode, kept in test-results/screenshots/ for
- * a human to look at. What a test can check is that each shows something: a blank frame
+ * Screenshots of presentation mode, kept in test-results/screenshots/ for a human to look at
+ * (every page at 1280×800 is shot by pages.e2e.ts, on the load it shares). What a test can check is that each shows something: a blank frame
  * is the commonest way a page breaks in a browser and nowhere else.
  */
-import { mkdirSync, writeFileSync } from "node:fs";
-import { join, resolve } from "node:path";
-import { afterEach, describe, expect, inject, it } from "vitest";
+import { afterEach, describe, expect, it } from "vitest";
 import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { decodePng, distinctColours } from "./support/png";
+import { saveScreenshot as save, screenshotName as fileName } from "./support/screenshots";
 import { lessonPages, withQuery } from "./support/site";
-
-// Vitest runs from the project root, where .gitignore already leaves test-results/ out.
-const OUT = resolve("test-results", "screenshots");
-mkdirSync(OUT, { recursive: true });
-
-const fileName = (path: string, suffix: string) =>
-  `${path.replace(/\.html$/u, "").replace(/[^\w-]+/gu, "_")}-${suffix}.png`;
 
 let open: Watched | undefined;
 afterEach(async () => {
@@ -23,18 +14,8 @@ afterEach(async () => {
   open = undefined;
 });
 
-function save(png: Buffer, name: string): number {
-  writeFileSync(join(OUT, name), png);
-  return distinctColours(decodePng(png), 16);
-}
-
 describe("screenshots in test-results/screenshots/", () => {
-  it.each(inject("pages"))("%s at 1280×800 shows something", async (path) => {
-    open = await openContext({ viewport: { width: 1280, height: 800 } });
-    await gotoSettled(open.page, path);
-    const colours = save(await open.page.screenshot(), fileName(path, "1280x800"));
-    expect(colours, "distinct colours").toBeGreaterThan(2);
-  });
+  // Every page at 1280×800 is shot in pages.e2e.ts, on the load its other checks share.
 
   const sizes = [
     { width: 1280, height: 720 },
