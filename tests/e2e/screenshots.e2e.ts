@@ -1,6 +1,7 @@
 /**
  * Screenshots of presentation mode, kept in test-results/screenshots/ for a human to look at
- * (every page at 1280×800 is shot by pages.e2e.ts, on the load it shares). What a test can check is that each shows something: a blank frame
+ * (every page at 1280×800 is shot by pages.e2e.ts, on the load it shares). What a test can
+ * check is that each shows something: a blank frame
  * is the commonest way a page breaks in a browser and nowhere else.
  */
 import { afterEach, describe, expect, it } from "vitest";

@@ -96,8 +96,10 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
     expect(await answer(page, "q1q2").inputValue()).toBe(typed);
     expect(await answer(page, "q1q2").getAttribute("aria-invalid")).toBe("true");
     expect(await widget(page).locator(".ep-echo mark").first().textContent()).toBe("q");
-    // Nothing readable, nothing scored.
-    expect(await progress(page)).toBeNull();
+    // Nothing readable, nothing scored. (The lesson itself may be marked visited by now: that
+    // happens after 10 s on the page, src/shell/visit.ts, which a loaded machine can reach.)
+    const stored = (await progress(page)) as { exercises: Record<string, unknown> } | null;
+    expect(stored?.exercises ?? {}, "exercises scored").toEqual({});
     expect(open?.errors()).toEqual([]);
   });
 
