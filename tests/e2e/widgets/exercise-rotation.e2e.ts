@@ -9,15 +9,15 @@ import { mkdirSync } from "node:fs";
 import { resolve } from "node:path";
 import type { Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { candidates, distinct, rightAnswer } from "../../src/widgets/exercise-rotation/checker";
-import type { Kind, Problem } from "../../src/widgets/exercise-rotation/problems";
-import { LESSON_PROBLEMS, variant } from "../../src/widgets/exercise-rotation/problems";
-import { answerText, feedback } from "../../src/widgets/exercise-rotation/solution";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
-import { requirePage, withQuery } from "./support/site";
+import { candidates, distinct, rightAnswer } from "../../../src/widgets/exercise-rotation/checker";
+import type { Kind, Problem } from "../../../src/widgets/exercise-rotation/problems";
+import { LESSON_PROBLEMS, variant } from "../../../src/widgets/exercise-rotation/problems";
+import { answerText, feedback } from "../../../src/widgets/exercise-rotation/solution";
+import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { SCREENSHOTS as SHOTS } from "../support/screenshots";
+import { requirePage, withQuery } from "../support/site";
 
 const PROGRESS_KEY = "rotations.progress.v1";
-const SHOTS = resolve("test-results", "screenshots");
 /** The exercise is a 2D widget: the lessons' 3D widgets need not be woken for it (they cost seconds each). */
 const NO_WAKE = { wake: false } as const;
 
