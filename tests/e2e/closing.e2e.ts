@@ -21,7 +21,7 @@ import {
   HALF_HEIGHT as KIN_HALF_HEIGHT,
   LIFT,
   START_VIEW as KIN_VIEW,
-} from "../../src/widgets/fk-chain/layout";
+} from "../../src/scene/arm-layout";
 import { HALF_HEIGHT, MEMBER_AT } from "../../src/widgets/rotation-average/layout";
 import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
 import { requirePage, withQuery } from "./support/site";
