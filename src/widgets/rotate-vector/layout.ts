@@ -8,8 +8,8 @@ import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import type { RotateVectorState } from "./readout";
 import { rotatedByConjugate } from "./readout";
+import { RAD_PER_DEG } from "../kit/format";
 
-const DEG = Math.PI / 180;
 /** Half the height the camera sees. */
 export const HALF_HEIGHT = 1.9;
 /** The longest arrow is drawn this long: the view's height with room for its label. */
@@ -21,7 +21,10 @@ export const FIT = 1.45;
  */
 export const MAX_ZOOM_OUT = 4;
 /** The starting view: a look from a little above and to the right, so the depth of p reads. */
-export const START_VIEW: Quat = mul(fromAxisAngle(V.X_AXIS, 20 * DEG), fromAxisAngle(V.Y_AXIS, -30 * DEG));
+export const START_VIEW: Quat = mul(
+  fromAxisAngle(V.X_AXIS, 20 * RAD_PER_DEG),
+  fromAxisAngle(V.Y_AXIS, -30 * RAD_PER_DEG),
+);
 
 /** The radius of the sphere p is dragged on: its own length, or 1 for the zero vector. */
 export function sphereRadius(p: Vec3): number {

@@ -9,7 +9,17 @@ import type { Quat } from "../../math/quat";
 import { conj, inverse, isFiniteQuat, mul, normSq, pure, toAxisAngle, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import { DEG_PER_RAD, MINUS, showAngle, showNumber, showQuat, showRounded, showVec, texNumber } from "../kit/format";
+import { parseQuat, parseVec3 } from "../../math/parse";
+import {
+  MINUS,
+  RAD_PER_DEG,
+  showAngle,
+  showNumber,
+  showQuat,
+  showRounded,
+  showVec,
+  texNumber,
+} from "../kit/format";
 
 /**
  * |q|² this close to 1 counts as a unit quaternion: (√2/2, 0, 0, √2/2) typed exactly is
@@ -78,6 +88,21 @@ export function vectorProblem(p: Vec3): string | undefined {
   if (big > MAX_COMPONENT) return `keep each component within ±${MAX_COMPONENT.toLocaleString("en")}`;
   return undefined;
 }
+
+/** q, or p, that passes its check: a quaternion or vector that cannot be used is refused in words. */
+function usable<T>(parse: (text: string) => T, problem: (v: T) => string | undefined): (text: string) => T {
+  return (text) => {
+    const v = parse(text);
+    const why = problem(v);
+    if (why !== undefined) throw new RangeError(why);
+    return v;
+  };
+}
+
+/** A typed q: parsed, and refused with the reason when q p q⁻¹ cannot use it. */
+export const parseUsableQuat = usable(parseQuat, quatProblem);
+/** A typed p: parsed, and refused with the reason when it cannot be turned. */
+export const parseUsableVec = usable(parseVec3, vectorProblem);
 
 /** The two products of q p q⁻¹ and the one of q p q*. q must pass quatProblem. */
 export function stateOf(q: Quat, p: Vec3): RotateVectorState {
@@ -190,7 +215,7 @@ function wMiddleText(s: RotateVectorState): string {
 /** The rotation q stands for, in degrees: "90° about (0, 0, 1)". */
 export function rotationText(s: RotateVectorState): string {
   if (!s.axis) return "q turns by 0°: it has no vector part, so no axis";
-  return `q turns by ${showAngle(Number((s.angle * DEG_PER_RAD).toFixed(4)))} about ${showVec(s.axis)}`;
+  return `q turns by ${showAngle(Number((s.angle / RAD_PER_DEG).toFixed(4)))} about ${showVec(s.axis)}`;
 }
 
 /** The comparison of q p q⁻¹ and q p q*, in one sentence. */
@@ -258,6 +283,23 @@ export function readoutTex(s: RotateVectorState, step: Step): string {
     }
   }
   return `\\begin{aligned} ${lines.join(" \\\\ ")} \\end{aligned}`;
+}
+
+/** The live readout of `step`: its formula typeset, and the same lines in words. */
+export function stepReadout(s: RotateVectorState, step: Step): { tex: string; text: string } {
+  const shown: readonly LineName[] =
+    step === 0
+      ? ["q", "p-quat"]
+      : step === 1
+        ? ["q", "p-quat", "qp"]
+        : ["q", "p-quat", "qp", "q-inverse", "second"];
+  return {
+    tex: readoutTex(s, step),
+    text: readoutLines(s)
+      .filter((l) => shown.includes(l.name))
+      .map((l) => l.text)
+      .join("; "),
+  };
 }
 
 /** The state in a sentence, for the live status. */

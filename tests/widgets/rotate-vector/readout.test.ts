@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
+import type { Quat } from "../../../src/math/quat";
 import {
   conj,
   inverse,
@@ -12,10 +12,10 @@ import {
   rotateByConjugate,
   scale as qScale,
   vectorPart,
-} from "../../src/math/quat";
-import { length, maxAbsDiff, scale, vec3 } from "../../src/math/vec3";
-import { PRERENDER } from "../../src/widgets/prerender";
-import { FIT, MAX_ZOOM_OUT, extentOf, sceneScale } from "../../src/widgets/rotate-vector/layout";
+} from "../../../src/math/quat";
+import { length, maxAbsDiff, scale, vec3 } from "../../../src/math/vec3";
+import { PRERENDER } from "../../../src/widgets/prerender";
+import { FIT, MAX_ZOOM_OUT, extentOf, sceneScale } from "../../../src/widgets/rotate-vector/layout";
 import {
   compareText,
   describeState,
@@ -31,7 +31,7 @@ import {
   stateOf,
   stepNote,
   vectorProblem,
-} from "../../src/widgets/rotate-vector/readout";
+} from "../../../src/widgets/rotate-vector/readout";
 
 const C = Math.SQRT1_2;
 const QUARTER_Z = quat(C, 0, 0, C);
