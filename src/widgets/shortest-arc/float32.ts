@@ -20,6 +20,7 @@ import { fromAxisAngle, isFiniteQuat, quat, rotate, rotateByConjugate } from "..
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { mulberry32 } from "../../math/random";
+import { RAD_PER_DEG } from "../kit/format";
 
 const f = Math.fround;
 
@@ -184,7 +185,6 @@ export interface SweepOptions {
 /** The plot's range: below 10⁻⁵° the float32 inputs themselves move the angle by a third. */
 export const SWEEP_FROM_DEG = 1e-5;
 export const SWEEP_TO_DEG = 90;
-const DEG = Math.PI / 180;
 
 function randomUnit(rand: () => number): Vec3 {
   for (;;) {
@@ -225,13 +225,13 @@ export function sweep(end: End, options: SweepOptions = {}): SweepPoint[] {
   angles.push(to);
   const points: SweepPoint[] = [];
   for (const x of angles) {
-    const theta = end === "parallel" ? x * DEG : Math.PI - x * DEG;
+    const theta = end === "parallel" ? x * RAD_PER_DEG : Math.PI - x * RAD_PER_DEG;
     const errors: Record<Method, number[]> = { arccos: [], melax: [] };
     const actual: number[] = [];
     let identity = 0;
     for (const { a, axis } of directions) {
       const b = rotate(fromAxisAngle(axis, theta), a);
-      const angle = V.angleBetween(toFloat32(a), toFloat32(b)) / DEG;
+      const angle = V.angleBetween(toFloat32(a), toFloat32(b)) / RAD_PER_DEG;
       actual.push(end === "parallel" ? angle : 180 - angle);
       const arccos = arccosWay32(a, b);
       if (arccos.theta === 0) identity++;

@@ -5,11 +5,14 @@
 import type { Quat } from "../../math/quat";
 import { fromAxisAngle, mul } from "../../math/quat";
 import { X_AXIS, Y_AXIS } from "../../math/vec3";
+import { RAD_PER_DEG } from "../kit/format";
 
-const DEG = Math.PI / 180;
 /** The radius of the sphere the two directions are dragged on. */
 export const SPHERE = 1.5;
 /** Half the height the camera sees: the sphere and the arrow heads with a margin. */
 export const HALF_HEIGHT = 1.9;
 /** The starting view: a three-quarter look from above, so that the depth of a and b reads. */
-export const START_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 20 * DEG), fromAxisAngle(Y_AXIS, -35 * DEG));
+export const START_VIEW: Quat = mul(
+  fromAxisAngle(X_AXIS, 20 * RAD_PER_DEG),
+  fromAxisAngle(Y_AXIS, -35 * RAD_PER_DEG),
+);

@@ -8,7 +8,8 @@
 import type { End, Method, SweepPoint } from "./float32";
 import { SWEEP_FROM_DEG, SWEEP_TO_DEG } from "./float32";
 import type { ShortestArcState } from "./readout";
-import { DEG, showSci, superscript } from "./readout";
+import { RAD_PER_DEG } from "../kit/format";
+import { showSci, superscript } from "./readout";
 
 /** One panel's box in SVG units. */
 export const PANEL = { width: 330, height: 236, left: 48, right: 14, top: 30, bottom: 40 } as const;
@@ -112,7 +113,7 @@ export interface PairMark {
 }
 
 export function pairMark(s: ShortestArcState): PairMark {
-  const deg = s.theta / DEG;
+  const deg = s.theta / RAD_PER_DEG;
   const end: End = deg <= 90 ? "parallel" : "antiparallel";
   const fromEndDeg = end === "parallel" ? deg : 180 - deg;
   const { x, clamped } = xOf(fromEndDeg);

@@ -11,11 +11,7 @@ import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import type { Float32Result } from "./float32";
 import { arccosWay32, errorOf, melax32 } from "./float32";
-
-export const DEG = Math.PI / 180;
-/** Four decimals: enough to see cos 45° = 0.7071, few enough to read aloud. */
-const DIGITS = 4;
-const MINUS = "\u2212";
+import { MINUS, RAD_PER_DEG, showDegrees, showNumber, showQuat, showVec, texNumber } from "../kit/format";
 /** Within this many degrees of 0° or 180°, θ = 180.0000° would hide the distance: it is said too. */
 const CLOSE_TO_END_DEG = 0.01;
 /** Below this, 1 − |â·b̂| is written out (1 − 3.8 × 10⁻⁹): four decimals would show 1.0000. */
@@ -88,13 +84,6 @@ export function stateOf(a: Vec3, b: Vec3): ShortestArcState {
 
 /* ------------------------------------------------------------------ numbers */
 
-/** A number as the readout shows it: four decimals, a true minus sign, no "−0.0000". */
-export function showNumber(n: number): string {
-  const t = n.toFixed(DIGITS);
-  if (Number(t) === 0) return (0).toFixed(DIGITS);
-  return t.replace("-", MINUS);
-}
-
 const SUPERSCRIPT: Readonly<Record<string, string>> = {
   "-": "\u207b",
   "0": "\u2070",
@@ -143,14 +132,9 @@ export function show32(n: number): string {
   return t.replace("-", MINUS);
 }
 
-/** Degrees, four decimals. */
-export function showDegrees(deg: number): string {
-  return `${showNumber(deg)}°`;
-}
-
 /** θ, and how far from 0° or 180° when four decimals would hide it. */
 export function showTheta(theta: number): string {
-  const deg = theta / DEG;
+  const deg = theta / RAD_PER_DEG;
   const fromEnd = Math.min(deg, 180 - deg);
   const main = `θ = ${showDegrees(deg)}`;
   if (fromEnd === 0 || fromEnd >= CLOSE_TO_END_DEG) return main;
@@ -172,20 +156,9 @@ function texDot(d: number): string {
   return d > 0 ? `1 - ${texSci(gap, 3)}` : `-1 + ${texSci(gap, 3)}`;
 }
 
-function showVec(v: Vec3): string {
-  return `(${[v.x, v.y, v.z].map(showNumber).join(", ")})`;
-}
-
-function showQuat(q: Quat, digits: (n: number) => string = showNumber): string {
-  return `(${[q.w, q.x, q.y, q.z].map(digits).join(", ")})`;
-}
-
-/** In the formula, trailing zeros go (0.5, not 0.5000): the typeset lines must fit a phone. */
-function texNumber(n: number): string {
-  return showNumber(n)
-    .replace(MINUS, "-")
-    .replace(/(\.\d*?)0+$/u, "$1")
-    .replace(/\.$/u, "");
+/** A float32 quaternion, each component with float32's digits. */
+export function showQuat32(q: Quat): string {
+  return `(${[q.w, q.x, q.y, q.z].map(show32).join(", ")})`;
 }
 
 /** A length that may be tiny near the ends (|r|, s): four decimals would show 0. */
@@ -201,12 +174,13 @@ function texNotOne(n: number): string {
   return `1 ${d > 0 ? "+" : "-"} ${texSci(Math.abs(d))} \\ne 1`;
 }
 
+/** In the formula, trailing zeros go (0.5, not 0.5000): the typeset lines must fit a phone. */
 function texVec(v: Vec3): string {
-  return `(${[v.x, v.y, v.z].map(texNumber).join(", ")})`;
+  return `(${[v.x, v.y, v.z].map((c) => texNumber(c)).join(", ")})`;
 }
 
 function texQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map(texNumber).join(", ")})`;
+  return `(${[q.w, q.x, q.y, q.z].map((c) => texNumber(c)).join(", ")})`;
 }
 
 function texDegrees(deg: number): string {
@@ -242,7 +216,7 @@ export function caseSentence(s: ShortestArcState): string {
       : "the direction perpendicular to â nearest +X, because â is within about 25° of the Y axis, where what is left of +Y after removing its part along â would be short and imprecise";
     return `â and b̂ are exactly antiparallel: â × b̂ = 0, so there is no axis to normalize, and Melax's s = 0. The collinearity check (is |â × b̂| zero before we normalize it?) catches this. Every half-turn about an axis perpendicular to â is a shortest arc, so fromTo picks one: u = ${showVec(u)}, ${why}. q = (0, u) = ${showQuat(s.q)}.`;
   }
-  const fromAnti = 180 - s.theta / DEG;
+  const fromAnti = 180 - s.theta / RAD_PER_DEG;
   if (fromAnti < NEARLY_DEG) {
     return `Nearly antiparallel (180° ${MINUS} θ = ${fromAnti >= CLOSE_TO_END_DEG ? showDegrees(fromAnti) : `${showSci(fromAnti, 3)}°`}): â × b̂ is short but not zero, so fromTo still takes its direction as the axis, made exactly perpendicular to â. A tiny move of b swings this axis right round: no formula can be smooth here.`;
   }
@@ -268,7 +242,7 @@ function row32Text(label: string, r: Float32Row): string {
       ? "it fails: s rounded to 0, so r/s is infinite"
       : "it fails: the result is not a number"
     : `error ${showSci(r.error)}`;
-  return `${label} in float32: q = ${showQuat(r.q, show32)}${extra}; ${outcome}`;
+  return `${label} in float32: q = ${showQuat32(r.q)}${extra}; ${outcome}`;
 }
 
 export function readoutLines(s: ShortestArcState): ReadoutLine[] {
@@ -312,7 +286,7 @@ export function describeState(s: ShortestArcState): string {
  * slide's (2s, r/s) with its norm.
  */
 export function readoutTex(s: ShortestArcState): string {
-  const deg = s.theta / DEG;
+  const deg = s.theta / RAD_PER_DEG;
   const lines: string[] = [
     `\\hat{\\mathbf a}\\cdot\\hat{\\mathbf b} &= ${texDot(s.dot)}`,
     `\\theta &= ${texTheta(deg)}`,

@@ -5,10 +5,10 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
-import { fromTo, normalize as normalizeQuat, quat, scale } from "../../src/math/quat";
-import type { Vec3 } from "../../src/math/vec3";
-import * as V from "../../src/math/vec3";
+import type { Quat } from "../../../src/math/quat";
+import { fromTo, normalize as normalizeQuat, quat, scale } from "../../../src/math/quat";
+import type { Vec3 } from "../../../src/math/vec3";
+import * as V from "../../../src/math/vec3";
 import {
   arccosWay32,
   errorOf,
@@ -17,7 +17,7 @@ import {
   toFloat32,
   type Float32Result,
   type SweepPoint,
-} from "../../src/widgets/shortest-arc/float32";
+} from "../../../src/widgets/shortest-arc/float32";
 
 const DEG = Math.PI / 180;
 /** float32's machine epsilon, 2⁻²³: a result within a few of these is float32's best. */

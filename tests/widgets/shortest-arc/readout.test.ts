@@ -6,10 +6,10 @@
 import fc from "fast-check";
 import katex from "katex";
 import { describe, expect, it } from "vitest";
-import { fromTo, norm, rotate } from "../../src/math/quat";
-import * as V from "../../src/math/vec3";
-import { PRERENDER } from "../../src/widgets/prerender";
-import { sweep } from "../../src/widgets/shortest-arc/float32";
+import { fromTo, norm, rotate } from "../../../src/math/quat";
+import * as V from "../../../src/math/vec3";
+import { PRERENDER } from "../../../src/widgets/prerender";
+import { sweep } from "../../../src/widgets/shortest-arc/float32";
 import {
   ERROR_MAX_EXP,
   ERROR_MIN_EXP,
@@ -22,7 +22,7 @@ import {
   tableRows,
   xOf,
   yOf,
-} from "../../src/widgets/shortest-arc/plot";
+} from "../../../src/widgets/shortest-arc/plot";
 import {
   caseSentence,
   readoutLines,
@@ -31,7 +31,7 @@ import {
   showSci,
   showTheta,
   stateOf,
-} from "../../src/widgets/shortest-arc/readout";
+} from "../../../src/widgets/shortest-arc/readout";
 
 const DEG = Math.PI / 180;
 /** fromTo keeps rotate(q, â) within a few float64 ulps of b̂ (src/math/quat.ts). */
