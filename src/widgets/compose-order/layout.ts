@@ -6,8 +6,8 @@
 import type { Quat } from "../../math/quat";
 import { fromAxisAngle, mul } from "../../math/quat";
 import { X_AXIS, Y_AXIS } from "../../math/vec3";
+import { RAD_PER_DEG } from "../kit/format";
 
-const DEG = Math.PI / 180;
 /** Half the length of the world axes drawn through the origin. */
 export const AXIS_LENGTH = 1.55;
 /** Half the length of a factor's axis: short of the world axes, so their letters stay clear. */
@@ -22,7 +22,10 @@ export const HALF_HEIGHT = 1.95;
  * A three-quarter look from 28° above: all three world axes read, and an arc about the
  * vertical axis shows as an ellipse half as tall as wide rather than a sliver.
  */
-export const START_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 28 * DEG), fromAxisAngle(Y_AXIS, -35 * DEG));
+export const START_VIEW: Quat = mul(
+  fromAxisAngle(X_AXIS, 28 * RAD_PER_DEG),
+  fromAxisAngle(Y_AXIS, -35 * RAD_PER_DEG),
+);
 /**
  * q1's axis and q2's: magenta and teal, apart from the aeroplane's red, blue, green and
  * orange, and mid-tone, so that both read on the light and on the dark surface.

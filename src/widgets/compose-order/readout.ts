@@ -11,49 +11,23 @@ import { parseQuat, parseQuatExact } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { isFiniteQuat, mul, norm, normalize, toAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
+import { MINUS, RAD_PER_DEG, showNumber, showQuat, showRounded, showVec, texNumber } from "../kit/format";
 import type { AxisLine, Frame, Product, Stage } from "./compose";
 import { axisLines, clampS, composeAt, products, stageAt } from "./compose";
 
-export const DEG = Math.PI / 180;
-/** Four decimals: enough to see cos 45° = 0.7071, few enough to read aloud. */
-const DIGITS = 4;
-const MINUS = "\u2212";
 /**
  * |q| this close to 1 counts as unit: a quaternion typed to four decimals, such as
  * (0.7071, 0, 0, 0.7071), is off by about 1e-5, and nobody should be told to normalize it.
  */
 const UNIT_SLACK = 2e-4;
 
-/** A number as the readout shows it: four decimals, a true minus sign, no "−0.0000". */
-export function showNumber(n: number): string {
-  const t = n.toFixed(DIGITS);
-  if (Number(t) === 0) return (0).toFixed(DIGITS);
-  return t.replace("-", MINUS);
-}
-
-/** In a formula, trailing zeros go (0.5, not 0.5000): the typeset lines must fit a phone. */
-function texNumber(n: number): string {
-  return showNumber(n)
-    .replace(MINUS, "-")
-    .replace(/(\.\d*?)0+$/u, "$1")
-    .replace(/\.$/u, "");
-}
-
-/** Degrees to at most four decimals: 120°, 109.4712°. */
-export function showDegrees(radians: number): string {
-  return `${texNumber(radians / DEG).replace("-", MINUS)}°`;
+/** An angle in radians as degrees to at most four decimals, trailing zeros dropped: 120°, 109.4712°. */
+function degreesText(radians: number): string {
+  return `${showRounded(radians / RAD_PER_DEG).text}°`;
 }
 
 function texDegrees(radians: number): string {
-  return `${texNumber(radians / DEG)}^\\circ`;
-}
-
-export function showQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map(showNumber).join(", ")})`;
-}
-
-export function showVec(v: Vec3): string {
-  return `(${[v.x, v.y, v.z].map(showNumber).join(", ")})`;
+  return `${texNumber(radians / RAD_PER_DEG)}^\\circ`;
 }
 
 /* ------------------------------------------------------------ typed input */
@@ -249,14 +223,14 @@ export interface ReadoutLine {
 function rotationWords(r: Rotation): string {
   if (!r.axis) return "no turn (the identity)";
   const exact = axisExact(r.axis);
-  return `${showDegrees(r.angle)} about ${showVec(r.axis)}${exact ? ` = ${exact.text}` : ""}`;
+  return `${degreesText(r.angle)} about ${showVec(r.axis)}${exact ? ` = ${exact.text}` : ""}`;
 }
 
 function stepWords(v: ViewState): string {
   const line = v.axes.find((a) => a.active);
   const name = word(v.names[line?.factor === "left" ? 0 : 1]);
   if (!line?.direction) return `${name} is the identity: nothing turns`;
-  const of = `${showDegrees(line.done)} of ${showDegrees(line.angle)}`;
+  const of = `${degreesText(line.done)} of ${degreesText(line.angle)}`;
   if (!line.attached) return `${name} about ${aboutWorld(line.direction)}, ${of}`;
   const own = v.product.right;
   const body = toAxisAngle(own).axis;
@@ -353,14 +327,14 @@ const AXIS_MATCH = 1e-9;
 function quatTex(q: Quat, exact: ExactQuat | undefined): string {
   const parts = exact
     ? [exact.w, exact.x, exact.y, exact.z].map(eToTex)
-    : [q.w, q.x, q.y, q.z].map(texNumber);
+    : [q.w, q.x, q.y, q.z].map((c) => texNumber(c));
   return `(${parts.join(", ")})`;
 }
 
 function rotationTex(r: Rotation): string {
   if (!r.axis) return "\\text{no turn}";
   const exact = axisExact(r.axis);
-  const axis = exact ? exact.tex : `(${[r.axis.x, r.axis.y, r.axis.z].map(texNumber).join(", ")})`;
+  const axis = exact ? exact.tex : `(${[r.axis.x, r.axis.y, r.axis.z].map((c) => texNumber(c)).join(", ")})`;
   return `${texDegrees(r.angle)} \\text{ about } ${axis}`;
 }
 

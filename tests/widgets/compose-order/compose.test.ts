@@ -1,10 +1,10 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
-import { IDENTITY, fromAxisAngle, mul, quat, rotate, toAxisAngle } from "../../src/math/quat";
-import { slerp } from "../../src/math/interpolate";
-import { vec3 } from "../../src/math/vec3";
-import type { Frame } from "../../src/widgets/compose-order/compose";
+import type { Quat } from "../../../src/math/quat";
+import { IDENTITY, fromAxisAngle, mul, quat, rotate, toAxisAngle } from "../../../src/math/quat";
+import { slerp } from "../../../src/math/interpolate";
+import { vec3 } from "../../../src/math/vec3";
+import type { Frame } from "../../../src/widgets/compose-order/compose";
 import {
   axisLines,
   composeAt,
@@ -14,8 +14,8 @@ import {
   previousStop,
   products,
   stageAt,
-} from "../../src/widgets/compose-order/compose";
-import { CHAIN, ROUNDING, expectClose, tUnit, unitQuat, vector } from "../math/support";
+} from "../../../src/widgets/compose-order/compose";
+import { CHAIN, ROUNDING, expectClose, tUnit, unitQuat, vector } from "../../math/support";
 
 const H = Math.SQRT1_2;
 /** Exercise 1's pair: q1 a quarter turn about z, q2 a quarter turn about y. */

@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
-import { quat } from "../../src/math/quat";
-import { vec3 } from "../../src/math/vec3";
-import { PRERENDER } from "../../src/widgets/prerender";
+import { quat } from "../../../src/math/quat";
+import { vec3 } from "../../../src/math/vec3";
+import { PRERENDER } from "../../../src/widgets/prerender";
 import {
   axisExact,
   composeState,
@@ -11,9 +11,9 @@ import {
   readQuatInput,
   readoutLines,
   readoutTex,
-  showNumber,
   stateFromTexts,
-} from "../../src/widgets/compose-order/readout";
+} from "../../../src/widgets/compose-order/readout";
+import { showNumber } from "../../../src/widgets/kit/format";
 
 const H = Math.SQRT1_2;
 const Q1_TEXT = "(√2/2, 0, 0, √2/2)";
