@@ -10,7 +10,8 @@ import type { Quat } from "../math/quat";
 import { exactOperands, isOp, readout } from "./quat-calculator/readout";
 import type { Vec3 } from "../math/vec3";
 import { complex } from "../math/complex";
-import { isMode, readoutTex } from "./complex-plane/plane";
+import { isMode } from "./complex-plane/plane";
+import { readoutTex } from "./complex-plane/readout";
 import { readoutTex as axisAngleTex, stateOf as axisAngleState } from "./axis-angle/readout";
 import { readoutTex as composeOrderTex, stateFromTexts as composeOrderState } from "./compose-order/readout";
 import {

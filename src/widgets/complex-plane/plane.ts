@@ -1,12 +1,12 @@
 /**
- * What the complex-plane widget computes and says, without the DOM: the view's coordinates,
- * picking a handle, snapping, the arcs of the arguments, the turned shape, the presentation
- * steps of θ, and the readouts as text and TeX. Pure, so that the build can typeset the
- * starting readout and the unit tests can check the geometry. All arithmetic is
- * src/math/complex.ts; degrees appear only here, at the edge the student sees.
+ * What the complex-plane widget computes, without the DOM: the view's coordinates, picking a
+ * handle, snapping, the arcs of the arguments, the turned shape and the presentation steps
+ * of θ. Pure, so that the unit tests can check the geometry; the words are ./readout. All
+ * arithmetic is src/math/complex.ts.
  */
 import type { Complex } from "../../math/complex";
 import { abs, add, arg, complex, conj, expi, fromPolar, mul } from "../../math/complex";
+import { RAD_PER_DEG } from "../kit/format";
 
 export type Mode = "product" | "euler" | "rotate" | "scale";
 export const MODES: readonly { value: Mode; label: string }[] = [
@@ -28,8 +28,6 @@ export interface PlaneState {
   readonly snap: boolean;
   readonly mode: Mode;
 }
-
-export const DEG = Math.PI / 180;
 
 /* ------------------------------------------------------------- the view */
 
@@ -111,7 +109,7 @@ export function snapPoint(c: Complex): Complex {
   const r0 = abs(c);
   if (r0 === 0) return c;
   const r = Math.abs(r0 - 1) < UNIT_SNAP ? 1 : r0;
-  const angle = roundTo(arg(c) / DEG, SNAP_ANGLE) * DEG;
+  const angle = roundTo(arg(c) / RAD_PER_DEG, SNAP_ANGLE) * RAD_PER_DEG;
   const p = fromPolar(r, angle);
   // cos 90° is 6e-17, not 0: a snapped point on an axis should read as on the axis.
   return complex(roundTo(p.re, 1e-12), roundTo(p.im, 1e-12));
@@ -137,7 +135,7 @@ export function keyStep(c: Complex, key: string, shift: boolean, snap: boolean):
       const turn = (key === "ArrowRight" ? 1 : -1) * (shift ? 45 : SNAP_ANGLE);
       // A point at 0 has no direction to turn: start it on the unit circle.
       const base = r === 0 ? complex(1, 0) : c;
-      return place(mul(base, expi(turn * DEG)), true);
+      return place(mul(base, expi(turn * RAD_PER_DEG)), true);
     }
     const dr = (key === "ArrowUp" ? 1 : -1) * (shift ? 1 : 0.25);
     const next = Math.max(0, roundTo(r + dr, 0.25));
@@ -256,93 +254,6 @@ export function stepTheta(theta: number, direction: 1 | -1): number | undefined 
   return value;
 }
 
-/* ------------------------------------------------------------- formatting */
-
-export interface Shown {
-  readonly text: string;
-  readonly tex: string;
-}
-
-/** Cartesian parts to 4 decimals: a product of two points on the 0.01 grid is then shown exactly. */
-export const CARTESIAN_DECIMALS = 4;
-const MODULUS_DECIMALS = 3;
-const ANGLE_DECIMALS = 2;
-
-/** A number rounded to `decimals`, trailing zeros dropped, with a real minus sign. */
-export function showNumber(v: number, decimals: number): Shown {
-  const r = Number(v.toFixed(decimals));
-  if (r === 0) return { text: "0", tex: "0" };
-  const s = String(Math.abs(r));
-  return r < 0 ? { text: `−${s}`, tex: `-${s}` } : { text: s, tex: s };
-}
-
-/** a + bi as the lesson writes it: "1 + 2i", "3 − i", "2i", "0". */
-export function showCartesian(c: Complex, decimals = CARTESIAN_DECIMALS): Shown {
-  const re = Number(c.re.toFixed(decimals)) || 0;
-  const im = Number(c.im.toFixed(decimals)) || 0;
-  const a = showNumber(re, decimals);
-  const b = showNumber(Math.abs(im), decimals);
-  const unit = b.text === "1" ? "i" : `${b.text}i`;
-  if (im === 0) return a;
-  if (re === 0) return im < 0 ? { text: `−${unit}`, tex: `-${unit}` } : { text: unit, tex: unit };
-  const sign = im < 0 ? "−" : "+";
-  return { text: `${a.text} ${sign} ${unit}`, tex: `${a.tex} ${im < 0 ? "-" : "+"} ${unit}` };
-}
-
-export function argDegrees(c: Complex): number {
-  return arg(c) / DEG;
-}
-
-export function showAngle(degrees: number): Shown {
-  const n = showNumber(degrees, ANGLE_DECIMALS);
-  return { text: `${n.text}°`, tex: `${n.tex}^\\circ` };
-}
-
-export function showModulus(c: Complex): Shown {
-  return showNumber(abs(c), MODULUS_DECIMALS);
-}
-
-/** A e^{iφ}: "2.236 e^(i·63.43°)". */
-export function showPolar(c: Complex): Shown {
-  if (abs(c) === 0) return { text: "0", tex: "0" };
-  const r = showModulus(c);
-  const a = showAngle(argDegrees(c));
-  return { text: `${r.text} e^(i·${a.text})`, tex: `${r.tex}\\,e^{i\\,${a.tex}}` };
-}
-
-/** The sum of two arguments as shown, with "≡ … (mod 360°)" when it leaves (−180°, 180°]. */
-function argumentSum(z: Complex, w: Complex): Shown {
-  const az = argDegrees(z);
-  const aw = argDegrees(w);
-  const azw = argDegrees(mul(z, w));
-  const sum = az + aw;
-  const second = showAngle(aw);
-  const bracket = aw < 0 && Number(aw.toFixed(ANGLE_DECIMALS)) !== 0;
-  const first = showAngle(az);
-  const wText = bracket ? `(${second.text})` : second.text;
-  const wTex = bracket ? `(${second.tex})` : second.tex;
-  const total = showAngle(sum);
-  const result = showAngle(azw);
-  // A product of 0 has no direction; arg 0 = 0 by convention, and nothing adds up to say.
-  const wrapped = abs(mul(z, w)) > 0 && Math.abs(sum - azw) > 180;
-  return wrapped
-    ? {
-        text: `arg z + arg w = ${first.text} + ${wText} = ${total.text}, which is ${result.text} = arg zw up to a whole turn`,
-        tex: `\\arg z + \\arg w = ${first.tex} + ${wTex} = ${total.tex} \\equiv ${result.tex} = \\arg zw`,
-      }
-    : {
-        text: `arg z + arg w = ${first.text} + ${wText} = ${result.text} = arg zw`,
-        tex: `\\arg z + \\arg w = ${first.tex} + ${wTex} = ${result.tex} = \\arg zw`,
-      };
-}
-
-export interface ReadoutLine {
-  /** Which value the line is about (for the tests and the text readout's data-value). */
-  readonly name: string;
-  readonly text: string;
-  readonly tex: string;
-}
-
 export function stateOf(state: PlaneState): {
   zw: Complex;
   sum: Complex;
@@ -353,95 +264,6 @@ export function stateOf(state: PlaneState): {
     zw: mul(state.z, state.w),
     sum: add(state.z, state.w),
     conjugate: conj(state.z),
-    eitheta: expi(state.theta * DEG),
+    eitheta: expi(state.theta * RAD_PER_DEG),
   };
-}
-
-/** Each value shown, as a line of text and a row of the TeX readout. */
-export function readoutLines(state: PlaneState): ReadoutLine[] {
-  const { z, w, theta } = state;
-  const { zw, sum, conjugate, eitheta } = stateOf(state);
-  const point = (name: string, texName: string, c: Complex): ReadoutLine => {
-    const cart = showCartesian(c);
-    const polar = showPolar(c);
-    return {
-      name,
-      text: `${name} = ${cart.text}; modulus ${showModulus(c).text}; argument ${showAngle(argDegrees(c)).text}`,
-      tex: `${texName} &= ${cart.tex} = ${polar.tex}`,
-    };
-  };
-  const th = showAngle(theta);
-  const e = showCartesian(eitheta);
-  const euler: ReadoutLine = {
-    name: "eitheta",
-    text: `e^(i·${th.text}) = cos ${th.text} + i sin ${th.text} = ${e.text}`,
-    // Two rows: on one, the value is cut off beside the plane in a presentation's half width.
-    tex: `e^{i\\,${th.tex}} &= \\cos ${th.tex} + i \\sin ${th.tex} \\\\ &= ${e.tex}`,
-  };
-  switch (state.mode) {
-    case "product": {
-      const mz = showModulus(z);
-      const mw = showModulus(w);
-      const mzw = showModulus(zw);
-      const args = argumentSum(z, w);
-      return [
-        point("z", "z", z),
-        point("w", "w", w),
-        point("zw", "zw", zw),
-        {
-          name: "sum",
-          text: `z + w = ${showCartesian(sum).text}`,
-          tex: `z + w &= ${showCartesian(sum).tex}`,
-        },
-        {
-          name: "conjugate",
-          text: `z* = ${showCartesian(conjugate).text}`,
-          tex: `z^{*} &= ${showCartesian(conjugate).tex}`,
-        },
-        {
-          name: "moduli",
-          text: `|z| |w| = ${mz.text} × ${mw.text} = ${mzw.text} = |zw|`,
-          tex: `\\lvert z \\rvert\\,\\lvert w \\rvert &= ${mz.tex} \\times ${mw.tex} = ${mzw.tex} = \\lvert zw \\rvert`,
-        },
-        { name: "arguments", text: args.text, tex: args.tex.replace(" = ", " &= ") },
-      ];
-    }
-    case "euler":
-      return [euler];
-    case "rotate":
-      return [
-        euler,
-        {
-          name: "rotation",
-          text: `|e^(i·${th.text})| = 1: every point of the shape turns by ${th.text} about 0, and keeps its distance from 0`,
-          tex: `\\lvert e^{i\\,${th.tex}} \\rvert &= 1\\text{: a rotation by } ${th.tex}`,
-        },
-      ];
-    case "scale": {
-      const a = showAngle(argDegrees(z));
-      const m = showModulus(z);
-      return [
-        point("z", "z", z),
-        {
-          name: "rotation",
-          text: `multiplying by z turns the shape by ${a.text} and scales it by ${m.text}`,
-          tex: `\\text{turn by } ${a.tex} &\\text{ and scale by } ${m.tex}`,
-        },
-      ];
-    }
-  }
-}
-
-/** The readout as one display formula, rows aligned at "=". */
-export function readoutTex(state: PlaneState): string {
-  return `\\begin{aligned}${readoutLines(state)
-    .map((l) => l.tex)
-    .join(" \\\\ ")}\\end{aligned}`;
-}
-
-/** The state in words, for the live status. */
-export function describeState(state: PlaneState): string {
-  const lines = readoutLines(state).map((l) => l.text);
-  const snap = state.snap ? " Snapping is on." : "";
-  return `${lines.join(". ")}.${snap}`;
 }
