@@ -21,8 +21,7 @@ import type { TArray } from "../../math/interpolate";
 import { fastSlerpFlat, lerpFlat, nlerpFlat, slerpFlat } from "../../math/interpolate";
 import { angleBetween, normalize, quat } from "../../math/quat";
 import { mulberry32 } from "../../math/random";
-
-const DEG = 180 / Math.PI;
+import { DEG_PER_RAD } from "../kit/format";
 
 type Kernel = (out: Float64Array, p: Float64Array, q: Float64Array, t: TArray) => Float64Array;
 
@@ -208,7 +207,7 @@ export function* benchSteps({
   const speedVsSlerp = {} as Record<Method, number>;
   for (const m of METHODS) speedVsSlerp[m] = ns.slerp / ns[m];
   const maxErrorDeg = {} as Record<Method, number>;
-  for (const m of METHODS) maxErrorDeg[m] = maxError[m] * DEG;
+  for (const m of METHODS) maxErrorDeg[m] = maxError[m] * DEG_PER_RAD;
   return { pairs, repeats, ns, nsRepeats, speedVsSlerp, maxErrorDeg, lerpMinNorm };
 }
 

@@ -20,6 +20,7 @@ import { toThree } from "../../scene/convert";
 import { disposeWhenGone, wireStage } from "../../scene/stage";
 import { SceneView } from "../../scene/view";
 import { WidgetElement, defineWidget } from "../base";
+import { RAD_PER_DEG, showNumber, showQuat } from "../kit/format";
 import { circleFigure } from "./circle";
 import { CircleView, legendSwatch } from "./circle-view";
 import type { Cell, ViewMode } from "./layout";
@@ -38,14 +39,11 @@ import { METHOD_LABELS } from "./palette";
 import type { Rotation } from "./paths";
 import type { SlerpState } from "./readout";
 import {
-  DEG,
   choiceSentence,
   describeState,
   quatText,
   readoutLines,
   rotationSentence,
-  showNumber,
-  showQuat,
   stateOf,
   unitOrUndefined,
 } from "./readout";
@@ -59,7 +57,7 @@ const PLAY_MS = 4000;
 /** With reduced motion, Play jumps from stop to stop this often instead. */
 const REDUCED_STEP_MS = 900;
 /** One arrow key turns the view (or p, or q) by this much; with Shift, three times as much. */
-const KEY_STEP = 5 * DEG;
+const KEY_STEP = 5 * RAD_PER_DEG;
 
 type DragTarget = "view" | "p" | "q";
 type QName = "p" | "q";

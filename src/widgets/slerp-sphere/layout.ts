@@ -8,8 +8,7 @@ import type { Quat } from "../../math/quat";
 import { fromAxisAngle, mul } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
-
-const DEG = Math.PI / 180;
+import { RAD_PER_DEG } from "../kit/format";
 
 export type ViewMode = "side" | "overlay";
 
@@ -38,7 +37,10 @@ export const ARCBALL_RADIUS = 1;
  * A three-quarter look from above and the right: the lesson's turns about x then draw their
  * paths as open ellipses, neither edge on nor on the sphere's outline.
  */
-export const START_VIEW: Quat = mul(fromAxisAngle(X_AXIS, 24 * DEG), fromAxisAngle(Y_AXIS, -40 * DEG));
+export const START_VIEW: Quat = mul(
+  fromAxisAngle(X_AXIS, 24 * RAD_PER_DEG),
+  fromAxisAngle(Y_AXIS, -40 * RAD_PER_DEG),
+);
 
 /** The aeroplane at the centre, small enough that its nose (at 1.2 of its length) stays inside. */
 export const PLANE_SCALE = 0.42;

@@ -6,8 +6,7 @@
 import type { ApproxMethod, Extremum, HemisphereMax, Method, Series } from "../../math/interp-series";
 import type { MarkerShape } from "./palette";
 import { METHOD_LABELS } from "./palette";
-
-export const DEG = 180 / Math.PI;
+import { DEG_PER_RAD, showDegrees, showNumber } from "../kit/format";
 
 /** One plot's box in SVG units; text sizes are in the same units. */
 export const BOX = { width: 320, height: 200, left: 46, right: 10, top: 14, bottom: 38 } as const;
@@ -95,17 +94,6 @@ export function markerPath(shape: MarkerShape, x: number, y: number, s: number):
 
 /* ------------------------------------------------------------------ numbers */
 
-/** A number with `decimals` decimals and the Unicode minus. */
-export function showNumber(v: number, decimals = 4): string {
-  const s = v.toFixed(decimals);
-  return s.startsWith("-") ? (Number(s) === 0 ? s.slice(1) : `\u2212${s.slice(1)}`) : s;
-}
-
-/** Degrees, 4 decimals (the UI's precision). */
-export function showDeg(deg: number): string {
-  return `${showNumber(deg)}°`;
-}
-
 /** A tick label: as few decimals as the step needs (0.25 needs two, 0.5 one). */
 export function tickLabel(v: number, step: number): string {
   let decimals = 0;
@@ -140,7 +128,7 @@ function finiteRange(ys: ArrayLike<number>): { min: number; max: number } {
 
 /** Speeds in degrees of rotation per unit t. */
 export function speedDeg(series: Series, m: Method): Float64Array {
-  return series.speed[m].map((v) => v * DEG);
+  return series.speed[m].map((v) => v * DEG_PER_RAD);
 }
 
 /**
@@ -182,7 +170,7 @@ export interface Summaries {
 
 /** The largest error, as printed on the plot: "max 8.1491° at t = 0.2386". */
 export function maxLabel(e: Extremum): string {
-  return `max ${showDeg(e.value)} at t = ${showNumber(e.t)}`;
+  return `max ${showDegrees(e.value)} at t = ${showNumber(e.t)}`;
 }
 
 /** Below this (degrees of rotation per unit t, or of error) nothing visibly moves or errs. */
@@ -190,7 +178,7 @@ const STILL = 1e-9;
 
 function rangeWords(ys: Float64Array): string {
   const { min, max } = finiteRange(ys);
-  return max - min < 5e-5 ? `a constant ${showDeg(max)}` : `${showDeg(min)} to ${showDeg(max)}`;
+  return max - min < 5e-5 ? `a constant ${showDegrees(max)}` : `${showDegrees(min)} to ${showDegrees(max)}`;
 }
 
 export function speedSummary(series: Series): string {
@@ -199,11 +187,11 @@ export function speedSummary(series: Series): string {
   const nl = finiteRange(speedDeg(series, "nlerp"));
   const fast = finiteRange(speedDeg(series, "fast"));
   return (
-    `Turn rate, degrees of rotation per unit of t: slerp ${rangeWords(slerp)} (twice the ${showDeg(
-      series.alpha * DEG,
+    `Turn rate, degrees of rotation per unit of t: slerp ${rangeWords(slerp)} (twice the ${showDegrees(
+      series.alpha * DEG_PER_RAD,
     )} between p and q on the sphere); ` +
-    `nlerp and lerp (the same rotations) ${showDeg(nl.min)} to ${showDeg(nl.max)}, fastest in the middle; ` +
-    `fast slerp ${showDeg(fast.min)} to ${showDeg(fast.max)}.`
+    `nlerp and lerp (the same rotations) ${showDegrees(nl.min)} to ${showDegrees(nl.max)}, fastest in the middle; ` +
+    `fast slerp ${showDegrees(fast.min)} to ${showDegrees(fast.max)}.`
   );
 }
 
@@ -224,14 +212,14 @@ export function errorSummary(series: Series, worst?: Readonly<Record<ApproxMetho
   let s =
     nl.value < STILL
       ? "Angle error against slerp: none, nlerp and fast slerp follow slerp exactly here."
-      : `Angle error against slerp, degrees of rotation: nlerp's largest is ${showDeg(nl.value)} at t = ${showNumber(
+      : `Angle error against slerp, degrees of rotation: nlerp's largest is ${showDegrees(nl.value)} at t = ${showNumber(
           nl.t,
-        )}, fast slerp's ${showDeg(fs.value)} at t = ${showNumber(fs.t)}` +
+        )}, fast slerp's ${showDegrees(fs.value)} at t = ${showNumber(fs.t)}` +
         (fs.value > STILL ? `, ${showNumber(nl.value / fs.value, 1)} times smaller.` : ".");
   if (worst) {
-    s += ` Over all pairs the short way, the worst are ${showDeg(worst.nlerp.deg)} and ${showDeg(
+    s += ` Over all pairs the short way, the worst are ${showDegrees(worst.nlerp.deg)} and ${showDegrees(
       worst.fast.deg,
-    )}, at a ${showNumber(2 * worst.nlerp.alpha * DEG, 0)}° turn.`;
+    )}, at a ${showNumber(2 * worst.nlerp.alpha * DEG_PER_RAD, 0)}° turn.`;
   }
   return s;
 }

@@ -18,6 +18,7 @@ import type { Quat } from "../../math/quat";
 import type { Method } from "../../math/interp-series";
 import { METHOD_COLOURS, METHOD_DASH, METHOD_LABELS, METHOD_MARKERS } from "./palette";
 import type { Scale, Summaries } from "./plot-geometry";
+import { showNumber } from "../kit/format";
 import {
   BOX,
   PLOT_BOTTOM,
@@ -32,7 +33,6 @@ import {
   normScale,
   sampleAt,
   seriesPath,
-  showNumber,
   speedDeg,
   speedScale,
   summaries,

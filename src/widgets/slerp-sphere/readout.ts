@@ -13,11 +13,7 @@ import { METHOD_LABELS } from "./palette";
 import type { Rotation } from "./paths";
 import { tipOf } from "./paths";
 import { TIP_VECTOR } from "./layout";
-
-export const DEG = Math.PI / 180;
-/** Four decimals: enough to see cos 45° = 0.7071, few enough to read aloud. */
-const DIGITS = 4;
-const MINUS = "\u2212";
+import { MINUS, RAD_PER_DEG, showNumber, showQuat, showVec } from "../kit/format";
 
 export interface SlerpState {
   /** Unit p and q: what the methods are given. */
@@ -84,24 +80,9 @@ export function stateOf(p: Quat, q: Quat, t: number, shortest: boolean, rotation
   };
 }
 
-/** A number as the readout shows it: four decimals, a true minus sign, no "−0.0000". */
-export function showNumber(n: number, digits = DIGITS): string {
-  const t = n.toFixed(digits);
-  if (Number(t) === 0) return (0).toFixed(digits);
-  return t.replace("-", MINUS);
-}
-
-export function showQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map((n) => showNumber(n)).join(", ")})`;
-}
-
-function showVec(v: Vec3): string {
-  return `(${[v.x, v.y, v.z].map((n) => showNumber(n)).join(", ")})`;
-}
-
 /** An angle in degrees, to a tenth: the turns here are read, not computed with. */
 export function showDegrees(rad: number): string {
-  const t = (rad / DEG).toFixed(1).replace(/\.0$/u, "");
+  const t = (rad / RAD_PER_DEG).toFixed(1).replace(/\.0$/u, "");
   return `${Number(t) === 0 ? "0" : t.replace("-", MINUS)}°`;
 }
 

@@ -1,9 +1,14 @@
 import { describe, expect, it } from "vitest";
-import { float32Sweep, sweepFindings, FLOAT32_GUARD_ALPHA } from "../../src/math/float32-slerp";
-import * as P from "../../src/widgets/slerp-sphere/float32-plot";
-import { benchSteps, benchVerdict, fillUnitQuats, runBench } from "../../src/widgets/slerp-sphere/bench-run";
-import { mulberry32 } from "../../src/math/random";
-import { maxErrorOverHemisphere } from "../../src/math/interp-series";
+import { float32Sweep, sweepFindings, FLOAT32_GUARD_ALPHA } from "../../../src/math/float32-slerp";
+import * as P from "../../../src/widgets/slerp-sphere/float32-plot";
+import {
+  benchSteps,
+  benchVerdict,
+  fillUnitQuats,
+  runBench,
+} from "../../../src/widgets/slerp-sphere/bench-run";
+import { mulberry32 } from "../../../src/math/random";
+import { maxErrorOverHemisphere } from "../../../src/math/interp-series";
 
 describe("the float32 panel's plot", () => {
   it("puts α on a log scale from 10⁻⁸ to 10⁻¹ rad and the error from 10⁻⁷° to 1°, clamped to the box", () => {

@@ -4,8 +4,8 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { METHODS, interpolateBy } from "../../src/math/interp-series";
-import * as Q from "../../src/math/quat";
+import { METHODS, interpolateBy } from "../../../src/math/interp-series";
+import * as Q from "../../../src/math/quat";
 import {
   ARC_STEPS,
   PERP_MIN,
@@ -13,8 +13,8 @@ import {
   offPlane,
   planeOf,
   project,
-} from "../../src/widgets/slerp-sphere/circle";
-import { CHAIN, RUNS, tUnit, unitQuat } from "../math/support";
+} from "../../../src/widgets/slerp-sphere/circle";
+import { CHAIN, RUNS, tUnit, unitQuat } from "../../math/support";
 
 /** A few roundings deep (a dot product, a normalization, a projection): far below a pixel. */
 const TIGHT = 1e-12;

@@ -1,7 +1,7 @@
 /** Where <slerp-sphere> puts its four views, its presets and its clicker stops. */
 import { describe, expect, it } from "vitest";
-import { parseQuat } from "../../src/math/parse";
-import * as Q from "../../src/math/quat";
+import { parseQuat } from "../../../src/math/parse";
+import * as Q from "../../../src/math/quat";
 import {
   PRESETS,
   SIDE_ORDER,
@@ -10,7 +10,7 @@ import {
   cellPoint,
   cells,
   nextStop,
-} from "../../src/widgets/slerp-sphere/layout";
+} from "../../../src/widgets/slerp-sphere/layout";
 
 describe("the viewports", () => {
   it("tile the canvas in a 2 × 2 grid, in the lesson's order, without gap or overlap", () => {

@@ -4,12 +4,18 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import type { Method } from "../../src/math/interp-series";
-import { METHODS, interpolateBy } from "../../src/math/interp-series";
-import * as Q from "../../src/math/quat";
-import * as V from "../../src/math/vec3";
-import { PATH_STEPS, TICK_EVERY, sampleTips, tickFrames, tipOf } from "../../src/widgets/slerp-sphere/paths";
-import { CHAIN, RUNS, expectClose, tUnit, unitQuat, vector } from "../math/support";
+import type { Method } from "../../../src/math/interp-series";
+import { METHODS, interpolateBy } from "../../../src/math/interp-series";
+import * as Q from "../../../src/math/quat";
+import * as V from "../../../src/math/vec3";
+import {
+  PATH_STEPS,
+  TICK_EVERY,
+  sampleTips,
+  tickFrames,
+  tipOf,
+} from "../../../src/widgets/slerp-sphere/paths";
+import { CHAIN, RUNS, expectClose, tUnit, unitQuat, vector } from "../../math/support";
 
 /** The tips are unit-sized vectors a few products deep: a batch kernel, a sandwich product. */
 const TIP = 1e-12;

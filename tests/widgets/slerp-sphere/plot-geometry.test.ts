@@ -1,14 +1,15 @@
 import { describe, expect, it } from "vitest";
 import fc from "fast-check";
-import * as Q from "../../src/math/quat";
-import { sampleSeries, maxErrorOverHemisphere } from "../../src/math/interp-series";
-import * as G from "../../src/widgets/slerp-sphere/plot-geometry";
+import * as Q from "../../../src/math/quat";
+import { sampleSeries, maxErrorOverHemisphere } from "../../../src/math/interp-series";
+import * as G from "../../../src/widgets/slerp-sphere/plot-geometry";
+import { DEG_PER_RAD, showDegrees, showNumber } from "../../../src/widgets/kit/format";
 import {
   METHOD_COLOURS,
   METHOD_DASH,
   METHOD_LABELS,
   METHOD_MARKERS,
-} from "../../src/widgets/slerp-sphere/palette";
+} from "../../../src/widgets/slerp-sphere/palette";
 
 /** WCAG 2.x relative luminance and contrast ratio. */
 function luminance(hex: string): number {
@@ -101,7 +102,7 @@ describe("scales and ticks", () => {
     const a = 1e-4;
     const s = sampleSeries(Q.IDENTITY, Q.quat(Math.cos(a), Math.sin(a), 0, 0));
     const scale = G.speedScale(s);
-    expect((scale.hi - scale.lo) / (2 * a * G.DEG)).toBeGreaterThan(0.02);
+    expect((scale.hi - scale.lo) / (2 * a * DEG_PER_RAD)).toBeGreaterThan(0.02);
   });
 
   it("the |lerp| scale reaches 1 and goes below cos(α/2), never below 0", () => {
@@ -131,9 +132,9 @@ describe("scales and ticks", () => {
 
 describe("numbers and words", () => {
   it("writes negative numbers with the Unicode minus, and −0 as 0", () => {
-    expect(G.showNumber(-1.5, 2)).toBe("\u22121.50");
-    expect(G.showNumber(-0.00001, 2)).toBe("0.00");
-    expect(G.showDeg(8.149137)).toBe("8.1491°");
+    expect(showNumber(-1.5, 2)).toBe("\u22121.50");
+    expect(showNumber(-0.00001, 2)).toBe("0.00");
+    expect(showDegrees(8.149137)).toBe("8.1491°");
     expect(G.tickLabel(0.25, 0.25)).toBe("0.25");
     expect(G.tickLabel(50, 50)).toBe("50");
   });

@@ -4,18 +4,18 @@
  */
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { METHODS, interpolateBy } from "../../src/math/interp-series";
-import { parseQuat } from "../../src/math/parse";
-import * as Q from "../../src/math/quat";
-import * as V from "../../src/math/vec3";
+import { METHODS, interpolateBy } from "../../../src/math/interp-series";
+import { parseQuat } from "../../../src/math/parse";
+import * as Q from "../../../src/math/quat";
+import * as V from "../../../src/math/vec3";
 import {
   choiceSentence,
   quatText,
   readoutLines,
   rotationSentence,
   stateOf,
-} from "../../src/widgets/slerp-sphere/readout";
-import { CHAIN, ROUNDING, expectClose, tUnit, unitQuat } from "../math/support";
+} from "../../../src/widgets/slerp-sphere/readout";
+import { CHAIN, ROUNDING, expectClose, tUnit, unitQuat } from "../../math/support";
 
 const QUARTER = Q.quat(Math.SQRT1_2, Math.SQRT1_2, 0, 0);
 const LONG = Q.quat(-Math.SQRT1_2, Math.SQRT1_2, 0, 0);

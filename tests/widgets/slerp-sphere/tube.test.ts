@@ -1,6 +1,6 @@
 /** The tubes <slerp-sphere> draws its paths with, written in place. */
 import { describe, expect, it } from "vitest";
-import { MAX_STEP, fillTube, tubeIndices } from "../../src/widgets/slerp-sphere/tube";
+import { MAX_STEP, fillTube, tubeIndices } from "../../../src/widgets/slerp-sphere/tube";
 
 /** Float32 storage: about 7 digits of a unit-sized number. */
 const F32 = 1e-6;
