@@ -129,23 +129,13 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
       };
     });
 
-    const shown = (which: Which): string => this.text(which).replaceAll(",", ", ");
-    const a = directionField(
-      this.widgetId,
-      "a",
-      (v, text) => {
-        this.setValues({ a: v }, { a: text });
-      },
-      () => shown("a"),
-    );
-    const b = directionField(
-      this.widgetId,
-      "b",
-      (v, text) => {
-        this.setValues({ b: v }, { b: text });
-      },
-      () => shown("b"),
-    );
+    const shown = (which: Which) => (): string => this.text(which).replaceAll(",", ", ");
+    const a = directionField(this.widgetId, "a", shown("a"), (v, text) => {
+      this.setValues({ a: v }, { a: text });
+    });
+    const b = directionField(this.widgetId, "b", shown("b"), (v, text) => {
+      this.setValues({ b: v }, { b: text });
+    });
     this.fields = { a, b };
     const pick = pickGroup(this.widgetId, this.selected, (which) => {
       this.select(which);

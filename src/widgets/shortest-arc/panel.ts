@@ -25,8 +25,8 @@ export function parseDirection(text: string): Vec3 {
 export function directionField(
   widgetId: string,
   which: Which,
-  commit: (v: Vec3, text: string) => void,
   current: () => string,
+  commit: (v: Vec3, text: string) => void,
 ): Field {
   return field({
     id: `${widgetId}-${which}`,
