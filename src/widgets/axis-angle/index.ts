@@ -22,7 +22,7 @@ import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import { field, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
-import { RAD_PER_DEG, showAngle } from "../kit/format";
+import { RAD_PER_DEG, showAngle, spacedList } from "../kit/format";
 import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { LiveTex } from "../live-tex";
@@ -189,7 +189,7 @@ class AxisAngle extends SceneWidget<"axis-angle"> {
   protected update(): void {
     const s = stateOf(this.state.axis, this.state.angle);
     this.angleRange?.set(s.angle);
-    this.axisField?.show(this.text("axis").replaceAll(",", ", "));
+    this.axisField?.show(spacedList(this.text("axis")));
     this.textReadout.replaceChildren(
       ...readoutLines(s).map((l) => el("li", { text: l.text, attrs: { "data-value": l.name } })),
     );

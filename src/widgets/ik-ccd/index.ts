@@ -18,7 +18,7 @@ import { defineWidget } from "../base";
 import type { Field } from "../kit/controls";
 import { field } from "../kit/controls";
 import { button, el } from "../kit/dom";
-import { RAD_PER_DEG, showVec } from "../kit/format";
+import { RAD_PER_DEG, showVec, spacedList } from "../kit/format";
 import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { solve } from "./ccd";
@@ -176,7 +176,7 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
     );
     this.statusLine.textContent = status(s, t);
     this.play.refresh();
-    this.targetField?.show(this.text("target").replaceAll(",", ", "));
+    this.targetField?.show(spacedList(this.text("target")));
     this.requestRender();
   }
 

@@ -117,3 +117,13 @@ export function showQuatSum(q: Quat): Shown {
   });
   return { text, tex };
 }
+
+/**
+ * A list as typed ("1,0,0"), shown with a space after each comma ("1, 0, 0") and no double
+ * space when it had one already. A list written with semicolons uses its commas as decimal
+ * commas ("0,5; 1; 0", as a Catalan or Spanish keyboard types it) and is left as it is.
+ */
+export function spacedList(text: string): string {
+  if (text.includes(";")) return text;
+  return text.replace(/\s*,\s*/gu, ", ");
+}

@@ -29,7 +29,7 @@ import { frameLog } from "../../scene/frame-log";
 import { defineWidget } from "../base";
 import type { Field } from "../kit/controls";
 import { el } from "../kit/dom";
-import { RAD_PER_DEG } from "../kit/format";
+import { RAD_PER_DEG, spacedList } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
 import { LiveTex } from "../live-tex";
 import { Float32Panel } from "./f32-panel";
@@ -129,7 +129,7 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
       };
     });
 
-    const shown = (which: Which) => (): string => this.text(which).replaceAll(",", ", ");
+    const shown = (which: Which) => (): string => spacedList(this.text(which));
     const a = directionField(this.widgetId, "a", shown("a"), (v, text) => {
       this.setValues({ a: v }, { a: text });
     });
@@ -199,7 +199,7 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
       const field = this.fields?.[which];
       if (!field || document.activeElement === field.input) continue;
       // The field shows the state again (a drag, a preset, Reset): a message about what was typed there no longer applies.
-      field.show(this.text(which).replaceAll(",", ", "));
+      field.show(spacedList(this.text(which)));
       field.clearError();
     }
     if (this.planeBox) this.planeBox.checked = this.state.plane;

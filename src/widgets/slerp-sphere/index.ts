@@ -20,7 +20,7 @@ import { toThree } from "../../scene/convert";
 import { disposeWhenGone, wireStage } from "../../scene/stage";
 import { SceneView } from "../../scene/view";
 import { WidgetElement, defineWidget } from "../base";
-import { RAD_PER_DEG, showNumber, showQuat } from "../kit/format";
+import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
 import { circleFigure } from "./circle";
 import { CircleView, legendSwatch } from "./circle-view";
 import type { Cell, ViewMode } from "./layout";
@@ -478,8 +478,7 @@ class SlerpSphere extends WidgetElement<"slerp-sphere"> {
     this.shortBox.checked = s.shortest;
     for (const name of ["p", "q"] as const) {
       const f = this.fields.get(name);
-      if (f && document.activeElement !== f.input)
-        f.input.value = this.text(name).replaceAll(",", ", ").replace(/\s+/gu, " ");
+      if (f && document.activeElement !== f.input) f.input.value = spacedList(this.text(name));
       // Only a hand-made link can set 0 (typing it is refused): say what is shown instead.
       if (f && unitOrUndefined(this.state[name]) === undefined) {
         f.message.textContent = `${name} = 0 is no rotation: the views use ${name} = 1 until you give another.`;

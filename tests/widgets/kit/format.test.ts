@@ -10,6 +10,7 @@ import {
   showRounded,
   showSurd,
   showVec,
+  spacedList,
   texNumber,
 } from "../../../src/widgets/kit/format";
 
@@ -55,5 +56,12 @@ describe("format", () => {
     expect(showQuatSum({ w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 }).text).toBe("√2/2 + (√2/2)k");
     expect(showQuatSum({ w: 0, x: -1, y: 0, z: 0 }).text).toBe("−i");
     expect(showQuatSum({ w: 0, x: 0, y: 0, z: 0 })).toEqual({ text: "0", tex: "0" });
+  });
+
+  it("spaces a typed list once, and leaves a list with decimal commas as typed", () => {
+    expect(spacedList("1,0,0")).toBe("1, 0, 0");
+    // Typed back with its spaces, it must not gain a second one (the scene-widget suite found that).
+    expect(spacedList("1, 0, 0")).toBe("1, 0, 0");
+    expect(spacedList("0,5; 1; 0")).toBe("0,5; 1; 0");
   });
 });
