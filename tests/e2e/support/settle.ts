@@ -1,0 +1,66 @@
+/**
+ * A faster gotoSettled for pages whose widgets the test then drives: instead of waiting for
+ * the network to be quiet for 500 ms (twice: after load, and again after waking the 3D
+ * widgets), it waits for what those quiet spells stood for, the readiness signal itself:
+ * every custom element on the page defined and marked `.widget-ready` by its base class,
+ * the fonts loaded, and two frames drawn. On a loaded machine that saves seconds a page.
+ *
+ * Whether a widget gets defined is for a test to assert, not for the wait to hide: after
+ * READY_MS the wait gives up and the test goes on to find what is missing.
+ */
+import type { Page } from "playwright-core";
+import { gotoSettled, nextFrames, site, type SettleOptions } from "./browser";
+
+/** As long as the old waits allowed a widget module to arrive after being woken (5 s), and then some. */
+const READY_MS = 10_000;
+
+/** Loads `path` and waits until every widget on it is defined and ready (see above). */
+export async function gotoReady(page: Page, path: string, options: SettleOptions = {}): Promise<void> {
+  // A reader who has not scrolled leaves the 3D widgets undefined on purpose: nothing to
+  // wait for but the network, so the old wait is the right one.
+  if (options.wake === false) return gotoSettled(page, path, options);
+  await page.goto(site(path), { waitUntil: "load" });
+  await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  await wakeAll(page);
+  await page
+    .waitForFunction(
+      () =>
+        [...document.querySelectorAll("*")].every(
+          (e) =>
+            !e.localName.includes("-") ||
+            (customElements.get(e.localName) && e.classList.contains("widget-ready")),
+        ),
+      undefined,
+      { timeout: READY_MS, polling: 50 },
+    )
+    .catch(() => undefined);
+  // A widget may have brought a stylesheet with fonts of its own (KaTeX's).
+  await page.evaluate(() => document.fonts.ready.then(() => undefined));
+  await nextFrames(page);
+}
+
+/**
+ * Brings each undefined custom element near the viewport once (a frame each, so that the
+ * loader's IntersectionObserver sees it), then scrolls back to where the page was.
+ */
+async function wakeAll(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    const frame = (): Promise<void> =>
+      new Promise((resolve) => {
+        requestAnimationFrame(() => {
+          requestAnimationFrame(() => {
+            resolve();
+          });
+        });
+      });
+    const { scrollX, scrollY } = window;
+    let count = 0;
+    for (const el of document.querySelectorAll("*")) {
+      if (!el.localName.includes("-") || customElements.get(el.localName)) continue;
+      el.scrollIntoView({ block: "center", behavior: "instant" });
+      count++;
+      await frame();
+    }
+    if (count > 0) window.scrollTo({ left: scrollX, top: scrollY, behavior: "instant" });
+  });
+}
