@@ -1,19 +1,24 @@
 /**
  * <axis-angle> in Chromium: the canvas draws, keys and drags change q exactly as
- * fromAxisAngle says (read from the widget's text readout), the URL round trips, nothing is
- * drawn while idle, and without WebGL the widget says so in words. Also measures the JS
- * time per frame while dragging, and saves screenshots under /tmp/axis-angle/.
+ * fromAxisAngle says (read from the widget's text readout), the URL round trips. Also measures
+ * the JS time per frame while dragging, and saves screenshots under /tmp/axis-angle/. What
+ * every 3D widget must do (idle frames, lost context, freeing it, no WebGL, bad URL values)
+ * is in kit/scene-widget.e2e.ts.
  */
 import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { fromAxisAngle, rotate } from "../../src/math/quat";
-import type { Quat } from "../../src/math/quat";
-import { normalize, vec3 } from "../../src/math/vec3";
-import type { Vec3 } from "../../src/math/vec3";
-import { HALF_HEIGHT, SPHERE, START_VIEW } from "../../src/widgets/axis-angle/layout";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
-import { requirePage, withQuery } from "./support/site";
+import { fromAxisAngle, rotate } from "../../../src/math/quat";
+import type { Quat } from "../../../src/math/quat";
+import { normalize, vec3 } from "../../../src/math/vec3";
+import type { Vec3 } from "../../../src/math/vec3";
+import { HALF_HEIGHT, SPHERE, START_VIEW } from "../../../src/widgets/axis-angle/layout";
+import { gotoSettled, nextFrames, openContext, type Watched } from "../support/browser";
+import { screenOf as canvasPoint, type ScreenPoint } from "../support/canvas";
+import { describeFrames, frameEntries as frameEntries_ } from "../support/frames";
+import { numbers } from "../support/numbers";
+import { gotoReady } from "../support/settle";
+import { requirePage, withQuery } from "../support/site";
 
 const LESSON = "lessons/03-rotation-quaternions.html";
 const ID = "axis-angle-z";
@@ -26,10 +31,6 @@ afterEach(async () => {
   await open?.close();
   open = undefined;
 });
-
-function numbers(text: string): number[] {
-  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?/gu)].map((m) => Number(m[0]));
-}
 
 interface Readout {
   axis: Vec3;
@@ -56,25 +57,17 @@ function expectConsistent(r: Readout): void {
   expectQ(r.q, fromAxisAngle(r.axis, r.angle * DEG));
 }
 
-async function frameEntries(page: Page): Promise<number[]> {
-  return page.evaluate(() =>
-    (window.rotationsFrames?.entries("frame:axis-angle") ?? []).map((e) => e.duration),
-  );
-}
+const frameEntries = (page: Page): Promise<number[]> => frameEntries_(page, "axis-angle");
 
 /** The screen position of a camera-plane point in the widget's stage. */
-async function screenOf(page: Page, p: { x: number; y: number }): Promise<{ x: number; y: number }> {
-  const box = await page.locator(`[id="${ID}"] canvas`).boundingBox();
-  if (!box) throw new Error("no canvas box");
-  const s = box.height / (2 * HALF_HEIGHT);
-  return { x: box.x + box.width / 2 + p.x * s, y: box.y + box.height / 2 - p.y * s };
-}
+const screenOf = (page: Page, p: ScreenPoint): Promise<ScreenPoint> =>
+  canvasPoint(page.locator(`[id="${ID}"] canvas`), HALF_HEIGHT, p);
 
 describe(`<axis-angle> on ${LESSON}`, () => {
   it("starts at 90° about z with q = (√2/2, 0, 0, √2/2), and draws", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const r = await readout(page);
     expectQ(r.q, { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 });
     expectConsistent(r);
@@ -106,11 +99,15 @@ describe(`<axis-angle> on ${LESSON}`, () => {
   it("turns q as fromAxisAngle says when the angle slider and the axis keys move", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const slider = page.locator(`[id="${ID}"] input[type=range]`);
     await slider.focus();
-    for (let i = 0; i < 5; i++) await slider.press("ArrowRight");
+    await slider.press("ArrowRight");
     let r = await readout(page);
+    expect(r.angle, "after one →").toBe(91);
+    expectConsistent(r);
+    for (let i = 1; i < 5; i++) await slider.press("ArrowRight");
+    r = await readout(page);
     expect(r.angle).toBe(95);
     expectConsistent(r);
     expectQ(r.q, fromAxisAngle(vec3(0, 0, 1), 95 * DEG));
@@ -128,7 +125,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
   it("drags the axis tip to where the pointer is on the sphere, and q follows", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await page.locator(`[id="${ID}"] canvas`).scrollIntoViewIfNeeded();
     const tip = rotate(START_VIEW, vec3(0, 0, SPHERE));
     const from = await screenOf(page, tip);
@@ -147,12 +144,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
     await page.mouse.up();
     const durations = await frameEntries(page);
     expect(durations.length, "frames drawn during the drag").toBeGreaterThan(5);
-    const mean = durations.reduce((a, b) => a + b, 0) / durations.length;
-    const sorted = [...durations].sort((a, b) => a - b);
-    const p95 = sorted[Math.floor(sorted.length * 0.95)] ?? NaN;
-    console.log(
-      `axis-angle frame JS time while dragging: ${durations.length} frames, mean ${mean.toFixed(2)} ms, p95 ${p95.toFixed(2)} ms, max ${Math.max(...durations).toFixed(2)} ms`,
-    );
+    console.log(`axis-angle frame JS time while dragging: ${describeFrames(durations)}`);
 
     const r = await readout(page);
     // The point in front of the viewer, seen through the start view, in world coordinates.
@@ -167,7 +159,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
   it("round trips its state through the URL, and the preset brings back 90° about z", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${ID}.axis=1,1,0&${ID}.angle=120`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${ID}.axis=1,1,0&${ID}.angle=120`));
     let r = await readout(page);
     expect(r.angle).toBe(120);
     expectQ(r.q, fromAxisAngle(vec3(1, 1, 0), 120 * DEG));
@@ -176,7 +168,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
     await slider.press("ArrowLeft");
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`${ID}.angle=119`);
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    await gotoReady(page, page.url().slice(page.url().indexOf("lessons/")));
     r = await readout(page);
     expect(r.angle).toBe(119);
     expectQ(r.q, fromAxisAngle(vec3(1, 1, 0), 119 * DEG));
@@ -189,7 +181,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
   it("keeps its axis and says why when a typed axis is not one", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const field = page.locator(`[id="${ID}"] .aa-axis input`);
     await field.fill("0, 0, 0");
     await field.press("Enter");
@@ -201,7 +193,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
   it("turns 0° → 720° in the double-cover demo: the plane is back at 360°, q only at 720°", async () => {
     open = await openContext({ reducedMotion: "reduce" });
     const { page } = open;
-    await gotoSettled(page, requirePage("lessons/04-rotating-vectors.html"));
+    await gotoReady(page, requirePage("lessons/04-rotating-vectors.html"));
     const id = "double-cover";
     const widget = page.locator(`[id="${id}"]`);
     await widget.scrollIntoViewIfNeeded();
@@ -232,77 +224,6 @@ describe(`<axis-angle> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("draws no frame while idle", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await page.locator(`[id="${ID}"] canvas`).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(500);
-    const before = (await frameEntries(page)).length;
-    await page.waitForTimeout(1000);
-    expect((await frameEntries(page)).length - before, "frames drawn in 1 s of idleness").toBe(0);
-  });
-
-  it("says so in words when its WebGL context is lost, and draws again when it is restored", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    const widget = page.locator(`[id="${ID}"]`);
-    await widget.locator("canvas").scrollIntoViewIfNeeded();
-    const lost = await widget.locator("canvas").evaluate((c: HTMLCanvasElement) => {
-      const ext = c.getContext("webgl2")?.getExtension("WEBGL_lose_context");
-      ext?.loseContext();
-      (window as unknown as { loseExt?: unknown }).loseExt = ext;
-      return ext !== undefined && ext !== null;
-    });
-    expect(lost, "WEBGL_lose_context available").toBe(true);
-    await expect.poll(() => widget.locator(".scene-notice").innerText()).toMatch(/lost its WebGL context/u);
-    // The readouts go on without the picture.
-    const slider = widget.locator("input[type=range]");
-    await slider.focus();
-    await slider.press("ArrowRight");
-    expectConsistent(await readout(page));
-    await page.evaluate(() => {
-      window.rotationsFrames?.clear("frame:axis-angle");
-      (window as unknown as { loseExt: { restoreContext(): void } }).loseExt.restoreContext();
-    });
-    await expect.poll(() => widget.locator(".scene-notice").isHidden()).toBe(true);
-    await expect.poll(async () => (await frameEntries(page)).length).toBeGreaterThan(0);
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("frees its WebGL context when it leaves the page", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    const freed = await page.evaluate(async (id) => {
-      const w = document.getElementById(id);
-      const canvas = w?.querySelector("canvas");
-      const gl = canvas?.getContext("webgl2");
-      if (!w || !gl) return "no context to free";
-      w.remove();
-      await new Promise((r) => setTimeout(r, 100));
-      return gl.isContextLost() ? "freed" : "still held";
-    }, ID);
-    expect(freed).toBe("freed");
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("says in words that WebGL is missing, and keeps its readouts, without WebGL", async () => {
-    open = await openContext({ flavour: "no-webgl" });
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    const widget = page.locator(`[id="${ID}"]`);
-    await expect.poll(() => widget.innerText()).toMatch(/needs WebGL/u);
-    const slider = widget.locator("input[type=range]");
-    await slider.focus();
-    await slider.press("ArrowRight");
-    const r = await readout(page);
-    expect(r.angle).toBe(91);
-    expectConsistent(r);
-    expect(open.errors()).toEqual([]);
-  });
-
   it("looks right: screenshots in light, dark, projector, phone and presentation", async () => {
     mkdirSync("/tmp/axis-angle", { recursive: true });
     const shots: { name: string; query: string; viewport: { width: number; height: number } }[] = [
@@ -318,7 +239,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
     ];
     for (const s of shots) {
       open = await openContext({ viewport: s.viewport });
-      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
       const w = open.page.locator(`[id="${ID}"]`);
       await w.scrollIntoViewIfNeeded();
       await nextFrames(open.page, 3);
@@ -327,7 +248,7 @@ describe(`<axis-angle> on ${LESSON}`, () => {
       open = undefined;
     }
     open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoSettled(open.page, withQuery(requirePage(LESSON), "present") + "#axis-angle");
+    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#axis-angle");
     await open.page.waitForTimeout(800);
     writeFileSync("/tmp/axis-angle/present-section.png", await open.page.screenshot());
     await open.page.locator(`[id="${ID}"]`).scrollIntoViewIfNeeded();

@@ -3,19 +3,21 @@
  * world/body toggle move each plane exactly as src/math says (read from the widget's text
  * readout); Exercise 1's products are (½, ½, ½, ½) and (½, −½, ½, ½); bad input keeps the
  * state and says why; the URL round trips; Play and the clicker's steps end in silence
- * (no frame drawn while idle); without WebGL the widget says so in words. Also measures the
- * JS time per frame of the two views together while dragging, and saves screenshots under
- * /tmp/compose-order/.
+ * (no frame drawn once stopped). Also measures the JS time per frame of the two views
+ * together while dragging, and saves screenshots under /tmp/compose-order/. What every 3D
+ * widget must do (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
  */
 import { mkdirSync, writeFileSync } from "node:fs";
 import type { Locator, Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
-import { fromAxisAngle, mul, quat } from "../../src/math/quat";
-import { vec3 } from "../../src/math/vec3";
-import { decodePng } from "./support/png";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
-import { requirePage, sectionState, withQuery } from "./support/site";
+import type { Quat } from "../../../src/math/quat";
+import { fromAxisAngle, mul, quat } from "../../../src/math/quat";
+import { vec3 } from "../../../src/math/vec3";
+import { decodePng } from "../support/png";
+import { nextFrames, openContext, type Watched } from "../support/browser";
+
+import { gotoReady } from "../support/settle";
+import { requirePage, sectionState, withQuery } from "../support/site";
 
 const LESSON_4 = "lessons/04-rotating-vectors.html";
 const LESSON_3 = "lessons/03-rotation-quaternions.html";
@@ -167,7 +169,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("starts at s = 0 in lesson 4, draws both views, and reads q2 q1 = (½, ½, ½, ½) and q1 q2 = (½, −½, ½, ½)", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     await drawn(page);
     expectQ(await quatLine(page, "left"), mul(Q2, Q1), "q2 q1");
@@ -193,7 +195,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("moves each plane as src/math says while the scrubber runs and the reading toggles", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     for (const frame of ["world", "body"] as const) {
       if (frame === "body") await widget(page).getByLabel("turns about the plane's own axes").check();
@@ -228,7 +230,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("lets the clicker step 0 → 1 → 2 and then move to the next slide", async () => {
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     const { page } = open;
-    await gotoSettled(page, withQuery(requirePage(LESSON_4), "present") + "#composition");
+    await gotoReady(page, withQuery(requirePage(LESSON_4), "present") + "#composition");
     await loaded(page);
     expect((await sectionState(page)).current).toEqual(["composition"]);
     await page.keyboard.press("ArrowRight");
@@ -251,7 +253,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("plays s from 0 to 2, resting at 1, and draws nothing once it has stopped", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     await drawn(page);
     const play = widget(page).getByRole("button", { name: /^Play/u });
@@ -273,7 +275,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("with reduced motion, Play jumps in half turns instead of moving", async () => {
     open = await openContext({ reducedMotion: "reduce" });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     const play = widget(page).locator(".co-play");
     expect(await play.textContent()).toBe("Play (in steps)");
@@ -292,7 +294,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("keeps its state and says why when a typed quaternion is not a rotation; a non-unit one is normalized and said", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     const field = widget(page).getByRole("textbox", { name: /^q₁/u });
     const message = widget(page).locator(`[id="${ID}-q1-message"]`);
@@ -318,7 +320,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("swaps q1 and q2: the left view then shows what the right one did", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     await widget(page).getByRole("button", { name: "Swap q₁ and q₂" }).click();
     expectQ(await quatLine(page, "q1"), Q2, "q1 after the swap");
@@ -330,7 +332,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     open = await openContext();
     const { page } = open;
     const q1 = "1/2,1/2,1/2,1/2";
-    await gotoSettled(
+    await gotoReady(
       page,
       withQuery(requirePage(LESSON_4), `${ID}.q1=${encodeURIComponent(q1)}&${ID}.frame=body&${ID}.s=1.5`),
     );
@@ -344,7 +346,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     await scrubTo(page, 0.75);
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`${ID}.s=0.75`);
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    await gotoReady(page, page.url().slice(page.url().indexOf("lessons/")));
     await loaded(page);
     expect(await line(page, "s")).toMatch(/^s = 0\.75/u);
     expectQ(await quatLine(page, "q1"), Q, "q1 after the reload");
@@ -362,7 +364,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("turns both cameras together when either view is dragged or the arrow keys pressed", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
+    await gotoReady(page, requirePage(LESSON_4));
     await loaded(page);
     await scrubTo(page, 1.5);
     await drawn(page);
@@ -411,22 +413,10 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("draws no frame while idle", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
-    await loaded(page);
-    await drawn(page);
-    await page.waitForTimeout(500);
-    const before = (await frameEntries(page)).length;
-    await page.waitForTimeout(1000);
-    expect((await frameEntries(page)).length - before, "frames drawn in 1 s of idleness").toBe(0);
-  });
-
   it("shows both products, as 120° turns, applied to the plane in lesson 3's Exercise 1 revisited", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_3));
+    await gotoReady(page, requirePage(LESSON_3));
     await loaded(page, ID_3);
     expect(await line(page, "s", ID_3)).toMatch(/^s = 2\.00/u);
     expectQ(await quatLine(page, "left-now", ID_3), quat(0.5, 0.5, 0.5, 0.5), "left plane");
@@ -438,20 +428,6 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     for (const side of ["left", "right"] as const) {
       await expect.poll(async () => distinct(await canvasShot(page, side, ID_3))).toBeGreaterThan(1);
     }
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("says in words that WebGL is missing, and keeps its readouts, without WebGL", async () => {
-    open = await openContext({ flavour: "no-webgl" });
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON_4));
-    await loaded(page);
-    for (const side of ["left", "right"] as const)
-      await expect
-        .poll(() => widget(page).locator(`.co-view-${side} .scene-notice`).innerText())
-        .toMatch(/needs WebGL/u);
-    await scrubTo(page, 1.5);
-    expectQ(await quatLine(page, "left-now"), expected("world", 1.5).left, "left without WebGL");
     expect(open.errors()).toEqual([]);
   });
 
@@ -523,7 +499,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     ];
     for (const s of shots) {
       open = await openContext({ viewport: s.viewport });
-      await gotoSettled(open.page, withQuery(requirePage(s.lesson), s.query));
+      await gotoReady(open.page, withQuery(requirePage(s.lesson), s.query));
       await loaded(open.page, s.id);
       await nextFrames(open.page, 3);
       await open.page.waitForTimeout(300);
@@ -536,7 +512,7 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
       ["l3-present", LESSON_3, "#exercise-1-revisited"],
     ] as const) {
       open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoSettled(open.page, withQuery(requirePage(lesson), "present") + hash);
+      await gotoReady(open.page, withQuery(requirePage(lesson), "present") + hash);
       await open.page.waitForTimeout(800);
       writeFileSync(`/tmp/compose-order/${name}-section.png`, await open.page.screenshot());
       await loaded(open.page, lesson === LESSON_4 ? ID : ID_3);

@@ -4,26 +4,30 @@
  * pitch ±90° and nowhere else; at the lock yaw and roll do the same thing; the quaternion
  * mode's drag turns q and the Euler readout follows toEuler; bad input is refused in words;
  * the state round trips through the URL; the comparison panel agrees with slerp; nothing is
- * drawn while idle (also after Play); without WebGL it says so. Measures the JS time per
- * frame while dragging, and saves screenshots, one of them of the gimbal at the lock.
+ * drawn once Play has stopped. Measures the JS time per frame while dragging, and saves
+ * screenshots, one of them of the gimbal at the lock. What every 3D widget must do (idle
+ * frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
  */
 import { AxeBuilder } from "@axe-core/playwright";
 import { mkdirSync, writeFileSync } from "node:fs";
 import { resolve } from "node:path";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { toEuler } from "../../src/math/euler";
-import { slerp } from "../../src/math/interpolate";
-import type { Quat } from "../../src/math/quat";
-import { angleBetween, fromAxisAngle, sameRotation } from "../../src/math/quat";
-import { X_AXIS } from "../../src/math/vec3";
-import { arcballTurn } from "../../src/scene/arcball";
-import type { Angles } from "../../src/widgets/gimbal-lock/gimbal";
-import { DEG, orientation, turnSeenThrough } from "../../src/widgets/gimbal-lock/gimbal";
-import { PRESETS } from "../../src/widgets/gimbal-lock/interp";
-import { ARCBALL_RADIUS, HALF_HEIGHT, START_VIEW } from "../../src/widgets/gimbal-lock/layout";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
-import { requirePage, withQuery } from "./support/site";
+import { toEuler } from "../../../src/math/euler";
+import { slerp } from "../../../src/math/interpolate";
+import type { Quat } from "../../../src/math/quat";
+import { angleBetween, fromAxisAngle, sameRotation } from "../../../src/math/quat";
+import { X_AXIS } from "../../../src/math/vec3";
+import { arcballTurn } from "../../../src/scene/arcball";
+import type { Angles } from "../../../src/widgets/gimbal-lock/gimbal";
+import { DEG, orientation, turnSeenThrough } from "../../../src/widgets/gimbal-lock/gimbal";
+import { PRESETS } from "../../../src/widgets/gimbal-lock/interp";
+import { ARCBALL_RADIUS, HALF_HEIGHT, START_VIEW } from "../../../src/widgets/gimbal-lock/layout";
+import { nextFrames, openContext, type Watched } from "../support/browser";
+
+import { numbers } from "../support/numbers";
+import { gotoReady } from "../support/settle";
+import { requirePage, withQuery } from "../support/site";
 
 const LESSON = "lessons/06-gimbal-lock.html";
 const FREE = "gimbal-free";
@@ -40,10 +44,6 @@ afterEach(async () => {
   await open?.close();
   open = undefined;
 });
-
-function numbers(text: string): number[] {
-  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?/gu)].map((m) => Number(m[0]));
-}
 
 interface Readout {
   angles: Angles;
@@ -130,7 +130,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("starts where the lesson says, with q = fromEuler, and draws", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     let r = await readout(page, FREE);
     expect(r.angles).toEqual({ yaw: 30, pitch: 20, roll: 10 });
@@ -155,7 +155,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("changes q as fromEuler says when the sliders move by keyboard and when angles are typed", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     const yaw = page.locator(`[id="${FREE}-yaw"]`);
     await yaw.focus();
@@ -180,7 +180,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("reports locked at pitch ±90° and not at 0°, 45°, 89°, 89.9°, 89.9999°, −89° or −89.9°", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     for (const p of ["0", "45", "89", "89.9", "89.9999", "−89", "−89.9"]) {
       await typeAngle(page, FREE, "pitch", p);
@@ -224,7 +224,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("at the lock, one degree more yaw is one degree less roll: one degree of freedom is gone", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, LOCKED);
     await page.locator(`[id="${LOCKED}-yaw"]`).press("ArrowRight");
     const byYaw = await readout(page, LOCKED);
@@ -246,7 +246,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("turns q freely by dragging the plane in quaternion mode, the Euler readout following toEuler", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     await page.locator(`[id="${FREE}-mode-quaternion"]`).check();
     expect(await page.locator(`[id="${FREE}"]`).getAttribute("data-mode")).toBe("quaternion");
@@ -297,7 +297,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("turns q by 5° about the screen's horizontal for ↓ in quaternion mode, and the rings jump over the pole", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     await page.locator(`[id="${FREE}-mode-quaternion"]`).check();
     await typeAngle(page, FREE, "pitch", "88");
@@ -325,7 +325,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("keeps its angles and says why when a typed angle is not one", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     const before = await readout(page, FREE);
     const error = page.locator(`[id="${FREE}-pitch-error"]`);
@@ -353,7 +353,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("round trips its state through the URL, quaternion mode included", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(
+    await gotoReady(
       page,
       withQuery(
         requirePage(LESSON),
@@ -367,7 +367,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
     await page.locator(`[id="${FREE}-yaw"]`).press("ArrowLeft");
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`${FREE}.yaw=44`);
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    await gotoReady(page, page.url().slice(page.url().indexOf("lessons/")));
     await ready(page, FREE);
     r = await readout(page, FREE);
     expect(r.angles).toEqual({ yaw: 44, pitch: -30, roll: 12.5 });
@@ -383,7 +383,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("walks the pitch into the lock on presentation steps, then lets the slides move on", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, FREE);
     const pitches: number[] = [];
     for (let i = 0; i < 8; i++) {
@@ -412,7 +412,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("plays Euler-angle interpolation and slerp side by side, agreeing with src/math", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${FREE}.path=over`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${FREE}.path=over`));
     await ready(page, FREE);
     await page.locator(`[id="${FREE}"] .gl-compare summary`).click();
     await expect
@@ -451,7 +451,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it("plays in tenths, without motion, when the reader prefers reduced motion", async () => {
     open = await openContext({ reducedMotion: "reduce" });
     const { page } = open;
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${FREE}.compare=true&${FREE}.t=0`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${FREE}.compare=true&${FREE}.t=0`));
     await ready(page, FREE);
     const t = page.locator(`[id="${FREE}"] .gl-compare-readout li[data-value="t"]`);
     await page.locator(`[id="${FREE}"] .gl-play`).click();
@@ -465,49 +465,6 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("draws no frame while idle", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await ready(page, FREE);
-    await page.waitForTimeout(500);
-    const before = await allFrames(page);
-    await page.waitForTimeout(1000);
-    expect((await allFrames(page)) - before, "frames drawn in 1 s of idleness").toBe(0);
-  });
-
-  it("frees its WebGL context when it leaves the page", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await ready(page, FREE);
-    const freed = await page.evaluate(async (id) => {
-      const w = document.getElementById(id);
-      const gl = w?.querySelector("canvas")?.getContext("webgl2");
-      if (!w || !gl) return "no context to free";
-      w.remove();
-      await new Promise((r) => setTimeout(r, 100));
-      return gl.isContextLost() ? "freed" : "still held";
-    }, FREE);
-    expect(freed).toBe("freed");
-    expect(open.errors()).toEqual([]);
-  });
-
-  it("says in words that WebGL is missing, and keeps its sliders and readouts, without WebGL", async () => {
-    open = await openContext({ flavour: "no-webgl" });
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await ready(page, LOCKED);
-    const widget = page.locator(`[id="${LOCKED}"]`);
-    await expect.poll(() => widget.innerText()).toMatch(/needs WebGL/u);
-    await page.locator(`[id="${LOCKED}-pitch"]`).press("ArrowLeft");
-    const r = await readout(page, LOCKED);
-    expect(r.angles.pitch).toBe(89);
-    expect(r.dataLocked).toBe("false");
-    expectConsistent(r);
-    expect(open.errors()).toEqual([]);
-  });
-
   it.each([
     { theme: "light", colorScheme: "light" },
     { theme: "dark", colorScheme: "dark" },
@@ -517,7 +474,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
     async ({ theme, colorScheme }) => {
       open = await openContext({ colorScheme });
       const { page } = open;
-      await gotoSettled(
+      await gotoReady(
         page,
         withQuery(
           requirePage(LESSON),
@@ -565,7 +522,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
       ];
     for (const s of shots) {
       open = await openContext({ viewport: s.viewport });
-      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
       await ready(open.page, s.id);
       await nextFrames(open.page, 3);
       const png = await open.page.locator(`[id="${s.id}"]`).screenshot();
@@ -578,7 +535,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
       open = undefined;
     }
     open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoSettled(open.page, withQuery(requirePage(LESSON), "present") + "#lock");
+    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#lock");
     await open.page.waitForTimeout(800);
     await ready(open.page, LOCKED);
     await nextFrames(open.page, 3);

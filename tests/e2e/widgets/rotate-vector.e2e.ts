@@ -4,22 +4,26 @@
  * stepper shows w of q p (non-zero once p leaves the plane perpendicular to the axis) and
  * w = 0 after the second product; the presentation clicker walks the steps; a non-unit q
  * shows q p q* scaled by |q|²; bad typed input is explained and loses nothing; the URL round
- * trips; nothing is drawn while idle; without WebGL the widget says so in words. Measures the
- * JS time per frame while dragging, and saves screenshots under /tmp/rotate-vector/.
+ * trips; its labels follow a lost context; without WebGL the stepper still works. Measures
+ * the JS time per frame while dragging, and saves screenshots under /tmp/rotate-vector/.
+ * What every 3D widget must do (idle frames, freeing its context…) is in kit/scene-widget.e2e.ts.
  */
 import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
-import { conj, inverse, mul, pure, rotate, rotateByConjugate } from "../../src/math/quat";
-import type { Vec3 } from "../../src/math/vec3";
-import { length, normalize, scale, vec3 } from "../../src/math/vec3";
-import { keyTurn, turnInView } from "../../src/scene/arcball";
-import { HALF_HEIGHT, START_VIEW, cameraOf, sceneScale } from "../../src/widgets/rotate-vector/layout";
-import { roundVec, stateOf } from "../../src/widgets/rotate-vector/readout";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
-import { decodePng, distinctColours } from "./support/png";
-import { requirePage, sectionState, withQuery } from "./support/site";
+import type { Quat } from "../../../src/math/quat";
+import { conj, inverse, mul, pure, rotate, rotateByConjugate } from "../../../src/math/quat";
+import type { Vec3 } from "../../../src/math/vec3";
+import { length, normalize, scale, vec3 } from "../../../src/math/vec3";
+import { keyTurn, turnInView } from "../../../src/scene/arcball";
+import { HALF_HEIGHT, START_VIEW, cameraOf, sceneScale } from "../../../src/widgets/rotate-vector/layout";
+import { roundVec, stateOf } from "../../../src/widgets/rotate-vector/readout";
+import { nextFrames, openContext, type Watched } from "../support/browser";
+import { frameEntries as frameEntries_ } from "../support/frames";
+import { numbers } from "../support/numbers";
+import { gotoReady } from "../support/settle";
+import { decodePng, distinctColours } from "../support/png";
+import { requirePage, sectionState, withQuery } from "../support/site";
 
 const LESSON = "lessons/04-rotating-vectors.html";
 const UNIT = "rotate-x-about-z";
@@ -35,12 +39,6 @@ afterEach(async () => {
   await open?.close();
   open = undefined;
 });
-
-function numbers(text: string): number[] {
-  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?(?:e-?\d+)?/gu)].map((m) =>
-    Number(m[0]),
-  );
-}
 
 async function line(page: Page, id: string, name: string): Promise<string> {
   return (await page.locator(`[id="${id}"] .rv-text li[data-value="${name}"]`).textContent()) ?? "";
@@ -89,11 +87,7 @@ async function expectConsistent(page: Page, id: string, q: Quat): Promise<void> 
   expect(wResult, "w of (q p) q⁻¹").toBe(0);
 }
 
-async function frameEntries(page: Page): Promise<number[]> {
-  return page.evaluate(() =>
-    (window.rotationsFrames?.entries("frame:rotate-vector") ?? []).map((e) => e.duration),
-  );
-}
+const frameEntries = (page: Page): Promise<number[]> => frameEntries_(page, "rotate-vector");
 
 async function ready(page: Page, id: string): Promise<void> {
   const canvas = page.locator(`[id="${id}"] canvas`);
@@ -118,7 +112,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("turns p = (1, 0, 0) a quarter turn about z onto (0, 1, 0), and draws it", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     expectQuat(await quatLine(page, UNIT, "q"), QUARTER_Z, "q");
     expectVec(await vecLine(page, UNIT, "p"), vec3(1, 0, 0), "p");
@@ -142,7 +136,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("steps through q p and then (q p) q⁻¹, showing w of each, and w of q p is not 0 off the plane", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     const widget = page.locator(`[id="${UNIT}"]`);
     const pressed = (): Promise<string[]> =>
@@ -186,7 +180,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("takes the presentation's forward steps, p → q p → q p q⁻¹, before the next slide", async () => {
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     const { page } = open;
-    await gotoSettled(page, `${withQuery(requirePage(LESSON), "present")}#pure`);
+    await gotoReady(page, `${withQuery(requirePage(LESSON), "present")}#pure`);
     await ready(page, UNIT);
     await page.locator("body").click({ position: { x: 5, y: 5 } });
     const pressedStep = (): Promise<string | undefined> =>
@@ -212,7 +206,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("turns p by 5° per arrow key about the screen's axes, and p′ follows as src/math says", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     const stage = page.locator(`[id="${UNIT}"] .rv-stage`);
     await stage.focus();
@@ -233,7 +227,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("drags the tip of p to where the pointer is on its sphere, p′ follows, and frames are drawn", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     const k = sceneScale(stateOf(QUARTER_Z, vec3(1, 0, 0)));
     const from = await screenOf(page, UNIT, cameraOf(START_VIEW, k, vec3(1, 0, 0)));
@@ -271,7 +265,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("drags p by touch as well", async () => {
     open = await openContext({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     const k = sceneScale(stateOf(QUARTER_Z, vec3(1, 0, 0)));
     const from = await screenOf(page, UNIT, cameraOf(START_VIEW, k, vec3(1, 0, 0)));
@@ -301,7 +295,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("for the non-unit q = (√2, 0, 0, √2) draws q p q⁻¹ of length 1 and q p q* scaled by |q|² = 4", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, NON_UNIT);
     const q: Quat = { w: Math.SQRT2, x: 0, y: 0, z: Math.SQRT2 };
     expect(numbers(await line(page, NON_UNIT, "norm"))).toEqual([4]);
@@ -350,7 +344,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("keeps q and p, and says why, when what is typed is not usable", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     const widget = page.locator(`[id="${UNIT}"]`);
     const qField = widget.locator(".rv-field-q input");
@@ -401,7 +395,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     open = await openContext();
     const { page } = open;
     const q: Quat = { w: 0.5, x: 0.5, y: 0.5, z: 0.5 };
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${UNIT}.q=(1/2,1/2,1/2,1/2)&${UNIT}.p=1,0,0`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${UNIT}.q=(1/2,1/2,1/2,1/2)&${UNIT}.p=1,0,0`));
     await ready(page, UNIT);
     // 120° about (1, 1, 1) cycles the axes: x → y.
     expectVec(await vecLine(page, UNIT, "result"), vec3(0, 1, 0), "p′");
@@ -415,12 +409,12 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
       .poll(() => page.evaluate(() => decodeURIComponent(location.search)))
       .toContain(`${UNIT}.p=${text}`);
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    await gotoReady(page, page.url().slice(page.url().indexOf("lessons/")));
     expectVec(await vecLine(page, UNIT, "p"), turned, "p after reload");
     expectQuat(await quatLine(page, UNIT, "q"), q, "q after reload");
     await expectConsistent(page, UNIT, q);
 
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${NON_UNIT}.q=0`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${NON_UNIT}.q=0`));
     await expect
       .poll(() => page.locator("#notices").textContent())
       .toMatch(/q = 0 cannot be used .*no inverse.*using \(√2, 0, 0, √2\)/u);
@@ -428,24 +422,10 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("draws no frame while idle", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await ready(page, UNIT);
-    await page.locator(`[id="${NON_UNIT}"] canvas`).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(500);
-    const before = (await frameEntries(page)).length;
-    await page.waitForTimeout(1000);
-    const idle = (await frameEntries(page)).length - before;
-    console.log(`rotate-vector frames drawn in 1 s of idleness: ${idle}`);
-    expect(idle, "frames drawn in 1 s of idleness").toBe(0);
-  });
-
   it("hides its labels when the WebGL context is lost, and draws them again when it is restored", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page, UNIT);
     const widget = page.locator(`[id="${UNIT}"]`);
     const lost = await widget.locator("canvas").evaluate((c: HTMLCanvasElement) => {
@@ -470,7 +450,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("says in words that WebGL is missing, and its readouts and stepper still work, without WebGL", async () => {
     open = await openContext({ flavour: "no-webgl" });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const widget = page.locator(`[id="${NON_UNIT}"]`);
     await widget.scrollIntoViewIfNeeded();
     await expect.poll(() => widget.innerText()).toMatch(/needs WebGL/u);
@@ -511,7 +491,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
       ];
     for (const s of shots) {
       open = await openContext({ viewport: s.viewport });
-      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
       await ready(open.page, s.id);
       const w = open.page.locator(`[id="${s.id}"]`);
       if (s.name.endsWith("step1")) await w.getByRole("button", { name: "Step 1: q p" }).click();
@@ -524,7 +504,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
       open = undefined;
     }
     open = await openContext({ viewport: { width: 700, height: 800 } });
-    await gotoSettled(open.page, `embed.html?widget=rotate-vector&rotate-vector.q=(√2,0,0,√2)&theme=light`);
+    await gotoReady(open.page, `embed.html?widget=rotate-vector&rotate-vector.q=(√2,0,0,√2)&theme=light`);
     await ready(open.page, "rotate-vector");
     await nextFrames(open.page, 3);
     writeFileSync("/tmp/rotate-vector/embed.png", await open.page.screenshot({ fullPage: true }));
@@ -532,7 +512,7 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     open = undefined;
     for (const section of ["pure", "conjugate-vs-inverse"]) {
       open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoSettled(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
+      await gotoReady(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
       await open.page.waitForTimeout(800);
       const id = section === "pure" ? UNIT : NON_UNIT;
       await ready(open.page, id);

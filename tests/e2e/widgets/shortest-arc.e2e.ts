@@ -2,20 +2,24 @@
  * <shortest-arc> in Chromium, on lesson 5: the canvas draws; keys, drags and presets change
  * q exactly as src/math's fromTo says (read from the widget's text readout and its fields),
  * including the exactly antiparallel preset; a zero vector is refused in words and the state
- * kept; the URL round trips; nothing is drawn while idle; without WebGL the widget says so
- * and keeps working; the float32 plot has both series. Measures the JS time per frame while
- * dragging, and saves screenshots under /tmp/shortest-arc/.
+ * kept; the URL round trips; without WebGL the keys and presets keep working; the float32 plot has both series. Measures the JS time per frame while
+ * dragging, and saves screenshots under /tmp/shortest-arc/. What every 3D widget must do
+ * (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
  */
 import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import type { Quat } from "../../src/math/quat";
-import { conj, fromTo, norm, rotate } from "../../src/math/quat";
-import type { Vec3 } from "../../src/math/vec3";
-import * as V from "../../src/math/vec3";
-import { HALF_HEIGHT, SPHERE, START_VIEW } from "../../src/widgets/shortest-arc/layout";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
-import { requirePage, withQuery } from "./support/site";
+import type { Quat } from "../../../src/math/quat";
+import { conj, fromTo, norm, rotate } from "../../../src/math/quat";
+import type { Vec3 } from "../../../src/math/vec3";
+import * as V from "../../../src/math/vec3";
+import { HALF_HEIGHT, SPHERE, START_VIEW } from "../../../src/widgets/shortest-arc/layout";
+import { nextFrames, openContext, type Watched } from "../support/browser";
+import { screenOf as canvasPoint, type ScreenPoint } from "../support/canvas";
+import { frameStats as stats } from "../support/frames";
+import { numbers } from "../support/numbers";
+import { gotoReady } from "../support/settle";
+import { requirePage, withQuery } from "../support/site";
 
 const LESSON = "lessons/05-shortest-arc.html";
 const ID = "shortest-arc-xy";
@@ -28,12 +32,6 @@ afterEach(async () => {
   await open?.close();
   open = undefined;
 });
-
-function numbers(text: string): number[] {
-  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?(?:e-?\d+)?/gu)].map((m) =>
-    Number(m[0]),
-  );
-}
 
 /** Scrolls the widget into view (3D widgets load near the viewport) and waits until it is ready. */
 async function ready(page: Page, id = ID): Promise<void> {
@@ -85,27 +83,14 @@ async function frameEntries(page: Page, name = "frame:shortest-arc"): Promise<nu
 }
 
 /** The screen position of a camera-plane point in the widget's canvas. */
-async function screenOf(page: Page, p: { x: number; y: number }, id = ID): Promise<{ x: number; y: number }> {
-  const box = await page.locator(`[id="${id}"] canvas`).boundingBox();
-  if (!box) throw new Error("no canvas box");
-  const s = box.height / (2 * HALF_HEIGHT);
-  return { x: box.x + box.width / 2 + p.x * s, y: box.y + box.height / 2 - p.y * s };
-}
-
-function stats(durations: number[]): { mean: number; p95: number; max: number } {
-  const sorted = [...durations].sort((a, b) => a - b);
-  return {
-    mean: durations.reduce((a, b) => a + b, 0) / durations.length,
-    p95: sorted[Math.floor(sorted.length * 0.95)] ?? NaN,
-    max: sorted.at(-1) ?? NaN,
-  };
-}
+const screenOf = (page: Page, p: ScreenPoint, id = ID): Promise<ScreenPoint> =>
+  canvasPoint(page.locator(`[id="${id}"] canvas`), HALF_HEIGHT, p);
 
 describe(`<shortest-arc> on ${LESSON}`, () => {
   it("starts at x onto y with q = (√2/2, 0, 0, √2/2), draws, and adopts the build's typeset readout", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     const r = await readout(page);
     expectQ(r.q, { w: Math.SQRT1_2, x: 0, y: 0, z: Math.SQRT1_2 });
@@ -121,7 +106,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
   it("turns the selected direction with the arrow keys, Space switches which, and q follows fromTo", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     const widget = page.locator(`[id="${ID}"]`);
     const stage = widget.locator(".sa-stage");
@@ -155,7 +140,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
   it("drags b's tip to the point of the sphere under the pointer, then a's, with q following, and frames are drawn", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     // The widget is taller than the window: the view itself must be on screen to be dragged.
     await page.locator(`[id="${ID}"] canvas`).scrollIntoViewIfNeeded();
@@ -209,7 +194,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
   it("has presets: perpendicular, near parallel, exactly antiparallel (a unit half-turn onto b̂), near antiparallel", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     const widget = page.locator(`[id="${ID}"]`);
     const preset = (name: RegExp) => widget.getByRole("button", { name });
@@ -265,7 +250,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
   it("refuses a zero vector (and a typo) in words and keeps its state", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     const widget = page.locator(`[id="${ID}"]`);
     const field = widget.locator(`input[id="${ID}-b"]`);
@@ -293,7 +278,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
   it("round trips its state through the URL", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${ID}.a=0,0,1&${ID}.b=0,0,-1&${ID}.plane=true`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${ID}.a=0,0,1&${ID}.b=0,0,-1&${ID}.plane=true`));
     await ready(page);
     let r = await readout(page);
     expect(r.a).toEqual(V.vec3(0, 0, 1));
@@ -308,7 +293,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
       .poll(() => page.evaluate(() => location.search))
       .toMatch(new RegExp(`${ID}\\.b=(?!0,0,-1)`, "u"));
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    await gotoReady(page, page.url().slice(page.url().indexOf("lessons/")));
     await ready(page);
     r = await readout(page);
     expect(r.b).toEqual(moved.b);
@@ -317,23 +302,10 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("draws no frame while idle", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await ready(page);
-    await page.waitForTimeout(500);
-    const before = (await frameEntries(page)).length;
-    await page.waitForTimeout(1000);
-    const idle = (await frameEntries(page)).length - before;
-    console.log(`shortest-arc frames drawn in 1 s of idleness: ${idle}`);
-    expect(idle, "frames drawn in 1 s of idleness").toBe(0);
-  });
-
   it("plots both methods' float32 errors in two panels, with failures, this pair's marks and a table", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     const plot = page.locator(`[id="${ID}"] .sa-plot`);
     const report = await plot.evaluate((fig) => {
@@ -371,27 +343,10 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("frees its WebGL context when it leaves the page", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await ready(page);
-    const freed = await page.evaluate(async (id) => {
-      const w = document.getElementById(id);
-      const gl = w?.querySelector("canvas")?.getContext("webgl2");
-      if (!w || !gl) return "no context to free";
-      w.remove();
-      await new Promise((r) => setTimeout(r, 100));
-      return gl.isContextLost() ? "freed" : "still held";
-    }, ID);
-    expect(freed).toBe("freed");
-    expect(open.errors()).toEqual([]);
-  });
-
   it("says in words that WebGL is missing, and keeps its keys, presets and readouts, without WebGL", async () => {
     open = await openContext({ flavour: "no-webgl" });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await ready(page);
     const widget = page.locator(`[id="${ID}"]`);
     await expect.poll(() => widget.innerText()).toMatch(/needs WebGL/u);
@@ -431,7 +386,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
       ];
     for (const s of shots) {
       open = await openContext({ viewport: s.viewport });
-      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
       await ready(open.page, s.id);
       await open.page.waitForTimeout(300);
       writeFileSync(
@@ -442,7 +397,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
       open = undefined;
     }
     open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoSettled(open.page, withQuery(requirePage(LESSON), "present") + "#melax");
+    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#melax");
     await open.page.waitForTimeout(800);
     writeFileSync("/tmp/shortest-arc/present-section.png", await open.page.screenshot());
     await ready(open.page);

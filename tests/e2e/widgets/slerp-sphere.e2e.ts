@@ -10,17 +10,20 @@
 import { mkdirSync, writeFileSync } from "node:fs";
 import type { Locator, Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import type { Method } from "../../src/math/interp-series";
-import { METHODS, interpolateBy } from "../../src/math/interp-series";
-import type { Quat } from "../../src/math/quat";
-import { dot, neg, norm, normalize, rotate, rotateByConjugate } from "../../src/math/quat";
-import type { Vec3 } from "../../src/math/vec3";
-import { Z_AXIS, length } from "../../src/math/vec3";
-import { METHOD_COLOUR_HEX } from "../../src/widgets/slerp-sphere/palette";
-import { SIDE_ORDER, cells } from "../../src/widgets/slerp-sphere/layout";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
-import { decodePng, type Image } from "./support/png";
-import { requirePage, withQuery } from "./support/site";
+import type { Method } from "../../../src/math/interp-series";
+import { METHODS, interpolateBy } from "../../../src/math/interp-series";
+import type { Quat } from "../../../src/math/quat";
+import { dot, neg, norm, normalize, rotate, rotateByConjugate } from "../../../src/math/quat";
+import type { Vec3 } from "../../../src/math/vec3";
+import { Z_AXIS, length } from "../../../src/math/vec3";
+import { METHOD_COLOUR_HEX } from "../../../src/widgets/slerp-sphere/palette";
+import { SIDE_ORDER, cells } from "../../../src/widgets/slerp-sphere/layout";
+import { nextFrames, openContext, type Watched } from "../support/browser";
+
+import { numbers } from "../support/numbers";
+import { gotoReady } from "../support/settle";
+import { decodePng, type Image } from "../support/png";
+import { requirePage, withQuery } from "../support/site";
 
 const LESSON = "lessons/07-interpolation.html";
 const QUARTER = "slerp-quarter";
@@ -43,10 +46,6 @@ afterEach(async () => {
   await open?.close();
   open = undefined;
 });
-
-function numbers(text: string): number[] {
-  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?/gu)].map((m) => Number(m[0]));
-}
 
 function widget(page: Page, id: string): Locator {
   return page.locator(`[id="${id}"]`);
@@ -188,7 +187,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("draws the four paths, each in its own viewport and its own colour, from one WebGL context", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     expect(await widget(page, QUARTER).locator("canvas").count(), "one canvas for four views").toBe(1);
     const img = await canvasImage(page, QUARTER);
@@ -212,7 +211,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("moves every method's point as src/math says when t changes, and redraws", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     let r = await readout(page, QUARTER);
     expect(r.t).toBe(0.25);
@@ -240,7 +239,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("with the slides' q v q*, shrinks only lerp's tip, to |lerp|², and says so", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     const w = widget(page, QUARTER);
     const before = await canvasImage(page, QUARTER);
@@ -270,7 +269,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("takes the long way or the short way as the toggle says, draws both, and says which the test picks", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, LONG);
     const w = widget(page, LONG);
     let r = await readout(page, LONG);
@@ -313,7 +312,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("round trips t, the view and the way through the URL, and Reset brings back the lesson's state", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(
+    await gotoReady(
       page,
       withQuery(requirePage(LESSON), `${QUARTER}.t=0.7&${QUARTER}.view=overlay&${QUARTER}.rotate=conjugate`),
     );
@@ -351,7 +350,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("normalizes a typed non-unit p with a message, and keeps p and says why when the input is not a quaternion", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     const w = widget(page, QUARTER);
     const field = w.getByRole("textbox", { name: /^q$/u });
@@ -388,7 +387,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("draws frames while the view is dragged, and turns q itself in the q mode", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     const w = widget(page, QUARTER);
     /** Drags from and to points given as fractions of the canvas, measured now (a click above may have scrolled). */
@@ -461,7 +460,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("turns the view or q with the arrow keys on the views", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     const w = widget(page, QUARTER);
     const stage = w.locator(".ss-stage");
@@ -491,7 +490,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("steps t through 0, ¼, ½, ¾, 1 for the presentation clicker, then lets the slide move on", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     const step = (d: 1 | -1): Promise<boolean> =>
       widget(page, QUARTER).evaluate(
@@ -509,7 +508,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("draws no frame while idle, and none once Play has run t to 1", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     await page.waitForTimeout(500);
     let before = (await frameEntries(page)).length;
@@ -531,7 +530,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it("plays in steps with reduced motion", async () => {
     open = await openContext({ reducedMotion: "reduce" });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await shown(page, QUARTER);
     const play = widget(page, QUARTER).locator(".ss-play");
     expect(await play.textContent()).toBe("Play (in steps)");
@@ -553,27 +552,10 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("frees its WebGL context when it leaves the page", async () => {
-    open = await openContext();
-    const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
-    await shown(page, QUARTER);
-    const freed = await page.evaluate(async (id) => {
-      const w = document.getElementById(id);
-      const gl = w?.querySelector("canvas")?.getContext("webgl2");
-      if (!w || !gl) return "no context to free";
-      w.remove();
-      await new Promise((r) => setTimeout(r, 100));
-      return gl.isContextLost() ? "freed" : "still held";
-    }, QUARTER);
-    expect(freed).toBe("freed");
-    expect(open.errors()).toEqual([]);
-  });
-
   it("without WebGL says so in words, and still shows the quaternion circle, the plots and the values", async () => {
     open = await openContext({ flavour: "no-webgl" });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const w = widget(page, QUARTER);
     await w.scrollIntoViewIfNeeded();
     await expect.poll(() => w.innerText()).toMatch(/needs WebGL/u);
@@ -612,14 +594,14 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
       ];
     for (const s of shots) {
       open = await openContext({ viewport: s.viewport });
-      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
       await shown(open.page, s.id);
       writeFileSync(`${SHOTS}/${s.name}.png`, await widget(open.page, s.id).screenshot());
       await open.close();
       open = undefined;
     }
     open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoSettled(open.page, withQuery(requirePage(LESSON), "present") + "#short-way");
+    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#short-way");
     await open.page.waitForTimeout(800);
     writeFileSync(`${SHOTS}/present-section.png`, await open.page.screenshot());
     await shown(open.page, LONG);
