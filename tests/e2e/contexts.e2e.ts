@@ -9,7 +9,8 @@
  */
 import type { Page } from "playwright-core";
 import { afterAll, describe, expect, it } from "vitest";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
+import { openContext, type Watched } from "./support/browser";
+import { gotoReady } from "./support/settle";
 import { decodePng, distinctColours } from "./support/png";
 import { lessonPages, requirePage } from "./support/site";
 
@@ -53,7 +54,7 @@ describe("3D views whose WebGL context is taken", () => {
   it("draw again after 16 other contexts evicted theirs, once those are freed and the reader scrolls back", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const total = await stagesOf(page);
     expect(total, "3D views on the lesson").toBeGreaterThanOrEqual(4);
     for (let i = 0; i < total; i++)
@@ -101,7 +102,7 @@ describe("3D views whose WebGL context is taken", () => {
     const tabs: Page[] = [open.page];
     for (let i = 1; i < lessons.length; i++) tabs.push(await context.newPage());
     // All tabs loaded, and every widget of each woken, before any is looked at again.
-    for (const [i, path] of lessons.entries()) await gotoSettled(tabs[i]!, path);
+    for (const [i, path] of lessons.entries()) await gotoReady(tabs[i]!, path);
     const failed: string[] = [];
     let views = 0;
     for (const [i, path] of lessons.entries()) {

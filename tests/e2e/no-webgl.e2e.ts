@@ -4,7 +4,8 @@
  */
 import { afterEach, describe, expect, it } from "vitest";
 import { WIDGETS, type WidgetName } from "../../src/widgets/schema";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
+import { openContext, type Watched } from "./support/browser";
+import { gotoReady } from "./support/settle";
 import { lessonPages } from "./support/site";
 
 const THREE_D = (Object.keys(WIDGETS) as WidgetName[]).filter((n) => WIDGETS[n].needs3d);
@@ -23,7 +24,7 @@ describe("with WebGL disabled (Chromium --disable-webgl)", () => {
   it.each(lessonPages())("%s keeps its prose, and its 3D widgets say that WebGL is missing", async (path) => {
     open = await openContext({ flavour: "no-webgl" });
     const { page } = open;
-    await gotoSettled(page, path);
+    await gotoReady(page, path);
     // Otherwise this would test nothing: the browser must really lack WebGL.
     expect(
       await page.evaluate(() => {
