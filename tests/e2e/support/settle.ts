@@ -3,7 +3,8 @@
  * the network to be quiet for 500 ms (twice: after load, and again after waking the 3D
  * widgets), it waits for what those quiet spells stood for, the readiness signal itself:
  * every custom element on the page defined and marked `.widget-ready` by its base class,
- * the fonts loaded, and two frames drawn. On a loaded machine that saves seconds a page.
+ * every 3D view on screen drawn once, the fonts loaded, and two frames drawn. On a loaded
+ * machine that saves seconds a page.
  *
  * Whether a widget gets defined is for a test to assert, not for the wait to hide: after
  * READY_MS the wait gives up and the test goes on to find what is missing.
@@ -24,12 +25,24 @@ export async function gotoReady(page: Page, path: string, options: SettleOptions
   await wakeAll(page);
   await page
     .waitForFunction(
-      () =>
-        [...document.querySelectorAll("*")].every(
+      () => {
+        const ready = [...document.querySelectorAll("*")].every(
           (e) =>
             !e.localName.includes("-") ||
             (customElements.get(e.localName) && e.classList.contains("widget-ready")),
-        ),
+        );
+        if (!ready) return false;
+        // And a drawn frame: every 3D view on screen has drawn once (its frame:<widget> record).
+        const drawn = (window.rotationsFrames?.entries() ?? []).map((e) => e.name);
+        return [...document.querySelectorAll<HTMLCanvasElement>(".scene-canvas:not([hidden])")].every((c) => {
+          const r = c.getBoundingClientRect();
+          if (r.width === 0 || r.bottom < 0 || r.top > innerHeight) return true;
+          let host: Element | null = c.parentElement;
+          while (host && !host.localName.includes("-")) host = host.parentElement;
+          const name = host?.localName ?? "";
+          return drawn.some((n) => n === `frame:${name}` || n.startsWith(`frame:${name}-`));
+        });
+      },
       undefined,
       { timeout: READY_MS, polling: 50 },
     )

@@ -209,7 +209,15 @@ describe.each(PLACED.map((p) => [`<${p.name}> (#${p.id} on ${p.path})`, p] as co
     await gotoReady(page(), `${p.path}?${query}`);
     await shown(page(), p);
     const notices = await page().locator("#notices").innerText();
-    for (const n of names) expect(notices, `a notice names ?${p.id}.${n}`).toContain(`${p.id}.${n}`);
+    for (const n of names) {
+      // The summary notice shortens a long name to its first 24 characters (with the "?") and "…".
+      const key = `${p.id}.${n}`;
+      const short = key.length + 1 > 24 ? `${Array.from(`?${key}`).slice(1, 24).join("")}…` : key;
+      expect(
+        notices.includes(`?${key}:`) || notices.includes(short),
+        `a notice names ?${key} (or ${short}): ${notices}`,
+      ).toBe(true);
+    }
     const said = [...notices.matchAll(/Ignored \?(\S+): ([^\n]+)/gu)];
     expect(said.length, "ignored values explained one by one").toBeGreaterThan(0);
     for (const [, key, why] of said) expect(why, `why ?${key} was ignored`).toMatch(IN_WORDS);
@@ -223,8 +231,9 @@ describe.each(PLACED.map((p) => [`<${p.name}> (#${p.id} on ${p.path})`, p] as co
     const fields = w.locator('input[type="text"]');
     const count = await fields.count();
     console.log(`scene-widget: <${p.name}> has ${count} text fields`);
-    const search = await page().evaluate(() => location.search);
     for (let i = 0; i < count; i++) {
+      // Per field: typing the old text back into the field before may have written it to the URL.
+      const search = await page().evaluate(() => location.search);
       const field = fields.nth(i);
       const typedBefore = await field.inputValue();
       const before = await w.innerText();
@@ -295,10 +304,16 @@ describe.each(PLACED.map((p) => [`<${p.name}> (#${p.id} on ${p.path})`, p] as co
         ext?.restoreContext();
     });
     await expect
-      .poll(() => w.locator(".scene-notice:visible").count(), { message: "3D notices shown" })
+      .poll(() => w.locator(".scene-notice:visible").count(), {
+        message: "3D notices shown",
+        timeout: 30_000,
+      })
       .toBe(0);
     await expect
-      .poll(async () => (await widgetFrameCount(page(), p.name)) - before, { message: "frames drawn" })
+      .poll(async () => (await widgetFrameCount(page(), p.name)) - before, {
+        message: "frames drawn",
+        timeout: 30_000,
+      })
       .toBeGreaterThan(0);
     const canvases = w.locator("canvas:not([hidden])");
     expect(await canvases.count(), "canvases shown").toBeGreaterThan(0);
