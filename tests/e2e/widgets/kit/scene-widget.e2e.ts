@@ -56,15 +56,14 @@ function host(page: Page, id: string): Locator {
 }
 
 /**
- * What the widget shows: its text (the live region, the 3D notice and the hint aside, which
- * say how, not what; typeset formulas by their MathML) and the value of every field,
- * checkbox and radio button.
+ * What the widget says: its text (the live region, the 3D notice and the hint aside, which
+ * say how, not what) and the value of every field, checkbox and radio button. A typeset
+ * formula is aria-hidden and left out: it is typeset a moment after a change (KaTeX loads
+ * lazily and is throttled while busy), and the words beside it give the same values.
  */
 function snapshot(page: Page, id: string): Promise<string> {
   return host(page, id).evaluate((w) => {
-    // .katex-html is KaTeX's picture of the formula, split into text nodes differently by the
-    // build and the browser; the MathML beside it, and its TeX annotation, say the same.
-    const skip = ".widget-live, .scene-notice, .widget-hint, .katex-html";
+    const skip = '.widget-live, .scene-notice, .widget-hint, [aria-hidden="true"]';
     const texts: string[] = [];
     const walker = document.createTreeWalker(w, NodeFilter.SHOW_TEXT);
     for (let n = walker.nextNode(); n; n = walker.nextNode()) {
