@@ -7,6 +7,7 @@
  * reach and one at the base, URL round trip), no-WebGL fallback text, and screenshots
  * under /tmp/closing/.
  */
+import { numbers } from "./support/numbers";
 import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
@@ -17,11 +18,7 @@ import type { Vec3 } from "../../src/math/vec3";
 import * as V from "../../src/math/vec3";
 import { solve, TOLERANCE } from "../../src/widgets/ik-ccd/ccd";
 import { presetMembers } from "../../src/widgets/rotation-average/cluster";
-import {
-  HALF_HEIGHT as KIN_HALF_HEIGHT,
-  LIFT,
-  START_VIEW as KIN_VIEW,
-} from "../../src/scene/arm-layout";
+import { HALF_HEIGHT as KIN_HALF_HEIGHT, LIFT, START_VIEW as KIN_VIEW } from "../../src/scene/arm-layout";
 import { HALF_HEIGHT, MEMBER_AT } from "../../src/widgets/rotation-average/layout";
 import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
 import { requirePage, withQuery } from "./support/site";
@@ -33,10 +30,6 @@ const IK = "ik";
 /** The readouts show four decimals: a value agrees with src/math within half a unit of the last. */
 const SHOWN = 0.5e-4 + 1e-12;
 const DEG = Math.PI / 180;
-
-function numbers(text: string): number[] {
-  return [...text.replaceAll("\u2212", "-").matchAll(/-?\d+(?:\.\d+)?/gu)].map((m) => Number(m[0]));
-}
 
 async function line(page: Page, id: string, name: string): Promise<string> {
   return (await page.locator(`[id="${id}"] li[data-value="${name}"]`).textContent()) ?? "";
