@@ -63,7 +63,10 @@ function host(page: Page, id: string): Locator {
  */
 function snapshot(page: Page, id: string): Promise<string> {
   return host(page, id).evaluate((w) => {
-    const skip = '.widget-live, .scene-notice, .widget-hint, [aria-hidden="true"]';
+    // A typeset formula (KaTeX's, or the build's before it) is skipped whether or not it is
+    // aria-hidden at that moment: LiveTex makes one that overflows its box a named Tab stop.
+    const skip =
+      '.widget-live, .scene-notice, .widget-hint, .katex, .widget-prerendered, [aria-hidden="true"]';
     const texts: string[] = [];
     const walker = document.createTreeWalker(w, NodeFilter.SHOW_TEXT);
     for (let n = walker.nextNode(); n; n = walker.nextNode()) {
