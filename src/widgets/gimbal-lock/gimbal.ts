@@ -14,8 +14,6 @@ import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
 import { parseAttr, WIDGETS } from "../../core/schema";
 import { DIGITS, MINUS, RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
 
-/** π/180 under its old name, for the browser tests that import it: new code uses RAD_PER_DEG. */
-export const DEG = RAD_PER_DEG;
 /** Four decimals, as every readout of the course: enough to see 89.9999° is not 90°. */
 const SCALE = 10 ** DIGITS;
 

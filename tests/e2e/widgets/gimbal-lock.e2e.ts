@@ -20,7 +20,8 @@ import { angleBetween, fromAxisAngle, sameRotation } from "../../../src/math/qua
 import { X_AXIS } from "../../../src/math/vec3";
 import { arcballTurn } from "../../../src/scene/arcball";
 import type { Angles } from "../../../src/widgets/gimbal-lock/gimbal";
-import { DEG, orientation, turnSeenThrough } from "../../../src/widgets/gimbal-lock/gimbal";
+import { orientation, turnSeenThrough } from "../../../src/widgets/gimbal-lock/gimbal";
+import { RAD_PER_DEG as DEG } from "../../../src/widgets/kit/format";
 import { PRESETS } from "../../../src/widgets/gimbal-lock/interp";
 import { ARCBALL_RADIUS, HALF_HEIGHT, START_VIEW } from "../../../src/widgets/gimbal-lock/layout";
 import { nextFrames, openContext, type Watched } from "../support/browser";
