@@ -2,30 +2,17 @@
  * The three.js objects of <axis-angle>: the aeroplane and its grey ghost, the wire sphere
  * the axis is dragged on, the axis rod with its tip, and the arc of θ near the tip.
  */
-import {
-  BufferAttribute,
-  BufferGeometry,
-  CylinderGeometry,
-  Group,
-  Line,
-  LineBasicMaterial,
-  LineSegments,
-  Mesh,
-  MeshBasicMaterial,
-  SphereGeometry,
-  Vector3,
-  WireframeGeometry,
-} from "three";
+import type { Line } from "three";
+import { CylinderGeometry, Group, Mesh, MeshBasicMaterial, SphereGeometry, Vector3 } from "three";
 import type { Quat } from "../../math/quat";
-import { fromAxisAngle, rotate } from "../../math/quat";
 import * as V from "../../math/vec3";
 import { buildAeroplane } from "../../scene/aeroplane";
 import { toThree } from "../../scene/convert";
+import { ARC_POINTS, placeArc, pointLine, wireSphere } from "../../scene/parts";
 import { RAD_PER_DEG } from "../kit/format";
 import { SPHERE } from "./layout";
 import type { AxisAngleState } from "./readout";
 
-const ARC_POINTS = 97;
 const UP = new Vector3(0, 1, 0);
 
 export class AxisAngleScene {
@@ -36,10 +23,7 @@ export class AxisAngleScene {
 
   constructor() {
     const ghost = buildAeroplane({ ghost: true });
-    const sphere = new LineSegments(
-      new WireframeGeometry(new SphereGeometry(SPHERE, 16, 10)),
-      new LineBasicMaterial({ color: 0x8a8f98, transparent: true, opacity: 0.25 }),
-    );
+    const sphere = wireSphere(SPHERE);
     const rod = new Mesh(
       new CylinderGeometry(0.025, 0.025, 2 * SPHERE, 8),
       new MeshBasicMaterial({ color: 0x7b2cbf }),
@@ -48,9 +32,7 @@ export class AxisAngleScene {
     tip.position.y = SPHERE;
     // The axis is modelled along +Y and turned onto r̂ each frame.
     this.axisGroup.add(rod, tip);
-    const geometry = new BufferGeometry();
-    geometry.setAttribute("position", new BufferAttribute(new Float32Array(ARC_POINTS * 3), 3));
-    this.arc = new Line(geometry, new LineBasicMaterial({ color: 0xe07b00 }));
+    this.arc = pointLine(ARC_POINTS, 0xe07b00);
     this.world.add(ghost, this.plane, sphere, this.axisGroup, this.arc);
   }
 
@@ -60,15 +42,7 @@ export class AxisAngleScene {
     toThree(s.q, this.plane.quaternion);
     this.axisGroup.quaternion.setFromUnitVectors(UP, new Vector3(s.axis.x, s.axis.y, s.axis.z));
     // The arc of θ: a point off the axis turned through 0…θ, near the axis's tip.
-    const attr = this.arc.geometry.getAttribute("position") as BufferAttribute;
-    const centre = V.scale(s.axis, SPHERE * 0.75);
     const start = V.scale(V.perpendicular(s.axis), 0.45);
-    const theta = s.angle * RAD_PER_DEG;
-    for (let i = 0; i < ARC_POINTS; i++) {
-      const p = rotate(fromAxisAngle(s.axis, (theta * i) / (ARC_POINTS - 1)), start);
-      attr.setXYZ(i, centre.x + p.x, centre.y + p.y, centre.z + p.z);
-    }
-    attr.needsUpdate = true;
-    this.arc.geometry.computeBoundingSphere();
+    placeArc(this.arc, s.axis, s.angle * RAD_PER_DEG, start, V.scale(s.axis, SPHERE * 0.75));
   }
 }

@@ -10,19 +10,17 @@ import {
   CatmullRomCurve3,
   Group,
   Line,
-  LineBasicMaterial,
-  LineSegments,
   Mesh,
   MeshBasicMaterial,
   MeshLambertMaterial,
   SphereGeometry,
   TubeGeometry,
   Vector3,
-  WireframeGeometry,
 } from "three";
 import type { Quat } from "../../math/quat";
 import { buildAeroplane } from "../../scene/aeroplane";
 import { toThree } from "../../scene/convert";
+import { pointLine, wireSphere } from "../../scene/parts";
 import type { PathSummary } from "./interp";
 import { nose } from "./interp";
 import { COMPARE_VIEW, EULER_PATH_COLOUR, NOSE_SPHERE, SLERP_PATH_COLOUR, STATION_X } from "./layout";
@@ -70,16 +68,11 @@ function station(way: Way, x: number): Station {
   const group = new Group();
   group.position.x = x;
   toThree(COMPARE_VIEW, group.quaternion);
-  const sphere = new LineSegments(
-    new WireframeGeometry(new SphereGeometry(NOSE_SPHERE, 16, 10)),
-    new LineBasicMaterial({ color: 0x8a8f98, transparent: true, opacity: 0.22 }),
-  );
+  const sphere = wireSphere(NOSE_SPHERE, 0.22);
   // Smaller than the sphere, so that the nose's path on it is never hidden behind the plane.
   const plane = buildAeroplane();
   plane.scale.setScalar(PLANE_SCALE);
-  const rayGeometry = new BufferGeometry();
-  rayGeometry.setAttribute("position", new BufferAttribute(new Float32Array(6), 3));
-  const ray = new Line(rayGeometry, new LineBasicMaterial({ color: COLOUR[way] }));
+  const ray = pointLine(2, COLOUR[way]);
   const own = pathTube(COLOUR[way], 1);
   const other = pathTube(COLOUR[way === "euler" ? "slerp" : "euler"], 0.4);
   const tip = new Mesh(new SphereGeometry(0.06, 14, 10), new MeshLambertMaterial({ color: COLOUR[way] }));

@@ -11,7 +11,6 @@ import {
   ConeGeometry,
   CylinderGeometry,
   Group,
-  Line,
   LineBasicMaterial,
   LineSegments,
   Mesh,
@@ -19,16 +18,16 @@ import {
   Vector3,
 } from "three";
 import type { Quat } from "../../math/quat";
-import { fromAxisAngle, rotate, vectorPart } from "../../math/quat";
+import { vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { toThree } from "../../scene/convert";
+import { ARC_POINTS, lineGeometry, placeArc, pointLine } from "../../scene/parts";
 import { RAD_PER_DEG } from "../kit/format";
 import { FIT, sphereRadius } from "./layout";
 import type { RotateVectorState } from "./readout";
 import { rotated, rotatedByConjugate } from "./readout";
 
-const ARC_POINTS = 97;
 /** The axis of q and the coordinate axes reach this far, in scene units: past the longest arrow. */
 export const AXIS_REACH = FIT * 1.18;
 
@@ -106,12 +105,6 @@ function sphereGeometry(): BufferGeometry {
   return g;
 }
 
-function lineGeometry(points: Float32Array): BufferGeometry {
-  const g = new BufferGeometry();
-  g.setAttribute("position", new BufferAttribute(points, 3));
-  return g;
-}
-
 /** Which arrows a frame shows, for the labels that name their tips. */
 export interface Shown {
   readonly p: boolean;
@@ -141,7 +134,7 @@ export class RotateVectorScene {
     new LineBasicMaterial({ transparent: true, opacity: 0.3 }),
   );
   private readonly axes: LineSegments;
-  private readonly arc = new Line(lineGeometry(new Float32Array(ARC_POINTS * 3)), new LineBasicMaterial());
+  private readonly arc = pointLine(ARC_POINTS);
 
   constructor() {
     const r = AXIS_REACH;
@@ -203,13 +196,8 @@ export class RotateVectorScene {
     const axis = s.axis;
     this.arc.visible = axis !== undefined && V.length(V.cross(axis, s.p)) > 1e-9;
     if (!axis || !this.arc.visible) return;
-    const attr = this.arc.geometry.getAttribute("position") as BufferAttribute;
-    for (let i = 0; i < ARC_POINTS; i++) {
-      const t = rotate(fromAxisAngle(axis, (s.angle * i) / (ARC_POINTS - 1)), s.p);
-      attr.setXYZ(i, t.x * k, t.y * k, t.z * k);
-    }
-    attr.needsUpdate = true;
-    this.arc.geometry.computeBoundingSphere();
+    // Rotation is linear: turning k·p is scaling the turned p.
+    placeArc(this.arc, axis, s.angle, V.scale(s.p, k));
   }
 }
 

@@ -4,30 +4,25 @@
  * by q beside its ghost at â. Built anew for each SceneView (disposal frees what the old
  * one held) and placed from the state only inside a frame.
  */
+import type { Line } from "three";
 import {
-  BufferAttribute,
-  BufferGeometry,
   ConeGeometry,
   CylinderGeometry,
   Group,
-  Line,
-  LineBasicMaterial,
-  LineSegments,
   Mesh,
   MeshBasicMaterial,
   SphereGeometry,
   TorusGeometry,
-  WireframeGeometry,
 } from "three";
 import type { Quat } from "../../math/quat";
-import { fromAxisAngle, fromTo, mul, rotate } from "../../math/quat";
+import { fromTo, mul } from "../../math/quat";
 import * as V from "../../math/vec3";
 import { buildAeroplane } from "../../scene/aeroplane";
 import { toThree } from "../../scene/convert";
+import { ARC_POINTS, placeArc, pointLine, wireSphere } from "../../scene/parts";
 import { SPHERE } from "./layout";
 import type { ShortestArcState } from "./readout";
 
-const ARC_POINTS = 97;
 const COLOUR = { a: 0x1f6fd0, b: 0xc2410c, arc: 0x2a9d4b, axis: 0x7b2cbf } as const;
 
 export type Which = "a" | "b";
@@ -64,18 +59,13 @@ export class ShortestArcScene {
   private readonly arc: Line;
 
   constructor() {
-    const sphere = new LineSegments(
-      new WireframeGeometry(new SphereGeometry(SPHERE, 16, 10)),
-      new LineBasicMaterial({ color: 0x8a8f98, transparent: true, opacity: 0.25 }),
-    );
+    const sphere = wireSphere(SPHERE);
     const axisMaterial = new MeshBasicMaterial({ color: COLOUR.axis });
     const rod = new Mesh(new CylinderGeometry(0.018, 0.018, 2.3 * SPHERE, 8), axisMaterial);
     const tip = new Mesh(new SphereGeometry(0.07, 14, 10), axisMaterial);
     tip.position.y = 1.15 * SPHERE;
     this.axisGroup.add(rod, tip);
-    const geometry = new BufferGeometry();
-    geometry.setAttribute("position", new BufferAttribute(new Float32Array(ARC_POINTS * 3), 3));
-    this.arc = new Line(geometry, new LineBasicMaterial({ color: COLOUR.arc }));
+    this.arc = pointLine(ARC_POINTS, COLOUR.arc);
     for (const p of [this.plane, this.ghost]) p.scale.setScalar(0.55);
     this.world.add(sphere, this.ghost, this.plane, this.arrows.a, this.arrows.b, this.axisGroup, this.arc);
   }
@@ -92,14 +82,7 @@ export class ShortestArcScene {
     this.axisGroup.visible = s.axis !== undefined;
     if (s.axis) toThree(fromTo(V.Y_AXIS, s.axis), this.axisGroup.quaternion);
     // The arc: â turned about r̂ through 0…θ, on the sphere (for the identity, a point at â).
-    const attr = this.arc.geometry.getAttribute("position") as BufferAttribute;
-    const start = V.scale(s.ah, SPHERE);
-    for (let i = 0; i < ARC_POINTS; i++) {
-      const p = s.axis ? rotate(fromAxisAngle(s.axis, (s.theta * i) / (ARC_POINTS - 1)), start) : start;
-      attr.setXYZ(i, p.x, p.y, p.z);
-    }
-    attr.needsUpdate = true;
-    this.arc.geometry.computeBoundingSphere();
+    placeArc(this.arc, s.axis, s.theta, V.scale(s.ah, SPHERE));
     this.plane.visible = showPlane;
     this.ghost.visible = showPlane;
     if (showPlane) {
