@@ -10,14 +10,7 @@ import { rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { parseVec3 } from "../../math/parse";
-import {
-  arcballTurn,
-  dragView,
-  isArrowKey,
-  keyTurn,
-  turnInView,
-  worldDirectionAt,
-} from "../../scene/arcball";
+import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import { field, range } from "../kit/controls";
@@ -62,7 +55,7 @@ class AxisAngle extends SceneWidget<"axis-angle"> {
   private axisField: ReturnType<typeof field> | undefined;
   private cover: CoverView | undefined;
   private objects: AxisAngleScene | undefined;
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
 
   private readonly motion = new Motion({
     advance: (dt) => {
@@ -210,14 +203,8 @@ class AxisAngle extends SceneWidget<"axis-angle"> {
   }
 
   private onKey(e: KeyboardEvent): void {
-    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-    e.preventDefault();
-    if (e.shiftKey) {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.requestRender();
-      return;
-    }
-    this.setAxis(turnInView(this.viewQuat, keyTurn(e.key, KEY_STEP), V.normalize(this.state.axis)));
+    const key = this.arrowKey(e, 3 * KEY_STEP);
+    if (key) this.setAxis(turnInView(this.viewQuat, keyTurn(key, KEY_STEP), V.normalize(this.state.axis)));
   }
 
   private onPointerDown(e: PointerEvent): Drag | undefined {

@@ -10,7 +10,7 @@
  */
 import "./compose-order.css";
 import type { Quat } from "../../math/quat";
-import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
+import { arcballTurn, dragView } from "../../scene/arcball";
 import { parseAttr, WIDGETS } from "../../core/schema";
 import { defineWidget } from "../base";
 import type { SceneView } from "../../scene/view";
@@ -73,7 +73,7 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
   private readonly parts = new Map<Side, ViewParts>();
   private liveTex: LiveTex | undefined;
 
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private drag: { pointer: number; side: Side; from: { x: number; y: number }; start: Quat } | undefined;
   /** While playing smoothly: the s drawn, ahead of the state. */
   private liveS: number | undefined;
@@ -356,10 +356,8 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
   /* ---------------------------------------------------------- turning the views */
 
   private onKey(e: KeyboardEvent): void {
-    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-    e.preventDefault();
-    this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, e.shiftKey ? 3 * KEY_STEP : KEY_STEP));
-    this.requestRender();
+    // Only the view turns here: the rotations are set in the panel.
+    this.arrowKey(e, e.shiftKey ? 3 * KEY_STEP : KEY_STEP, true);
   }
 
   private viewOf(side: Side): SceneView | undefined {

@@ -7,7 +7,7 @@
 import "./fk-chain.css";
 import { chainPoses } from "../../math/chain";
 import type { Quat } from "../../math/quat";
-import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
+import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
 import { wireStage } from "../../scene/stage";
@@ -39,19 +39,15 @@ class FkChain extends SceneWidget<"fk-chain"> {
     className: "kin-readout kit-values",
     attrs: { "aria-label": "Values" },
   });
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private arm: ArmMeshes | undefined;
 
   constructor() {
     super("fk-chain");
     wireStage<Drag>(this.stage, {
       label: "The chain of three links, its end effector's axes at the tip",
-      key: (e) => {
-        if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-        e.preventDefault();
-        this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, VIEW_STEP));
-        this.requestRender();
-      },
+      // The joints are set on the sliders: the arrows only turn the view.
+      key: (e) => this.arrowKey(e, VIEW_STEP, true),
       press: (e) =>
         this.view?.drawing
           ? { pointer: e.pointerId, from: this.view.cameraPoint(e.clientX, e.clientY), start: this.viewQuat }

@@ -11,7 +11,7 @@
 import { WIDGETS, parseAttr } from "../../core/schema";
 import type { Quat } from "../../math/quat";
 import { rotate } from "../../math/quat";
-import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
+import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
 import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
@@ -64,7 +64,7 @@ interface Drag {
 class GimbalLock extends SceneWidget<"gimbal-lock"> {
   private rings: RingAssembly | undefined;
 
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   /** The orientation in quaternion mode, at full precision (the angles in the state are rounded). */
   private q: Quat = orientation({ yaw: 0, pitch: 0, roll: 0 });
   /** The angles last written from `q`: while the state still holds them, `q` is the truth. */
@@ -352,14 +352,9 @@ class GimbalLock extends SceneWidget<"gimbal-lock"> {
   }
 
   private onKey(e: KeyboardEvent): void {
-    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-    e.preventDefault();
-    if (e.shiftKey || this.mode === "euler") {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.view?.requestRender();
-      return;
-    }
-    this.setQuat(turnSeenThrough(this.viewQuat, keyTurn(e.key, KEY_STEP), this.q));
+    // In Euler mode the angles are set on the sliders: the arrows only turn the view.
+    const key = this.arrowKey(e, 3 * KEY_STEP, this.mode === "euler");
+    if (key) this.setQuat(turnSeenThrough(this.viewQuat, keyTurn(key, KEY_STEP), this.q));
   }
 
   private onPointerDown(e: PointerEvent): Drag | undefined {

@@ -10,7 +10,7 @@ import { parseVec3 } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
+import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
 import { wireStage } from "../../scene/stage";
@@ -56,7 +56,7 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
   });
   private readonly statusLine = el("p", { className: "kin-status", attrs: { role: "status" } });
   private targetField: Field | undefined;
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private arm: ArmMeshes | undefined;
   private targetMesh: Mesh | undefined;
   /** Time played since the last iteration, in ms. */
@@ -221,14 +221,8 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
   }
 
   private readonly onKey = (e: KeyboardEvent): void => {
-    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-    e.preventDefault();
-    if (e.shiftKey) {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, VIEW_STEP));
-      this.requestRender();
-      return;
-    }
-    this.setValues({ target: keyMoved(this.viewQuat, this.target, e.key) });
+    const key = this.arrowKey(e, VIEW_STEP);
+    if (key) this.setValues({ target: keyMoved(this.viewQuat, this.target, key) });
   };
 
   private readonly onPointerDown = (e: PointerEvent): Drag | undefined => {

@@ -6,6 +6,10 @@
  * DOM is a disconnect and a connect in one task: the view survives it.
  */
 import type { WidgetName } from "../../core/schema";
+import type { Quat } from "../../math/quat";
+import { IDENTITY } from "../../math/quat";
+import type { ArrowKey } from "../../scene/arcball";
+import { dragView, isArrowKey, keyTurn } from "../../scene/arcball";
 import { disposeWhenGone } from "../../scene/stage";
 import type { SceneViewOptions } from "../../scene/view";
 import { SceneView } from "../../scene/view";
@@ -21,6 +25,8 @@ interface Slot {
 
 export abstract class SceneWidget<N extends WidgetName> extends WidgetElement<N> {
   private readonly slots: Slot[] = [];
+  /** Where the camera looks from; Shift+arrows and a drag off the handles turn it (an arcball). */
+  protected viewQuat: Quat = IDENTITY;
 
   /**
    * Draws a 3D view in `stage` (call from setup). `build` puts the objects in `view.scene`;
@@ -51,6 +57,20 @@ export abstract class SceneWidget<N extends WidgetName> extends WidgetElement<N>
   /** Asks every view for one frame: the widget's state changed. Frames are never drawn idle. */
   protected requestRender(): void {
     for (const slot of this.slots) slot.view?.requestRender();
+  }
+
+  /**
+   * An arrow key on a stage. With Shift, or always when `viewOnly`, it turns the view by
+   * `viewStep` radians and the key is used up; otherwise the key is handed back for the
+   * widget's own object. Keys with Alt, Ctrl or Meta are the browser's and are left alone.
+   */
+  protected arrowKey(e: KeyboardEvent, viewStep: number, viewOnly = false): ArrowKey | undefined {
+    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return undefined;
+    e.preventDefault();
+    if (!e.shiftKey && !viewOnly) return e.key;
+    this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, viewStep));
+    this.requestRender();
+    return undefined;
   }
 
   /** Stops what moves (an animation, a timer) when the widget leaves the page. */

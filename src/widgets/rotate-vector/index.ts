@@ -16,14 +16,7 @@ import type { Quat } from "../../math/quat";
 import { parseQuat, parseVec3 } from "../../math/parse";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import {
-  arcballTurn,
-  dragView,
-  isArrowKey,
-  keyTurn,
-  turnInView,
-  worldDirectionAt,
-} from "../../scene/arcball";
+import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import { wireStage } from "../../scene/stage";
 import type { SceneView } from "../../scene/view";
 import { notify } from "../../core/notice";
@@ -82,7 +75,7 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
   private liveTex: LiveTex | undefined;
 
   private stepShown: Step = 0;
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private readonly input = wireStage<Drag>(this.stage, {
     label: "The vector p, its image p′ and the axis of q, in 3D",
     key: (e) => {
@@ -322,19 +315,14 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
   }
 
   private onKey(e: KeyboardEvent): void {
-    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-    e.preventDefault();
-    if (e.shiftKey) {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.requestRender();
-      return;
-    }
+    const key = this.arrowKey(e, 3 * KEY_STEP);
+    if (!key) return;
     const p = this.s.p;
     if (V.lengthSq(p) === 0) {
       this.announce("p is the zero vector: it has no direction to turn. Type a p first.");
       return;
     }
-    this.setP(turnInView(this.viewQuat, keyTurn(e.key, KEY_STEP), p));
+    this.setP(turnInView(this.viewQuat, keyTurn(key, KEY_STEP), p));
   }
 
   private onPointerDown(e: PointerEvent): Drag | undefined {

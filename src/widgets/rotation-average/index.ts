@@ -8,7 +8,7 @@
 import "./rotation-average.css";
 import type { Quat } from "../../math/quat";
 import { conj, mul, neg, normalize, quat } from "../../math/quat";
-import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
+import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import type { RadioGroup } from "../kit/controls";
@@ -72,7 +72,7 @@ class RotationAverage extends SceneWidget<"rotation-average"> {
   private readonly presetButtons = new Map<Preset, HTMLButtonElement>();
   private pick: RadioGroup<string> | undefined;
   private selected = 0;
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private objects: ClusterScene | undefined;
 
   constructor() {
@@ -194,15 +194,9 @@ class RotationAverage extends SceneWidget<"rotation-average"> {
   }
 
   private readonly onKey = (e: KeyboardEvent): void => {
-    if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
-    e.preventDefault();
-    if (e.shiftKey) {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.requestRender();
-      return;
-    }
+    const key = this.arrowKey(e, 3 * KEY_STEP);
     const q = this.members()[this.selected];
-    if (q) this.turnMember(this.selected, q, keyTurn(e.key, KEY_STEP));
+    if (key && q) this.turnMember(this.selected, q, keyTurn(key, KEY_STEP));
   };
 
   private readonly onPointerDown = (e: PointerEvent): Drag | undefined => {

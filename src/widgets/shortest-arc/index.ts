@@ -16,14 +16,7 @@ import type { Quat } from "../../math/quat";
 import { rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import {
-  arcballTurn,
-  dragView,
-  isArrowKey,
-  keyTurn,
-  turnInView,
-  worldDirectionAt,
-} from "../../scene/arcball";
+import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import { wireStage } from "../../scene/stage";
 import { frameLog } from "../../scene/frame-log";
 import { defineWidget } from "../base";
@@ -84,7 +77,7 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
   private selected: Which = "b";
   private scene: ShortestArcScene | undefined;
 
-  private viewQuat: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private readonly input = wireStage<Drag>(this.stage, {
     label: "The directions a and b on their sphere, the arc between them and its axis",
     key: (e) => {
@@ -258,16 +251,11 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
       this.announce(`The arrow keys now move ${this.selected}.`);
       return;
     }
-    if (!isArrowKey(e.key)) return;
-    e.preventDefault();
-    if (e.shiftKey) {
-      this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, 3 * KEY_STEP));
-      this.requestRender();
-      return;
-    }
+    const key = this.arrowKey(e, 3 * KEY_STEP);
+    if (!key) return;
     const which = this.selected;
     const v = V.normalize(which === "a" ? this.a : this.b);
-    this.setDirection(which, turnInView(this.viewQuat, keyTurn(e.key, KEY_STEP), v));
+    this.setDirection(which, turnInView(this.viewQuat, keyTurn(key, KEY_STEP), v));
   }
 
   /** The tip of `which` as the camera sees it: x, y in the camera plane, z towards the viewer. */

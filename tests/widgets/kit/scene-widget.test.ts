@@ -5,6 +5,8 @@
  * checked is when views are made and freed.
  */
 import { describe, expect, it } from "vitest";
+import type { Quat } from "../../../src/math/quat";
+import { IDENTITY } from "../../../src/math/quat";
 import { el } from "../../../src/widgets/kit/dom";
 import { SceneWidget } from "../../../src/widgets/kit/scene-widget";
 
@@ -37,6 +39,13 @@ class TestScene extends SceneWidget<"fk-chain"> {
   }
   get hasView(): boolean {
     return this.view !== undefined;
+  }
+  get viewNow(): Quat {
+    return this.viewQuat;
+  }
+  press(init: KeyboardEventInit, viewOnly = false): { key: string | undefined; prevented: boolean } {
+    const e = new KeyboardEvent("keydown", { cancelable: true, ...init });
+    return { key: this.arrowKey(e, Math.PI / 2, viewOnly), prevented: e.defaultPrevented };
   }
 }
 customElements.define("test-scene-widget", TestScene);
@@ -93,5 +102,27 @@ describe("SceneWidget", () => {
     expect(notices.join(" ")).toMatch(
       /ignored the attribute jl, which this widget does not have \(it has j1, j2, j3\)/u,
     );
+  });
+
+  it("turns the view with Shift+arrows, hands plain arrows to the widget, and leaves the browser's keys alone", () => {
+    const w = new TestScene();
+    document.body.append(w);
+    expect(w.press({ key: "ArrowLeft" })).toEqual({ key: "ArrowLeft", prevented: true });
+    expect(w.viewNow).toEqual(IDENTITY);
+    expect(w.press({ key: "ArrowLeft", shiftKey: true })).toEqual({ key: undefined, prevented: true });
+    // A quarter turn of the view: w = cos 45°.
+    expect(w.viewNow.w).toBeCloseTo(Math.SQRT1_2, 9);
+    const turned = w.viewNow;
+    expect(w.press({ key: "ArrowUp" }, true)).toEqual({ key: undefined, prevented: true });
+    expect(w.viewNow).not.toEqual(turned);
+    const before = w.viewNow;
+    expect(w.press({ key: "ArrowLeft", altKey: true })).toEqual({ key: undefined, prevented: false });
+    expect(w.press({ key: "ArrowRight", ctrlKey: true, shiftKey: true })).toEqual({
+      key: undefined,
+      prevented: false,
+    });
+    expect(w.press({ key: "a" })).toEqual({ key: undefined, prevented: false });
+    expect(w.viewNow).toEqual(before);
+    w.remove();
   });
 });
