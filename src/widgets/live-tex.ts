@@ -8,6 +8,7 @@
  * - It is a Tab stop, with a name, only while the formula is wider than its box.
  */
 import { renderTex } from "../core/katex-lazy";
+import { onResize } from "./kit/dom";
 
 /** Often enough to read as live, rarely enough that a drag stays under a frame's budget. */
 const INTERVAL_MS = 150;
@@ -36,11 +37,9 @@ export class LiveTex {
   ) {
     this.prerendered = host.querySelector<HTMLElement>(":scope > .widget-prerendered") ?? undefined;
     el.setAttribute("aria-hidden", "true");
-    if (typeof ResizeObserver === "function") {
-      new ResizeObserver(() => {
-        this.fit();
-      }).observe(el);
-    }
+    onResize(el, () => {
+      this.fit();
+    });
   }
 
   /** The state changed: typeset it now, or soon when `busy`. */

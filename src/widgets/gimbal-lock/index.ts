@@ -15,7 +15,7 @@ import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
 import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
-import { el } from "../kit/dom";
+import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
 import type { AnglesPanel } from "./panel";
@@ -180,13 +180,11 @@ class GimbalLock extends SceneWidget<"gimbal-lock"> {
       },
     });
     this.stage.append(...Object.values(this.labels), this.badge);
-    if (typeof ResizeObserver === "function") {
-      // Cached so that placing the labels inside a frame never reads layout.
-      new ResizeObserver(() => {
-        this.stageSize = { width: this.stage.clientWidth, height: this.stage.clientHeight };
-        this.view?.requestRender();
-      }).observe(this.stage);
-    }
+    // Cached so that placing the labels inside a frame never reads layout.
+    onResize(this.stage, () => {
+      this.stageSize = { width: this.stage.clientWidth, height: this.stage.clientHeight };
+      this.view?.requestRender();
+    });
 
     const readouts = el("div", { className: "gl-readouts" }, this.textReadout, this.modeNote);
     const layout = el("div", { className: "kit-layout gl-layout" }, this.stage, readouts);

@@ -60,3 +60,14 @@ export function svg<K extends keyof SVGElementTagNameMap>(
 export function setSvg(e: SVGElement, attrs: Readonly<Record<string, string | number>>): void {
   for (const [name, value] of Object.entries(attrs)) e.setAttribute(name, String(value));
 }
+
+/**
+ * Calls `then` each time `target` changes size: a layout read there, once, spares a frame
+ * from reading layout. Without ResizeObserver (an old browser, a test DOM) it never calls.
+ */
+export function onResize(target: Element, then: () => void): void {
+  if (typeof ResizeObserver === "function")
+    new ResizeObserver(() => {
+      then();
+    }).observe(target);
+}

@@ -23,7 +23,7 @@ import { notify } from "../../core/notice";
 import { WIDGETS } from "../../core/schema";
 import { defineWidget } from "../base";
 import type { Field } from "../kit/controls";
-import { el } from "../kit/dom";
+import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
 import { LiveTex } from "../live-tex";
@@ -142,12 +142,11 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
     this.fields = { q, p };
     const controls = el("div", { className: "kit-controls rv-controls" }, q.row, p.row);
 
-    if (typeof ResizeObserver === "function") {
-      new ResizeObserver(() => {
-        this.stageSize = { width: this.stage.clientWidth, height: this.stage.clientHeight };
-        this.view?.requestRender();
-      }).observe(this.stage);
-    }
+    // Cached so that placing the labels inside a frame never reads layout.
+    onResize(this.stage, () => {
+      this.stageSize = { width: this.stage.clientWidth, height: this.stage.clientHeight };
+      this.view?.requestRender();
+    });
 
     const layout = el("div", { className: "kit-layout rv-layout" }, this.stage, out.column);
     this.body.append(controls, layout);
