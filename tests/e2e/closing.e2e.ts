@@ -22,6 +22,7 @@ import { HALF_HEIGHT as KIN_HALF_HEIGHT, LIFT, START_VIEW as KIN_VIEW } from "..
 import { HALF_HEIGHT, MEMBER_AT } from "../../src/widgets/rotation-average/layout";
 import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
 import { requirePage, withQuery } from "./support/site";
+import { takingScreenshots } from "./support/screenshots";
 
 const LESSON = "lessons/08-conclusions.html";
 const AVG = "average";
@@ -296,7 +297,7 @@ describe(`${LESSON} without WebGL`, () => {
   });
 });
 
-describe(`${LESSON} looks right`, () => {
+describe.runIf(takingScreenshots)(`${LESSON} looks right`, () => {
   // One test per look, each with its own load and its own time limit: on a loaded machine
   // the seven loads in one test outlasted the limit.
   const shots = [

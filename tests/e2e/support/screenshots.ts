@@ -21,3 +21,10 @@ export function saveScreenshot(png: Buffer, name: string): number {
   writeFileSync(join(SCREENSHOTS, name), png);
   return distinctColours(decodePng(png), 16);
 }
+
+/**
+ * True under `npm run screenshots`. The tests that only take pictures for a human to look at
+ * (each widget's "looks right", assert nothing a test could check) run there and are skipped
+ * by `npm test`, where they spent minutes of every CI run proving nothing.
+ */
+export const takingScreenshots = process.env.E2E_SCREENSHOTS === "1";

@@ -14,7 +14,7 @@ import type { Kind, Problem } from "../../../src/widgets/exercise-rotation/probl
 import { LESSON_PROBLEMS, variant } from "../../../src/widgets/exercise-rotation/problems";
 import { answerText, feedback } from "../../../src/widgets/exercise-rotation/solution";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
-import { SCREENSHOTS as SHOTS } from "../support/screenshots";
+import { SCREENSHOTS as SHOTS, takingScreenshots } from "../support/screenshots";
 import { requirePage, withQuery } from "../support/site";
 
 const PROGRESS_KEY = "rotations.progress.v1";
@@ -229,41 +229,44 @@ describe("the rotation exercises of lessons 1, 3 and 4, and lesson 2's cross pro
     expect(open.errors()).toEqual([]);
   });
 
-  it("looks right: screenshots in light, dark, projector, phone and presentation", async () => {
-    mkdirSync(SHOTS, { recursive: true });
-    mkdirSync("/tmp/exercises-a", { recursive: true });
-    const l = LESSONS[1]!;
-    const p = LESSON_PROBLEMS[l.kind];
-    const page = open.page;
-    open.clear();
-    // One load: the theme is switched the way the shell's theme.ts sets it, on <html data-theme>.
-    await gotoSettled(page, `${withQuery(requirePage(l.path), "theme=light")}#${l.section}`, NO_WAKE);
-    await widget(page, l).scrollIntoViewIfNeeded();
-    await answer(page, l, typed(p, candidates(p)[0]?.value ?? []));
-    await widget(page, l)
-      .getByRole("button", { name: /^Show a hint/u })
-      .click();
-    const shots = [
-      { name: "light", theme: "light", viewport: { width: 1280, height: 800 } },
-      { name: "dark", theme: "dark", viewport: { width: 1280, height: 800 } },
-      { name: "projector", theme: "projector", viewport: { width: 1280, height: 800 } },
-      { name: "phone", theme: "dark", viewport: { width: 390, height: 844 } },
-    ];
-    for (const s of shots) {
-      await page.setViewportSize(s.viewport);
-      await page.evaluate((t) => {
-        document.documentElement.dataset.theme = t;
-      }, s.theme);
+  it.runIf(takingScreenshots)(
+    "looks right: screenshots in light, dark, projector, phone and presentation",
+    async () => {
+      mkdirSync(SHOTS, { recursive: true });
+      mkdirSync("/tmp/exercises-a", { recursive: true });
+      const l = LESSONS[1]!;
+      const p = LESSON_PROBLEMS[l.kind];
+      const page = open.page;
+      open.clear();
+      // One load: the theme is switched the way the shell's theme.ts sets it, on <html data-theme>.
+      await gotoSettled(page, `${withQuery(requirePage(l.path), "theme=light")}#${l.section}`, NO_WAKE);
       await widget(page, l).scrollIntoViewIfNeeded();
-      await widget(page, l).screenshot({ path: resolve(SHOTS, `exercise-rotation-${s.name}.png`) });
-      await widget(page, l).screenshot({ path: `/tmp/exercises-a/${s.name}.png` });
-    }
-    await page.setViewportSize({ width: 1280, height: 720 });
-    const last = LESSONS[2]!;
-    await gotoSettled(page, `${withQuery(requirePage(last.path), "present")}#${last.section}`, NO_WAKE);
-    await widget(page, last).scrollIntoViewIfNeeded();
-    await page.screenshot({ path: `/tmp/exercises-a/present-${last.kind}.png` });
-    await page.setViewportSize({ width: 1280, height: 800 });
-    expect(open.errors()).toEqual([]);
-  });
+      await answer(page, l, typed(p, candidates(p)[0]?.value ?? []));
+      await widget(page, l)
+        .getByRole("button", { name: /^Show a hint/u })
+        .click();
+      const shots = [
+        { name: "light", theme: "light", viewport: { width: 1280, height: 800 } },
+        { name: "dark", theme: "dark", viewport: { width: 1280, height: 800 } },
+        { name: "projector", theme: "projector", viewport: { width: 1280, height: 800 } },
+        { name: "phone", theme: "dark", viewport: { width: 390, height: 844 } },
+      ];
+      for (const s of shots) {
+        await page.setViewportSize(s.viewport);
+        await page.evaluate((t) => {
+          document.documentElement.dataset.theme = t;
+        }, s.theme);
+        await widget(page, l).scrollIntoViewIfNeeded();
+        await widget(page, l).screenshot({ path: resolve(SHOTS, `exercise-rotation-${s.name}.png`) });
+        await widget(page, l).screenshot({ path: `/tmp/exercises-a/${s.name}.png` });
+      }
+      await page.setViewportSize({ width: 1280, height: 720 });
+      const last = LESSONS[2]!;
+      await gotoSettled(page, `${withQuery(requirePage(last.path), "present")}#${last.section}`, NO_WAKE);
+      await widget(page, last).scrollIntoViewIfNeeded();
+      await page.screenshot({ path: `/tmp/exercises-a/present-${last.kind}.png` });
+      await page.setViewportSize({ width: 1280, height: 800 });
+      expect(open.errors()).toEqual([]);
+    },
+  );
 });

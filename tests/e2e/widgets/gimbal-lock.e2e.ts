@@ -29,6 +29,7 @@ import { nextFrames, openContext, type Watched } from "../support/browser";
 import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { requirePage, withQuery } from "../support/site";
+import { takingScreenshots } from "../support/screenshots";
 
 const LESSON = "lessons/06-gimbal-lock.html";
 const FREE = "gimbal-free";
@@ -502,12 +503,18 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
     },
   );
 
-  it("looks right: light, dark, projector, phone, presentation, and at the lock", async () => {
-    mkdirSync(SHOTS, { recursive: true });
-    const results = resolve("test-results", "screenshots");
-    mkdirSync(results, { recursive: true });
-    const shots: { name: string; id: string; query: string; viewport: { width: number; height: number } }[] =
-      [
+  it.runIf(takingScreenshots)(
+    "looks right: light, dark, projector, phone, presentation, and at the lock",
+    async () => {
+      mkdirSync(SHOTS, { recursive: true });
+      const results = resolve("test-results", "screenshots");
+      mkdirSync(results, { recursive: true });
+      const shots: {
+        name: string;
+        id: string;
+        query: string;
+        viewport: { width: number; height: number };
+      }[] = [
         { name: "light", id: FREE, query: "theme=light", viewport: { width: 1280, height: 800 } },
         { name: "dark", id: FREE, query: "theme=dark", viewport: { width: 1280, height: 800 } },
         { name: "projector", id: LOCKED, query: "theme=projector", viewport: { width: 1280, height: 800 } },
@@ -521,25 +528,26 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
         { name: "at-lock", id: LOCKED, query: "theme=light", viewport: { width: 1280, height: 800 } },
         { name: "at-lock-dark", id: LOCKED, query: "theme=dark", viewport: { width: 1280, height: 800 } },
       ];
-    for (const s of shots) {
-      open = await openContext({ viewport: s.viewport });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-      await ready(open.page, s.id);
-      await nextFrames(open.page, 3);
-      const png = await open.page.locator(`[id="${s.id}"]`).screenshot();
-      writeFileSync(`${SHOTS}/${s.name}.png`, png);
-      if (s.name === "at-lock") {
-        expect(await open.page.locator(`[id="${s.id}"]`).getAttribute("data-locked")).toBe("true");
-        writeFileSync(resolve(results, "gimbal-lock-at-lock.png"), png);
+      for (const s of shots) {
+        open = await openContext({ viewport: s.viewport });
+        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
+        await ready(open.page, s.id);
+        await nextFrames(open.page, 3);
+        const png = await open.page.locator(`[id="${s.id}"]`).screenshot();
+        writeFileSync(`${SHOTS}/${s.name}.png`, png);
+        if (s.name === "at-lock") {
+          expect(await open.page.locator(`[id="${s.id}"]`).getAttribute("data-locked")).toBe("true");
+          writeFileSync(resolve(results, "gimbal-lock-at-lock.png"), png);
+        }
+        await open.close();
+        open = undefined;
       }
-      await open.close();
-      open = undefined;
-    }
-    open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#lock");
-    await open.page.waitForTimeout(800);
-    await ready(open.page, LOCKED);
-    await nextFrames(open.page, 3);
-    writeFileSync(`${SHOTS}/present.png`, await open.page.screenshot());
-  });
+      open = await openContext({ viewport: { width: 1280, height: 720 } });
+      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#lock");
+      await open.page.waitForTimeout(800);
+      await ready(open.page, LOCKED);
+      await nextFrames(open.page, 3);
+      writeFileSync(`${SHOTS}/present.png`, await open.page.screenshot());
+    },
+  );
 });

@@ -24,6 +24,7 @@ import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { decodePng, distinctColours } from "../support/png";
 import { requirePage, sectionState, withQuery } from "../support/site";
+import { takingScreenshots } from "../support/screenshots";
 
 const LESSON = "lessons/04-rotating-vectors.html";
 const UNIT = "rotate-x-about-z";
@@ -466,10 +467,16 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("looks right: screenshots in light, dark, projector, phone and presentation", async () => {
-    mkdirSync("/tmp/rotate-vector", { recursive: true });
-    const shots: { name: string; id: string; query: string; viewport: { width: number; height: number } }[] =
-      [
+  it.runIf(takingScreenshots)(
+    "looks right: screenshots in light, dark, projector, phone and presentation",
+    async () => {
+      mkdirSync("/tmp/rotate-vector", { recursive: true });
+      const shots: {
+        name: string;
+        id: string;
+        query: string;
+        viewport: { width: number; height: number };
+      }[] = [
         { name: "light", id: UNIT, query: "theme=light", viewport: { width: 1280, height: 800 } },
         { name: "dark", id: UNIT, query: "theme=dark", viewport: { width: 1280, height: 800 } },
         { name: "projector", id: UNIT, query: "theme=projector", viewport: { width: 1280, height: 800 } },
@@ -489,37 +496,38 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
           viewport: { width: 1280, height: 800 },
         },
       ];
-    for (const s of shots) {
-      open = await openContext({ viewport: s.viewport });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-      await ready(open.page, s.id);
-      const w = open.page.locator(`[id="${s.id}"]`);
-      if (s.name.endsWith("step1")) await w.getByRole("button", { name: "Step 1: q p" }).click();
-      if (s.name.startsWith("non-unit")) await w.getByRole("button", { name: "Step 2: (q p) q⁻¹" }).click();
-      await w.scrollIntoViewIfNeeded();
-      await open.page.waitForTimeout(300);
+      for (const s of shots) {
+        open = await openContext({ viewport: s.viewport });
+        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
+        await ready(open.page, s.id);
+        const w = open.page.locator(`[id="${s.id}"]`);
+        if (s.name.endsWith("step1")) await w.getByRole("button", { name: "Step 1: q p" }).click();
+        if (s.name.startsWith("non-unit")) await w.getByRole("button", { name: "Step 2: (q p) q⁻¹" }).click();
+        await w.scrollIntoViewIfNeeded();
+        await open.page.waitForTimeout(300);
+        await nextFrames(open.page, 3);
+        writeFileSync(`/tmp/rotate-vector/${s.name}.png`, await w.screenshot());
+        await open.close();
+        open = undefined;
+      }
+      open = await openContext({ viewport: { width: 700, height: 800 } });
+      await gotoReady(open.page, `embed.html?widget=rotate-vector&rotate-vector.q=(√2,0,0,√2)&theme=light`);
+      await ready(open.page, "rotate-vector");
       await nextFrames(open.page, 3);
-      writeFileSync(`/tmp/rotate-vector/${s.name}.png`, await w.screenshot());
+      writeFileSync("/tmp/rotate-vector/embed.png", await open.page.screenshot({ fullPage: true }));
       await open.close();
       open = undefined;
-    }
-    open = await openContext({ viewport: { width: 700, height: 800 } });
-    await gotoReady(open.page, `embed.html?widget=rotate-vector&rotate-vector.q=(√2,0,0,√2)&theme=light`);
-    await ready(open.page, "rotate-vector");
-    await nextFrames(open.page, 3);
-    writeFileSync("/tmp/rotate-vector/embed.png", await open.page.screenshot({ fullPage: true }));
-    await open.close();
-    open = undefined;
-    for (const section of ["pure", "conjugate-vs-inverse"]) {
-      open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoReady(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
-      await open.page.waitForTimeout(800);
-      const id = section === "pure" ? UNIT : NON_UNIT;
-      await ready(open.page, id);
-      await nextFrames(open.page, 3);
-      writeFileSync(`/tmp/rotate-vector/present-${section}.png`, await open.page.screenshot());
-      await open.close();
-      open = undefined;
-    }
-  });
+      for (const section of ["pure", "conjugate-vs-inverse"]) {
+        open = await openContext({ viewport: { width: 1280, height: 720 } });
+        await gotoReady(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
+        await open.page.waitForTimeout(800);
+        const id = section === "pure" ? UNIT : NON_UNIT;
+        await ready(open.page, id);
+        await nextFrames(open.page, 3);
+        writeFileSync(`/tmp/rotate-vector/present-${section}.png`, await open.page.screenshot());
+        await open.close();
+        open = undefined;
+      }
+    },
+  );
 });

@@ -20,6 +20,7 @@ import { frameStats as stats } from "../support/frames";
 import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { requirePage, withQuery } from "../support/site";
+import { takingScreenshots } from "../support/screenshots";
 
 const LESSON = "lessons/05-shortest-arc.html";
 const ID = "shortest-arc-xy";
@@ -363,10 +364,16 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("looks right: screenshots in light, dark, projector, phone and presentation", async () => {
-    mkdirSync("/tmp/shortest-arc", { recursive: true });
-    const shots: { name: string; query: string; id: string; viewport: { width: number; height: number } }[] =
-      [
+  it.runIf(takingScreenshots)(
+    "looks right: screenshots in light, dark, projector, phone and presentation",
+    async () => {
+      mkdirSync("/tmp/shortest-arc", { recursive: true });
+      const shots: {
+        name: string;
+        query: string;
+        id: string;
+        viewport: { width: number; height: number };
+      }[] = [
         { name: "light", query: "theme=light", id: ID, viewport: { width: 1280, height: 800 } },
         { name: "dark", query: "theme=dark", id: ID, viewport: { width: 1280, height: 800 } },
         { name: "projector", query: "theme=projector", id: ID, viewport: { width: 1280, height: 800 } },
@@ -384,28 +391,29 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
           viewport: { width: 1280, height: 800 },
         },
       ];
-    for (const s of shots) {
-      open = await openContext({ viewport: s.viewport });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-      await ready(open.page, s.id);
+      for (const s of shots) {
+        open = await openContext({ viewport: s.viewport });
+        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
+        await ready(open.page, s.id);
+        await open.page.waitForTimeout(300);
+        writeFileSync(
+          `/tmp/shortest-arc/${s.name}.png`,
+          await open.page.locator(`[id="${s.id}"]`).screenshot(),
+        );
+        await open.close();
+        open = undefined;
+      }
+      open = await openContext({ viewport: { width: 1280, height: 720 } });
+      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#melax");
+      await open.page.waitForTimeout(800);
+      writeFileSync("/tmp/shortest-arc/present-section.png", await open.page.screenshot());
+      await ready(open.page);
+      await open.page.locator(`[id="${ID}"] .sa-stage`).scrollIntoViewIfNeeded();
       await open.page.waitForTimeout(300);
-      writeFileSync(
-        `/tmp/shortest-arc/${s.name}.png`,
-        await open.page.locator(`[id="${s.id}"]`).screenshot(),
-      );
-      await open.close();
-      open = undefined;
-    }
-    open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#melax");
-    await open.page.waitForTimeout(800);
-    writeFileSync("/tmp/shortest-arc/present-section.png", await open.page.screenshot());
-    await ready(open.page);
-    await open.page.locator(`[id="${ID}"] .sa-stage`).scrollIntoViewIfNeeded();
-    await open.page.waitForTimeout(300);
-    writeFileSync("/tmp/shortest-arc/present.png", await open.page.screenshot());
-    await open.page.locator(`[id="${ID}"] .sa-panels`).scrollIntoViewIfNeeded();
-    await nextFrames(open.page, 2);
-    writeFileSync("/tmp/shortest-arc/present-plot.png", await open.page.screenshot());
-  });
+      writeFileSync("/tmp/shortest-arc/present.png", await open.page.screenshot());
+      await open.page.locator(`[id="${ID}"] .sa-panels`).scrollIntoViewIfNeeded();
+      await nextFrames(open.page, 2);
+      writeFileSync("/tmp/shortest-arc/present-plot.png", await open.page.screenshot());
+    },
+  );
 });

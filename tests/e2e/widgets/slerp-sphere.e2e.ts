@@ -24,6 +24,7 @@ import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { decodePng, type Image } from "../support/png";
 import { requirePage, withQuery } from "../support/site";
+import { takingScreenshots } from "../support/screenshots";
 
 const LESSON = "lessons/07-interpolation.html";
 const QUARTER = "slerp-quarter";
@@ -571,10 +572,16 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  it("looks right: screenshots at t = 0.5, short way and long way, in every theme, on a phone and presenting", async () => {
-    mkdirSync(SHOTS, { recursive: true });
-    const shots: { name: string; id: string; query: string; viewport: { width: number; height: number } }[] =
-      [
+  it.runIf(takingScreenshots)(
+    "looks right: screenshots at t = 0.5, short way and long way, in every theme, on a phone and presenting",
+    async () => {
+      mkdirSync(SHOTS, { recursive: true });
+      const shots: {
+        name: string;
+        id: string;
+        query: string;
+        viewport: { width: number; height: number };
+      }[] = [
         { name: "short-way-light", id: SHORT, query: "theme=light", viewport: { width: 1280, height: 900 } },
         { name: "long-way-light", id: LONG, query: "theme=light", viewport: { width: 1280, height: 900 } },
         { name: "short-way-dark", id: SHORT, query: "theme=dark", viewport: { width: 1280, height: 900 } },
@@ -592,20 +599,21 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
         },
         { name: "short-way-phone", id: SHORT, query: "theme=light", viewport: { width: 390, height: 844 } },
       ];
-    for (const s of shots) {
-      open = await openContext({ viewport: s.viewport });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-      await shown(open.page, s.id);
-      writeFileSync(`${SHOTS}/${s.name}.png`, await widget(open.page, s.id).screenshot());
-      await open.close();
-      open = undefined;
-    }
-    open = await openContext({ viewport: { width: 1280, height: 720 } });
-    await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#short-way");
-    await open.page.waitForTimeout(800);
-    writeFileSync(`${SHOTS}/present-section.png`, await open.page.screenshot());
-    await shown(open.page, LONG);
-    writeFileSync(`${SHOTS}/present.png`, await open.page.screenshot());
-    expect(open.errors()).toEqual([]);
-  });
+      for (const s of shots) {
+        open = await openContext({ viewport: s.viewport });
+        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
+        await shown(open.page, s.id);
+        writeFileSync(`${SHOTS}/${s.name}.png`, await widget(open.page, s.id).screenshot());
+        await open.close();
+        open = undefined;
+      }
+      open = await openContext({ viewport: { width: 1280, height: 720 } });
+      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#short-way");
+      await open.page.waitForTimeout(800);
+      writeFileSync(`${SHOTS}/present-section.png`, await open.page.screenshot());
+      await shown(open.page, LONG);
+      writeFileSync(`${SHOTS}/present.png`, await open.page.screenshot());
+      expect(open.errors()).toEqual([]);
+    },
+  );
 });
