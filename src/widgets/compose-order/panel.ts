@@ -86,7 +86,7 @@ function quatField(host: PanelHost, name: QName): Field {
 function viewFrame(side: Side): ViewFrame {
   const caption = el("p", { className: "co-caption" });
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
-  const stage = el("div", { className: "co-stage scene-stage" });
+  const stage = el("div", { className: "co-stage kit-stage-square scene-stage" });
   const figure = el("div", { className: `co-view co-view-${side}` }, caption, stage);
   return { side, figure, caption, stage };
 }

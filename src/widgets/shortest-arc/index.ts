@@ -62,7 +62,7 @@ type Drag = {
 
 class ShortestArc extends SceneWidget<"shortest-arc"> {
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
-  private readonly stage = el("div", { className: "sa-stage scene-stage" });
+  private readonly stage = el("div", { className: "sa-stage kit-stage-square scene-stage" });
   private fields: Readonly<Record<Which, Field>> | undefined;
   private pick: ReadonlyMap<Which, HTMLInputElement> = new Map();
   private planeBox: HTMLInputElement | undefined;
