@@ -3,6 +3,7 @@
  * column goes around it, and the geometry of the drawing (an SVG in user units). Pure, so
  * that the meaning can be tested without a page.
  */
+import { RAD_PER_DEG } from "../kit/format";
 
 export type CycleUnit = "i" | "j" | "k";
 export const CYCLE: readonly CycleUnit[] = ["i", "j", "k"];
@@ -55,7 +56,7 @@ export const INNER_RADIUS = 27;
 
 /** i at the top, then clockwise on screen (y grows downwards): the cycle's own direction. */
 export function angleOf(u: CycleUnit): number {
-  return ((-90 + 120 * CYCLE.indexOf(u)) * Math.PI) / 180;
+  return (-90 + 120 * CYCLE.indexOf(u)) * RAD_PER_DEG;
 }
 
 export interface Point {
