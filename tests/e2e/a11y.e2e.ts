@@ -3,8 +3,9 @@
  * between them, and the projector theme is the one a whole lecture hall reads.
  */
 import { AxeBuilder } from "@axe-core/playwright";
-import { afterEach, describe, expect, inject, it } from "vitest";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
+import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
+import { openContext, type Watched } from "./support/browser";
+import { gotoReady } from "./support/settle";
 import { withQuery } from "./support/site";
 
 const TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
@@ -17,19 +18,23 @@ const THEMES = [
   { theme: "projector", colorScheme: "dark" },
 ] as const;
 
-let open: Watched | undefined;
-afterEach(async () => {
-  await open?.close();
-  open = undefined;
-});
-
 describe.each(inject("pages"))("%s", (path) => {
+  // One browser context per page, loaded afresh for each theme with the system preference
+  // switched first: what a new visit in that setting sees, without a context made each time.
+  let open: Watched;
+  beforeAll(async () => {
+    open = await openContext();
+  });
+  afterAll(async () => {
+    await open.close();
+  });
+
   it.each(THEMES)(
     "has no axe violation (WCAG 2.2 AA) in the $theme theme",
     async ({ theme, colorScheme }) => {
-      open = await openContext({ colorScheme });
       const { page } = open;
-      await gotoSettled(page, withQuery(path, `theme=${theme}`));
+      await page.emulateMedia({ colorScheme });
+      await gotoReady(page, withQuery(path, `theme=${theme}`));
       const results = await new AxeBuilder({ page }).withTags(TAGS).analyze();
       const violations = results.violations.map(
         (v) =>

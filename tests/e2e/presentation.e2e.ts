@@ -4,7 +4,7 @@
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
+import { openContext, type Watched } from "./support/browser";
 import {
   ALGEBRA_LESSON,
   currentSectionHasSteps,
@@ -13,6 +13,7 @@ import {
   visibleText,
   withQuery,
 } from "./support/site";
+import { gotoReady } from "./support/settle";
 
 let open: Watched | undefined;
 afterEach(async () => {
@@ -22,7 +23,7 @@ afterEach(async () => {
 
 async function present(query = "present"): Promise<Page> {
   open = await openContext();
-  await gotoSettled(open.page, withQuery(requirePage(ALGEBRA_LESSON), query));
+  await gotoReady(open.page, withQuery(requirePage(ALGEBRA_LESSON), query));
   return open.page;
 }
 
@@ -116,7 +117,7 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
 
   it("P on the page enters presentation mode", async () => {
     open = await openContext();
-    await gotoSettled(open.page, requirePage(ALGEBRA_LESSON));
+    await gotoReady(open.page, requirePage(ALGEBRA_LESSON));
     expect((await sectionState(open.page)).presenting).toBe(false);
     await open.page.keyboard.press("p");
     const s = await sectionState(open.page);
@@ -185,9 +186,9 @@ describe(`the presenter view (?presenter) of ${ALGEBRA_LESSON}`, () => {
     open = await openContext();
     const projector = open.page;
     const path = requirePage(ALGEBRA_LESSON);
-    await gotoSettled(projector, withQuery(path, "present"));
+    await gotoReady(projector, withQuery(path, "present"));
     const presenter = await open.context.newPage();
-    await gotoSettled(presenter, withQuery(path, "presenter"));
+    await gotoReady(presenter, withQuery(path, "presenter"));
 
     // Along the lesson from the projector, checking the presenter after each move.
     for (let i = 0; i < 3; i++) {

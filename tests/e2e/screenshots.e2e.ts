@@ -5,9 +5,10 @@
  * is the commonest way a page breaks in a browser and nowhere else.
  */
 import { afterEach, describe, expect, it } from "vitest";
-import { gotoSettled, openContext, type Watched } from "./support/browser";
+import { openContext, type Watched } from "./support/browser";
 import { saveScreenshot as save, screenshotName as fileName } from "./support/screenshots";
 import { lessonPages, withQuery } from "./support/site";
+import { gotoReady } from "./support/settle";
 
 let open: Watched | undefined;
 afterEach(async () => {
@@ -26,7 +27,7 @@ describe("screenshots in test-results/screenshots/", () => {
     it.each(lessonPages())("%s: the first slide and the first slide with a widget", async (path) => {
       open = await openContext({ viewport });
       const { page } = open;
-      await gotoSettled(page, withQuery(path, "present"));
+      await gotoReady(page, withQuery(path, "present"));
       const size = `${viewport.width}x${viewport.height}`;
       expect(save(await page.screenshot(), fileName(path, `present-first-${size}`))).toBeGreaterThan(2);
       const widgetSection = await page.evaluate(
@@ -39,7 +40,7 @@ describe("screenshots in test-results/screenshots/", () => {
       // Away first: the same URL with another hash would not reload, and a fresh load of
       // ?present#id is what a lecturer's bookmark does.
       await page.goto("about:blank");
-      await gotoSettled(page, withQuery(path, "present") + `#${widgetSection}`);
+      await gotoReady(page, withQuery(path, "present") + `#${widgetSection}`);
       expect(await page.evaluate(() => location.hash), "the slide shown").toBe(`#${widgetSection}`);
       expect(save(await page.screenshot(), fileName(path, `present-widget-${size}`))).toBeGreaterThan(2);
     });
