@@ -12,10 +12,14 @@ const TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
 
 // The projector theme is paired with a dark system preference: it must win over the
 // preference, and a dark one is the likelier to leak through if it does not.
+// The dark theme sets colours and nothing else (custom properties in base.css and the widgets'
+// CSS), so there only the rules that read colours can find anything the light theme's full
+// audit did not. The projector theme also changes sizes, and gets the full audit.
+const COLOUR_RULES = ["color-contrast", "link-in-text-block"];
 const THEMES = [
-  { theme: "light", colorScheme: "light" },
-  { theme: "dark", colorScheme: "dark" },
-  { theme: "projector", colorScheme: "dark" },
+  { theme: "light", colorScheme: "light", only: undefined },
+  { theme: "dark", colorScheme: "dark", only: COLOUR_RULES },
+  { theme: "projector", colorScheme: "dark", only: undefined },
 ] as const;
 
 describe.each(inject("pages"))("%s", (path) => {
@@ -31,11 +35,13 @@ describe.each(inject("pages"))("%s", (path) => {
 
   it.each(THEMES)(
     "has no axe violation (WCAG 2.2 AA) in the $theme theme",
-    async ({ theme, colorScheme }) => {
+    async ({ theme, colorScheme, only }) => {
       const { page } = open;
       await page.emulateMedia({ colorScheme });
       await gotoReady(page, withQuery(path, `theme=${theme}`));
-      const results = await new AxeBuilder({ page }).withTags(TAGS).analyze();
+      // withRules and withTags each set the whole run: one or the other, never both.
+      const axe = new AxeBuilder({ page });
+      const results = await (only ? axe.withRules([...only]) : axe.withTags(TAGS)).analyze();
       const violations = results.violations.map(
         (v) =>
           `${v.id} (${v.impact ?? "?"}): ${v.help} — ${v.nodes
