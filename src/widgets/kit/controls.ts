@@ -5,11 +5,13 @@
  *
  * - a range shows its value in an <output> and says it in words (aria-valuetext);
  * - a typed field parses on Enter or on leaving it, and a text it cannot read is refused
- *   with the reason in words beside it, the previous value kept (a typo loses nothing);
+ *   with the reason in words beside it, the previous value kept (a typo loses nothing); in
+ *   draft mode it also shows each keystroke that parses at once, as a draft;
  * - a radio group and a select hand over only their own values.
  */
 import "./kit.css";
 import { el } from "./dom";
+import type { Child } from "./dom";
 import { reasonOf } from "./strings";
 
 /** The kit's own class (styled in kit.css) and the widget's (its CSS and the tests know it). */
@@ -74,6 +76,12 @@ export function range(o: RangeOptions): Range {
 
 /* ------------------------------------------------------------ typed field */
 
+/** A text the parser refused: what was typed, and the Error it threw (e.g. with the place of the fault). */
+export interface Refusal {
+  readonly text: string;
+  readonly error: unknown;
+}
+
 export interface FieldOptions<T> {
   readonly id: string;
   readonly label: string;
@@ -81,19 +89,33 @@ export interface FieldOptions<T> {
   readonly className: string;
   /** The class of the error line under the field. */
   readonly errorClass: string;
+  /** The input's own class, where the widget's CSS or tests know the input by one. */
+  readonly inputClass?: string;
   /** Reads the text, or throws an Error whose message says what is wrong. */
   readonly parse: (text: string) => T;
   /** A value the parser read: the widget takes it (with the text it came from). */
   readonly commit: (value: T, text: string) => void;
   /**
-   * The sentence shown when the text is refused, from the parser's reason: it should say
-   * what is kept, e.g. "Not an axis: … The axis is still 0, 0, 1."
+   * What the error line shows when the text is refused, from the parser's reason: it should
+   * say what is kept, e.g. "Not an axis: … The axis is still 0, 0, 1." Nodes (text and
+   * elements, never the typed text as markup) where the place of the fault is marked too.
    */
-  readonly refused: (reason: string) => string;
+  readonly refused: (reason: string, refusal: Refusal) => string | readonly Child[];
   /** The reason when the parser gave none. */
   readonly fallbackReason: string;
   /** Also read while typing (each keystroke), not only on Enter and on leaving the field. */
   readonly live?: boolean;
+  /**
+   * Draft mode: each keystroke whose text parses is handed here at once, for the widget to
+   * show as a draft (`setValues(…, { draft: true })`: on screen, not yet in the URL). Enter
+   * or leaving the field then commits, through `commit`, what is typed, or, if that is
+   * refused, the last draft that parsed: what the widget shows is what is kept. The error
+   * line is then not a live region: it changes with each keystroke, and saying each change
+   * would talk over the typing (aria-describedby still gives it with the field).
+   */
+  readonly onDraft?: (value: T, text: string) => void;
+  /** The text was refused (its reason is shown): for a widget that marks what it shows as stale. */
+  readonly onRefused?: () => void;
   readonly inputMode?: string;
   readonly placeholder?: string;
 }
@@ -109,12 +131,16 @@ export interface Field {
   commit(): boolean;
   /** The error line and aria-invalid, cleared. */
   clearError(): void;
+  /** Shows `text` even in a focused field, the error and any draft not yet committed dropped: a reset. */
+  reset(text: string): void;
 }
 
 export function field<T>(o: FieldOptions<T>): Field {
+  const drafts = o.onDraft !== undefined;
   const label = el("label", { text: o.label });
   label.htmlFor = o.id;
   const input = el("input", { id: o.id });
+  if (o.inputClass !== undefined) input.className = o.inputClass;
   input.type = "text";
   input.spellcheck = false;
   input.autocomplete = "off";
@@ -123,26 +149,37 @@ export function field<T>(o: FieldOptions<T>): Field {
   const error = el("p", {
     className: classes("kit-error", o.errorClass),
     id: `${o.id}-error`,
-    attrs: { "aria-live": "polite" },
+    attrs: drafts ? {} : { "aria-live": "polite" },
   });
   input.setAttribute("aria-describedby", error.id);
+  /** The last draft that parsed and is not yet committed. */
+  let pending: { readonly value: T; readonly text: string } | undefined;
   const clearError = (): void => {
     error.textContent = "";
     input.removeAttribute("aria-invalid");
   };
-  const commit = (): boolean => {
+  /** What is typed, parsed; or undefined, the reason shown. */
+  const read = (): { readonly value: T; readonly text: string } | undefined => {
     const text = input.value;
     let value: T;
     try {
       value = o.parse(text);
     } catch (e) {
-      error.textContent = o.refused(reasonOf(e, o.fallbackReason));
+      const shown = o.refused(reasonOf(e, o.fallbackReason), { text, error: e });
+      error.replaceChildren(...(typeof shown === "string" ? [shown] : shown));
       input.setAttribute("aria-invalid", "true");
-      return false;
+      o.onRefused?.();
+      return undefined;
     }
     clearError();
-    o.commit(value, text.trim());
-    return true;
+    return { value, text: text.trim() };
+  };
+  const commit = (): boolean => {
+    const typed = read();
+    const kept = typed ?? pending;
+    pending = undefined;
+    if (kept) o.commit(kept.value, kept.text);
+    return typed !== undefined;
   };
   input.addEventListener("change", () => {
     commit();
@@ -150,7 +187,15 @@ export function field<T>(o: FieldOptions<T>): Field {
   input.addEventListener("keydown", (e) => {
     if (e.key === "Enter") commit();
   });
-  if (o.live === true) {
+  if (o.onDraft !== undefined) {
+    const onDraft = o.onDraft;
+    input.addEventListener("input", () => {
+      const typed = read();
+      if (!typed) return;
+      pending = typed;
+      onDraft(typed.value, typed.text);
+    });
+  } else if (o.live === true) {
     input.addEventListener("input", () => {
       commit();
     });
@@ -166,6 +211,11 @@ export function field<T>(o: FieldOptions<T>): Field {
     },
     commit,
     clearError,
+    reset(text) {
+      input.value = text;
+      pending = undefined;
+      clearError();
+    },
   };
 }
 
@@ -176,13 +226,17 @@ export interface Choice<V extends string> {
   readonly label: string;
 }
 
-export interface RadioOptions<V extends string> {
-  /** The radios' name (unique on the page: prefix it with the widget's id) and id prefix. */
-  readonly name: string;
-  readonly legend: string;
+/** What a radio group and a select share: their class, their choices, and who hears one chosen. */
+interface ChoiceOptions<V extends string> {
   readonly className: string;
   readonly choices: readonly Choice<V>[];
   readonly onChange: (value: V) => void;
+}
+
+export interface RadioOptions<V extends string> extends ChoiceOptions<V> {
+  /** The radios' name (unique on the page: prefix it with the widget's id) and id prefix. */
+  readonly name: string;
+  readonly legend: string;
 }
 
 export interface RadioGroup<V extends string> {
@@ -223,12 +277,9 @@ export function radioGroup<V extends string>(o: RadioOptions<V>): RadioGroup<V> 
 
 /* ------------------------------------------------------------------ select */
 
-export interface SelectOptions<V extends string> {
+export interface SelectOptions<V extends string> extends ChoiceOptions<V> {
   readonly id: string;
   readonly label: string;
-  readonly className: string;
-  readonly choices: readonly Choice<V>[];
-  readonly onChange: (value: V) => void;
 }
 
 export interface Select<V extends string> {

@@ -3,6 +3,7 @@ import { describe, expect, it, vi } from "vitest";
 import { parseVec3 } from "../../../src/math/parse";
 import type { Vec3 } from "../../../src/math/vec3";
 import { field, radioGroup, range, select } from "../../../src/widgets/kit/controls";
+import { el } from "../../../src/widgets/kit/dom";
 
 describe("range", () => {
   const make = (onInput = vi.fn()) =>
@@ -113,6 +114,91 @@ describe("field", () => {
     f.input.value = "1, 2";
     f.show("0, 0, 1");
     expect(f.input.value).toBe("1, 2");
+  });
+});
+
+describe("field in draft mode (onDraft)", () => {
+  const make = () => {
+    const commit = vi.fn();
+    const onDraft = vi.fn();
+    const onRefused = vi.fn();
+    const f = field<Vec3>({
+      id: "w-v",
+      label: "v",
+      className: "w-field",
+      errorClass: "w-error",
+      inputClass: "w-input",
+      parse: parseVec3,
+      commit,
+      onDraft,
+      onRefused,
+      refused: (reason, { text }) => [`v: ${reason}`, el("span", { className: "w-typed", text })],
+      fallbackReason: "not a vector",
+    });
+    document.body.append(f.row);
+    const type = (text: string) => {
+      f.input.value = text;
+      f.input.dispatchEvent(new Event("input"));
+    };
+    const enter = () => f.input.dispatchEvent(new KeyboardEvent("keydown", { key: "Enter" }));
+    return { f, commit, onDraft, onRefused, type, enter };
+  };
+
+  it("hands each keystroke that parses over as a draft, and commits nothing until Enter", () => {
+    const { f, commit, onDraft, type, enter } = make();
+    type("1");
+    expect(onDraft).not.toHaveBeenCalled();
+    type("1, 0, 0 ");
+    expect(onDraft).toHaveBeenLastCalledWith({ x: 1, y: 0, z: 0 }, "1, 0, 0");
+    type("1, 2, 0");
+    expect(onDraft).toHaveBeenLastCalledWith({ x: 1, y: 2, z: 0 }, "1, 2, 0");
+    expect(onDraft).toHaveBeenCalledTimes(2);
+    expect(commit).not.toHaveBeenCalled();
+    enter();
+    expect(commit).toHaveBeenCalledExactlyOnceWith({ x: 1, y: 2, z: 0 }, "1, 2, 0");
+    expect(f.input.className).toBe("w-input");
+  });
+
+  it("shows the reason for a keystroke it cannot read, keeps the last draft and commits that one", () => {
+    const { f, commit, onDraft, onRefused, type, enter } = make();
+    type("0, 1, 0");
+    type("0, 1, 0,");
+    expect(onDraft).toHaveBeenCalledTimes(1);
+    expect(onRefused).toHaveBeenCalledTimes(1);
+    expect(f.input.getAttribute("aria-invalid")).toBe("true");
+    expect(f.error.textContent).toMatch(/^v: /u);
+    // The refusal's nodes, with the typed text as text, never as markup.
+    expect(f.error.querySelector(".w-typed")?.textContent).toBe("0, 1, 0,");
+    f.input.dispatchEvent(new Event("change"));
+    expect(commit).toHaveBeenCalledExactlyOnceWith({ x: 0, y: 1, z: 0 }, "0, 1, 0");
+    // The reason stays while the text is still wrong, and the draft is not committed twice.
+    expect(f.error.textContent).toMatch(/^v: /u);
+    enter();
+    expect(commit).toHaveBeenCalledTimes(1);
+    type("0, 1, 1");
+    expect(f.error.textContent).toBe("");
+    expect(f.input.hasAttribute("aria-invalid")).toBe(false);
+  });
+
+  it("does not speak its error line at each keystroke: aria-describedby gives it with the field", () => {
+    const { f } = make();
+    expect(f.error.hasAttribute("aria-live")).toBe(false);
+    expect(f.input.getAttribute("aria-describedby")).toBe("w-v-error");
+    expect(f.error.className).toBe("kit-error w-error");
+  });
+
+  it("a reset shows the state's text in a focused field and drops the draft not yet committed", () => {
+    const { f, commit, type, enter } = make();
+    f.input.focus();
+    type("3, 0, 0");
+    type("3, 0, x");
+    f.reset("0, 0, 1");
+    expect(f.input.value).toBe("0, 0, 1");
+    expect(f.error.textContent).toBe("");
+    expect(f.input.hasAttribute("aria-invalid")).toBe(false);
+    type("0, 0, y");
+    enter();
+    expect(commit).not.toHaveBeenCalled();
   });
 });
 
