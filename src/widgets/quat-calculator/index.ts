@@ -13,15 +13,13 @@ import { eqToText } from "../../math/exact";
 import { errorSpan, parseQuat, parseQuatExact } from "../../math/parse";
 import { renderTex } from "../../core/katex-lazy";
 import { WidgetElement, defineWidget } from "../base";
+import { field } from "../kit/controls";
+import type { Field } from "../kit/controls";
+import { el } from "../kit/dom";
 import { productSteps } from "./expand";
 import { showQuatSum } from "../kit/format";
 import { OPS, exactOperands, isOp, readout, results, staleText } from "./readout";
 import type { ExactOperands, Op } from "./readout";
-
-interface Field {
-  readonly input: HTMLInputElement;
-  readonly error: HTMLParagraphElement;
-}
 
 /** A valid value typed and then left alone this long goes in the URL. */
 const TYPING_PAUSE = 1500;
@@ -56,68 +54,53 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
     return isOp(v) ? v : "mul";
   }
 
-  private field(name: "p" | "q"): HTMLDivElement {
-    const base = `${this.widgetId}-${name}`;
-    const wrap = document.createElement("div");
-    wrap.className = "qc-field";
-    const label = document.createElement("label");
-    label.htmlFor = base;
-    label.textContent = name;
-    const input = document.createElement("input");
-    input.id = base;
-    input.className = "qc-input";
-    input.autocomplete = "off";
-    input.spellcheck = false;
-    input.value = this.text(name);
-    input.setAttribute("aria-describedby", `${base}-error`);
-    const error = document.createElement("p");
-    error.id = `${base}-error`;
-    error.className = "qc-error";
-    input.addEventListener("input", () => {
-      this.onInput(name);
+  /**
+   * The field for p or q, in the kit's draft mode: each keystroke that parses shows its
+   * results at once, as a draft; a typing pause, Enter or leaving the field puts it in the URL.
+   */
+  private typedField(name: "p" | "q"): HTMLDivElement {
+    const f = field({
+      id: `${this.widgetId}-${name}`,
+      label: name,
+      className: "qc-field",
+      inputClass: "qc-input",
+      errorClass: "qc-error",
+      parse: parseQuat,
+      onDraft: (value, text) => {
+        this.invalid.delete(name);
+        this.setValues({ [name]: value }, { [name]: text }, { draft: true });
+        this.stopTypingTimer();
+        this.typingTimer = setTimeout(() => {
+          this.commit();
+        }, TYPING_PAUSE);
+      },
+      // The value is on screen already, as a draft (its keystroke set it): the student has
+      // stopped typing, so the drafts go in the URL.
+      commit: () => {
+        this.commit();
+      },
+      onRefused: () => {
+        // The last good p and q (and their results) stay, marked as such.
+        this.stopTypingTimer();
+        this.invalid.add(name);
+        this.showStale();
+      },
+      refused: (reason, { text, error }) => [`${name}: ${reason}`, ...markedExcerpt(text, errorSpan(error))],
+      fallbackReason: "not a quaternion",
     });
-    // change fires on Enter and on leaving the field: the student has stopped typing.
-    input.addEventListener("change", () => {
-      this.commit();
-    });
-    input.addEventListener("keydown", (e) => {
-      if (e.key === "Enter") this.commit();
-    });
-    wrap.append(label, input, error);
-    this.fields.set(name, { input, error });
-    return wrap;
+    f.show(this.text(name));
+    this.fields.set(name, f);
+    return f.row;
+  }
+
+  private stopTypingTimer(): void {
+    if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
+    this.typingTimer = undefined;
   }
 
   private commit(): void {
-    if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
-    this.typingTimer = undefined;
+    this.stopTypingTimer();
     this.commitUrl(["p", "q"]);
-  }
-
-  private onInput(name: "p" | "q"): void {
-    const f = this.fields.get(name);
-    if (!f) return;
-    if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
-    this.typingTimer = undefined;
-    try {
-      const value = parseQuat(f.input.value);
-      f.input.removeAttribute("aria-invalid");
-      f.error.textContent = "";
-      this.invalid.delete(name);
-      this.setValues({ [name]: value }, { [name]: f.input.value }, { draft: true });
-      this.typingTimer = setTimeout(() => {
-        this.commit();
-      }, TYPING_PAUSE);
-    } catch (e) {
-      // The last good p and q (and their results) stay, marked as such.
-      f.input.setAttribute("aria-invalid", "true");
-      f.error.replaceChildren(
-        `${name}: ${e instanceof Error ? e.message : "not a quaternion"}`,
-        ...markedExcerpt(f.input.value, errorSpan(e)),
-      );
-      this.invalid.add(name);
-      this.showStale();
-    }
   }
 
   /** p and q in exact form when both have one, recomputed only when their text changes. */
@@ -196,7 +179,7 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
       if (isOp(this.select.value)) this.setValues({ op: this.select.value });
     });
     opLabel.append(this.select);
-    form.append(this.field("p"), this.field("q"), opLabel);
+    form.append(this.typedField("p"), this.typedField("q"), opLabel);
 
     this.tex.className = "qc-tex";
     this.texInner.className = "qc-tex-formula";
@@ -247,14 +230,9 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
 
   protected update(): void {
     if (this.resetting) {
-      if (this.typingTimer !== undefined) clearTimeout(this.typingTimer);
-      this.typingTimer = undefined;
+      this.stopTypingTimer();
       this.invalid.clear();
-      for (const [name, f] of this.fields) {
-        f.input.value = this.text(name);
-        f.input.removeAttribute("aria-invalid");
-        f.error.textContent = "";
-      }
+      for (const [name, f] of this.fields) f.reset(this.text(name));
     }
     this.showStale();
     if (this.select.value !== this.op) this.select.value = this.op;
@@ -306,19 +284,19 @@ function markedExcerpt(text: string, span: { start: number; end: number } | unde
   if (!span || text.trim() === "") return [];
   const from = Math.max(0, span.start - EXCERPT_CONTEXT);
   const to = Math.min(text.length, span.end + EXCERPT_CONTEXT);
-  const excerpt = document.createElement("span");
-  excerpt.className = "qc-error-at";
-  const mark = document.createElement("mark");
   // An empty span is the end of the input, where something is missing: a gap marks it.
-  mark.textContent = span.end > span.start ? text.slice(span.start, span.end) : "\u2002";
-  excerpt.append(
-    from > 0 ? "…" : "",
-    text.slice(from, span.start),
-    mark,
-    text.slice(span.end, to),
-    to < text.length ? "…" : "",
-  );
-  return [excerpt];
+  const mark = el("mark", { text: span.end > span.start ? text.slice(span.start, span.end) : "\u2002" });
+  return [
+    el(
+      "span",
+      { className: "qc-error-at" },
+      from > 0 ? "…" : "",
+      text.slice(from, span.start),
+      mark,
+      text.slice(span.end, to),
+      to < text.length ? "…" : "",
+    ),
+  ];
 }
 
 /** A box that scrolls sideways is a tab stop (with a name) only when it has something to scroll to. */
