@@ -13,6 +13,8 @@ import { METHODS } from "../../math/interp-series";
 import type { BenchOptions, BenchProgress, BenchResult, FromWorker, ToWorker } from "./bench-run";
 import { benchSteps, benchVerdict, showNs } from "./bench-run";
 import { METHOD_LABELS } from "./palette";
+import { button, el } from "../kit/dom";
+import { showDegrees, showNumber } from "../kit/format";
 
 /** A slice of main-thread work before the page gets a turn: a step or two. */
 const SLICE_MS = 6;
@@ -64,61 +66,50 @@ export class BenchPanel {
   constructor(options: BenchPanelOptions = {}) {
     this.options = options;
     const id = `ssa-bench-${++panels}`;
-    const el = document.createElement("section");
-    el.className = "ssa-panel ssa-bench";
-    el.setAttribute("aria-labelledby", `${id}-h`);
-    el.dataset.state = "idle";
-    this.element = el;
-    const h = document.createElement(`h${options.headingLevel ?? 3}`);
-    h.id = `${id}-h`;
-    h.textContent = "Measure it yourself";
-    const intro = document.createElement("p");
-    intro.textContent =
-      "The slide says fast slerp is “near to lerp speed, close to slerp precision”. " +
-      "This runs the course's own batch kernels over a million random pairs (the same seeded pairs each time), " +
-      "three times, in your browser, and measures each one's worst angle error against slerp on those pairs.";
+    const h = el(`h${options.headingLevel ?? 3}`, { id: `${id}-h`, text: "Measure it yourself" });
+    const intro = el("p", {
+      text:
+        "The slide says fast slerp is “near to lerp speed, close to slerp precision”. " +
+        "This runs the course's own batch kernels over a million random pairs (the same seeded pairs each time), " +
+        "three times, in your browser, and measures each one's worst angle error against slerp on those pairs.",
+    });
 
-    const controls = document.createElement("div");
-    controls.className = "ssa-bench-controls";
-    this.runButton = document.createElement("button");
-    this.runButton.type = "button";
-    this.runButton.textContent = "Measure it yourself";
-    this.runButton.addEventListener("click", () => {
+    this.runButton = button("Measure it yourself", "", () => {
       void this.run();
     });
-    this.cancelButton = document.createElement("button");
-    this.cancelButton.type = "button";
-    this.cancelButton.textContent = "Cancel";
-    this.cancelButton.disabled = true;
-    this.cancelButton.addEventListener("click", () => {
+    this.cancelButton = button("Cancel", "", () => {
       this.cancel();
     });
-    this.bar = document.createElement("progress");
-    this.bar.className = "ssa-bench-progress";
+    this.cancelButton.disabled = true;
+    this.bar = el("progress", {
+      className: "ssa-bench-progress",
+      id: `${id}-p`,
+      attrs: { "aria-label": "Benchmark progress" },
+    });
     this.bar.max = 1;
     this.bar.value = 0;
-    this.bar.id = `${id}-p`;
-    this.bar.setAttribute("aria-label", "Benchmark progress");
-    controls.append(this.runButton, this.cancelButton, this.bar);
+    const controls = el(
+      "div",
+      { className: "ssa-bench-controls" },
+      this.runButton,
+      this.cancelButton,
+      this.bar,
+    );
 
-    this.status = document.createElement("p");
-    this.status.className = "ssa-bench-status";
-    this.status.setAttribute("role", "status");
+    this.status = el("p", { className: "ssa-bench-status", attrs: { role: "status" } });
 
-    const wrap = document.createElement("div");
-    wrap.className = "ssa-table-wrap";
-    const table = document.createElement("table");
-    table.className = "ssa-bench-table";
-    const caption = document.createElement("caption");
-    caption.className = "visually-hidden";
-    caption.textContent =
-      "Time per interpolation in nanoseconds, speed as a multiple of slerp's, and worst angle error against slerp, of each method";
-    table.append(caption);
+    const table = el(
+      "table",
+      { className: "ssa-bench-table" },
+      el("caption", {
+        className: "visually-hidden",
+        text: "Time per interpolation in nanoseconds, speed as a multiple of slerp's, and worst angle error against slerp, of each method",
+      }),
+    );
     const head = table.createTHead().insertRow();
     for (const words of ["method", "time, ns", "speed vs slerp", "worst error"]) {
-      const th = document.createElement("th");
+      const th = el("th", { text: words });
       th.scope = "col";
-      th.textContent = words;
       head.append(th);
     }
     const body = table.createTBody();
@@ -126,18 +117,24 @@ export class BenchPanel {
     for (const m of METHODS) {
       const tr = body.insertRow();
       tr.dataset.method = m;
-      const th = document.createElement("th");
+      const th = el("th", { text: METHOD_LABELS[m] });
       th.scope = "row";
-      th.textContent = METHOD_LABELS[m];
       tr.append(th);
       for (let i = 0; i < 3; i++) tr.insertCell().textContent = "–";
       rows[m] = tr;
     }
     this.rows = rows;
-    wrap.append(table);
-    this.verdict = document.createElement("p");
-    this.verdict.className = "ssa-bench-verdict";
-    el.append(h, intro, controls, this.status, wrap, this.verdict);
+    this.verdict = el("p", { className: "ssa-bench-verdict" });
+    this.element = el(
+      "section",
+      { className: "ssa-panel ssa-bench", attrs: { "aria-labelledby": `${id}-h`, "data-state": "idle" } },
+      h,
+      intro,
+      controls,
+      this.status,
+      el("div", { className: "ssa-table-wrap" }, table),
+      this.verdict,
+    );
   }
 
   private setState(s: State): void {
@@ -259,11 +256,11 @@ export class BenchPanel {
     for (const m of METHODS) {
       const cells = this.rows[m].cells;
       cells[1]!.textContent = showNs(r.ns[m]);
-      cells[2]!.textContent = m === "slerp" ? "1.00×" : `${r.speedVsSlerp[m].toFixed(2)}×`;
+      cells[2]!.textContent = m === "slerp" ? "1.00×" : `${showNumber(r.speedVsSlerp[m], 2)}×`;
       cells[3]!.textContent =
         m === "slerp"
           ? "0° (the reference)"
-          : `${r.maxErrorDeg[m].toFixed(4)}°${m === "lerp" ? " (as nlerp)" : ""}`;
+          : `${showDegrees(r.maxErrorDeg[m])}${m === "lerp" ? " (as nlerp)" : ""}`;
       this.rows[m].dataset.ns = String(r.ns[m]);
       this.rows[m].dataset.error = String(r.maxErrorDeg[m]);
     }
@@ -273,7 +270,7 @@ export class BenchPanel {
     const count = r.pairs.toLocaleString("en");
     this.say(
       `Done: ${count} pairs, best of ${r.repeats} runs, ${where === "worker" ? "in a worker" : "on the main thread in slices"}. ` +
-        `Fast slerp ${r.speedVsSlerp.fast.toFixed(2)} times as fast as slerp.`,
+        `Fast slerp ${showNumber(r.speedVsSlerp.fast, 2)} times as fast as slerp.`,
     );
     this.settle(r);
   }

@@ -21,7 +21,7 @@ import type { TArray } from "../../math/interpolate";
 import { fastSlerpFlat, lerpFlat, nlerpFlat, slerpFlat } from "../../math/interpolate";
 import { angleBetween, normalize, quat } from "../../math/quat";
 import { mulberry32 } from "../../math/random";
-import { DEG_PER_RAD } from "../kit/format";
+import { DEG_PER_RAD, showDegrees, showNumber } from "../kit/format";
 
 type Kernel = (out: Float64Array, p: Float64Array, q: Float64Array, t: TArray) => Float64Array;
 
@@ -230,16 +230,16 @@ export type FromWorker =
 
 /** ns with 2 decimals below 10, 1 above. */
 export function showNs(ns: number): string {
-  return ns < 10 ? ns.toFixed(2) : ns.toFixed(1);
+  return showNumber(ns, ns < 10 ? 2 : 1);
 }
 
 /** The slide's claim, "near to lerp speed, close to slerp precision", against the figures. */
 export function benchVerdict(r: BenchResult): string {
   const ofLerp = r.ns.fast / r.ns.lerp;
   return (
-    `Fast slerp took ${showNs(r.ns.fast)} ns per interpolation: ${r.speedVsSlerp.fast.toFixed(2)} times as fast as slerp ` +
-    `(${showNs(r.ns.slerp)} ns) and ${ofLerp.toFixed(2)} times lerp's time (${showNs(r.ns.lerp)} ns). ` +
-    `Its worst error against slerp over the same pairs, ${r.maxErrorDeg.fast.toFixed(4)}°, is ` +
-    `${(r.maxErrorDeg.nlerp / r.maxErrorDeg.fast).toFixed(1)} times smaller than nlerp's ${r.maxErrorDeg.nlerp.toFixed(4)}°.`
+    `Fast slerp took ${showNs(r.ns.fast)} ns per interpolation: ${showNumber(r.speedVsSlerp.fast, 2)} times as fast as slerp ` +
+    `(${showNs(r.ns.slerp)} ns) and ${showNumber(ofLerp, 2)} times lerp's time (${showNs(r.ns.lerp)} ns). ` +
+    `Its worst error against slerp over the same pairs, ${showDegrees(r.maxErrorDeg.fast)}, is ` +
+    `${showNumber(r.maxErrorDeg.nlerp / r.maxErrorDeg.fast, 1)} times smaller than nlerp's ${showDegrees(r.maxErrorDeg.nlerp)}.`
   );
 }

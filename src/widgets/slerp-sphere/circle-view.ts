@@ -10,8 +10,8 @@ import { METHODS } from "../../math/interp-series";
 import type { CircleFigure, Point2 } from "./circle";
 import type { MarkerShape } from "./palette";
 import { METHOD_COLOURS, METHOD_DASH, METHOD_MARKERS } from "./palette";
+import { setSvg, svg } from "../kit/dom";
 
-const SVG = "http://www.w3.org/2000/svg";
 /** The circle's radius in the figure's units (the viewBox is ±VIEW). */
 const R = 100;
 const VIEW = 150;
@@ -20,15 +20,7 @@ const LANE: Readonly<Record<Method, number>> = { lerp: 1, nlerp: 1, slerp: 1.11,
 /** The nominal line width the lerp chord's dashes are scaled by (CSS sets the width, from the theme's --line). */
 const LINE = 2.5;
 
-function el<K extends keyof SVGElementTagNameMap>(
-  name: K,
-  attrs: Record<string, string> = {},
-): SVGElementTagNameMap[K] {
-  const e = document.createElementNS(SVG, name);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  return e;
-}
-
+/** SVG coordinates to two decimals: short markup, an ASCII minus (not a shown number's). */
 const f = (n: number): string => n.toFixed(2);
 
 /** Figure coordinates of a point of the plane (y up in the plane, down in SVG). */
@@ -78,40 +70,40 @@ export class CircleView {
   private readonly usedRing: SVGCircleElement;
 
   constructor() {
-    this.svg = el("svg", {
+    this.svg = svg("svg", {
       viewBox: `${-VIEW} ${-VIEW} ${2 * VIEW} ${2 * VIEW}`,
       class: "ss-circle",
       role: "img",
     });
-    this.title = el("title");
+    this.title = svg("title");
     this.svg.append(this.title);
     this.svg.append(
-      el("line", { x1: f(-R * 1.25), y1: "0", x2: f(R * 1.25), y2: "0", class: "ss-c-axis" }),
-      el("line", { x1: "0", y1: f(-R * 1.25), x2: "0", y2: f(R * 1.25), class: "ss-c-axis" }),
-      el("circle", { cx: "0", cy: "0", r: f(R), class: "ss-c-circle" }),
-      el("circle", { cx: "0", cy: "0", r: "2.5", class: "ss-c-origin" }),
+      svg("line", { x1: f(-R * 1.25), y1: "0", x2: f(R * 1.25), y2: "0", class: "ss-c-axis" }),
+      svg("line", { x1: "0", y1: f(-R * 1.25), x2: "0", y2: f(R * 1.25), class: "ss-c-axis" }),
+      svg("circle", { cx: "0", cy: "0", r: f(R), class: "ss-c-circle" }),
+      svg("circle", { cx: "0", cy: "0", r: "2.5", class: "ss-c-origin" }),
     );
     const way = (cls: string): WayNodes => {
-      const group = el("g", { class: cls });
-      const chord = el("line", {
+      const group = svg("g", { class: cls });
+      const chord = svg("line", {
         class: "ss-c-chord",
         stroke: METHOD_COLOURS.lerp,
         "stroke-dasharray": METHOD_DASH.lerp.map((d) => f(d * LINE)).join(" "),
       });
-      const arc = el("path", { class: "ss-c-arc", fill: "none", stroke: METHOD_COLOURS.slerp });
+      const arc = svg("path", { class: "ss-c-arc", fill: "none", stroke: METHOD_COLOURS.slerp });
       group.append(arc, chord);
       this.svg.append(group);
       return { group, chord, arc };
     };
     this.other = way("ss-c-other");
-    this.rays = el("path", { class: "ss-c-rays", stroke: METHOD_COLOURS.nlerp, fill: "none" });
+    this.rays = svg("path", { class: "ss-c-rays", stroke: METHOD_COLOURS.nlerp, fill: "none" });
     this.svg.append(this.rays);
     this.taken = way("ss-c-taken");
     this.ticks = {} as Record<Method, SVGPathElement>;
     for (const m of METHODS) {
       // lerp's and nlerp's points are dots (drawn as zero-length round-capped strokes); slerp's and fast slerp's radial bars.
       const dots = m === "lerp" || m === "nlerp";
-      this.ticks[m] = el("path", {
+      this.ticks[m] = svg("path", {
         class: `ss-c-ticks ${dots ? "ss-c-dots" : "ss-c-bars"}`,
         stroke: METHOD_COLOURS[m],
         "stroke-linecap": dots ? "round" : "butt",
@@ -120,8 +112,8 @@ export class CircleView {
       this.svg.append(this.ticks[m]);
     }
     const point = (cls: string): { dot: SVGCircleElement; label: SVGTextElement } => {
-      const dot = el("circle", { r: "4.5", class: `ss-c-point ${cls}` });
-      const label = el("text", {
+      const dot = svg("circle", { r: "4.5", class: `ss-c-point ${cls}` });
+      const label = svg("text", {
         class: "ss-c-label",
         "text-anchor": "middle",
         "dominant-baseline": "central",
@@ -129,7 +121,7 @@ export class CircleView {
       this.svg.append(dot, label);
       return { dot, label };
     };
-    this.usedRing = el("circle", { r: "9", class: "ss-c-used" });
+    this.usedRing = svg("circle", { r: "9", class: "ss-c-used" });
     this.svg.append(this.usedRing);
     this.points = { p: point("ss-c-p"), q: point("ss-c-q"), minusQ: point("ss-c-mq") };
     this.points.p.label.textContent = "p";
@@ -137,7 +129,7 @@ export class CircleView {
     this.points.minusQ.label.textContent = "\u2212q";
     this.markers = {} as Record<Method, SVGPathElement>;
     for (const m of METHODS) {
-      this.markers[m] = el("path", { fill: METHOD_COLOURS[m], class: "ss-c-marker" });
+      this.markers[m] = svg("path", { fill: METHOD_COLOURS[m], class: "ss-c-marker" });
       this.svg.append(this.markers[m]);
     }
   }
@@ -182,12 +174,10 @@ export class CircleView {
     const place = (key: "p" | "q" | "minusQ", p: Point2): void => {
       const a = at(p);
       const { dot, label } = this.points[key];
-      dot.setAttribute("cx", f(a.x));
-      dot.setAttribute("cy", f(a.y));
+      setSvg(dot, { cx: f(a.x), cy: f(a.y) });
       const r = Math.hypot(a.x, a.y) || 1;
       // Labels outside the circle, beyond slerp's lane of ticks.
-      label.setAttribute("x", f((a.x / r) * R * 1.27));
-      label.setAttribute("y", f((a.y / r) * R * 1.27));
+      setSvg(label, { x: f((a.x / r) * R * 1.27), y: f((a.y / r) * R * 1.27) });
     };
     place("p", fig.p);
     place("q", fig.q);
@@ -200,28 +190,23 @@ export class CircleView {
     this.points.minusQ.label.style.display = onP === "minusQ" ? "none" : "";
     if (onP !== undefined) {
       // The longer label goes above p, inside the figure's right edge.
-      this.points.p.label.setAttribute("x", f(R * 1.02));
-      this.points.p.label.setAttribute("y", f(-R * 0.2));
+      setSvg(this.points.p.label, { x: f(R * 1.02), y: f(-R * 0.2) });
     }
     const used = at(fig.negated ? fig.minusQ : fig.q);
-    this.usedRing.setAttribute("cx", f(used.x));
-    this.usedRing.setAttribute("cy", f(used.y));
+    setSvg(this.usedRing, { cx: f(used.x), cy: f(used.y) });
   }
 
   private drawWay(nodes: WayNodes, way: CircleFigure["taken"], p: Point2): void {
     const a = at(p);
     const b = at(way.ticks.lerp[way.ticks.lerp.length - 1] ?? p);
-    nodes.chord.setAttribute("x1", f(a.x));
-    nodes.chord.setAttribute("y1", f(a.y));
-    nodes.chord.setAttribute("x2", f(b.x));
-    nodes.chord.setAttribute("y2", f(b.y));
+    setSvg(nodes.chord, { x1: f(a.x), y1: f(a.y), x2: f(b.x), y2: f(b.y) });
     nodes.arc.setAttribute("d", polyline(way.arc));
   }
 }
 
 /** A legend swatch: the method's line, with its dash, and its marker. */
 export function legendSwatch(m: Method): SVGSVGElement {
-  const svg = el("svg", {
+  const swatch = svg("svg", {
     viewBox: "0 0 36 14",
     width: "36",
     height: "14",
@@ -229,8 +214,8 @@ export function legendSwatch(m: Method): SVGSVGElement {
     class: "ss-swatch",
   });
   const dash = METHOD_DASH[m].map((d) => f(d * 2)).join(" ");
-  svg.append(
-    el("line", {
+  swatch.append(
+    svg("line", {
       x1: "1",
       y1: "7",
       x2: "35",
@@ -239,7 +224,11 @@ export function legendSwatch(m: Method): SVGSVGElement {
       "stroke-width": "3",
       ...(dash === "" ? {} : { "stroke-dasharray": dash }),
     }),
-    el("path", { d: markerPath(METHOD_MARKERS[m], 18, 7, 5), fill: METHOD_COLOURS[m], class: "ss-c-marker" }),
+    svg("path", {
+      d: markerPath(METHOD_MARKERS[m], 18, 7, 5),
+      fill: METHOD_COLOURS[m],
+      class: "ss-c-marker",
+    }),
   );
-  return svg;
+  return swatch;
 }

@@ -41,8 +41,8 @@ import {
 } from "./float32-plot";
 import { METHOD_COLOURS } from "./palette";
 import { markerPath } from "./plot-geometry";
-
-const SVG = "http://www.w3.org/2000/svg";
+import { axes, curveSwatch } from "./plots";
+import { el, svg } from "../kit/dom";
 /** A slice of the sweep gets this long before the page is given a turn: far under a 50 ms long task. */
 const SLICE_MS = 8;
 
@@ -71,21 +71,14 @@ const STYLE: Readonly<
   },
 };
 
-function svgEl<K extends keyof SVGElementTagNameMap>(
-  name: K,
-  attrs: Record<string, string>,
-  parent: Element,
-): SVGElementTagNameMap[K] {
-  const e = document.createElementNS(SVG, name);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  parent.append(e);
-  return e;
+type Attrs = Readonly<Record<string, string | number>>;
+
+function text(parent: Element, attrs: Attrs, words: string): void {
+  parent.append(svg("text", attrs, words));
 }
 
-function text(parent: Element, attrs: Record<string, string>, words: string): SVGTextElement {
-  const t = svgEl("text", attrs, parent);
-  t.textContent = words;
-  return t;
+function line(parent: Element, attrs: Attrs): void {
+  parent.append(svg("line", attrs));
 }
 
 let panels = 0;
@@ -110,61 +103,42 @@ export class Float32Panel {
 
   constructor({ headingLevel = 3, eager = false }: Float32PanelOptions = {}) {
     const id = `ssa-f32-${++panels}`;
-    this.element = document.createElement("section");
-    this.element.className = "ssa-panel ssa-f32";
-    this.element.setAttribute("aria-labelledby", `${id}-h`);
-    this.element.dataset.state = "waiting";
-    const h = document.createElement(`h${headingLevel}`);
-    h.id = `${id}-h`;
-    h.textContent = "The instability of the textbook formula";
-    const method = document.createElement("p");
-    this.status = document.createElement("p");
-    this.status.className = "ssa-f32-status";
-    this.status.setAttribute("role", "status");
-    this.status.textContent = "The float32 measurement runs when this panel comes into view.";
-    this.svg = document.createElementNS(SVG, "svg");
-    this.svg.setAttribute("viewBox", `0 0 ${F32_BOX.width} ${F32_BOX.height}`);
-    this.svg.setAttribute("class", "ssa-f32-svg");
-    this.svg.setAttribute("role", "img");
-    this.svg.setAttribute("aria-labelledby", `${id}-t`);
-    const title = svgEl("title", { id: `${id}-t` }, this.svg);
-    title.textContent =
-      "Log–log plot of the error of slerp in float32 against the angle α: the textbook formula and the guarded version; the sentences below say what it shows.";
-    this.plain = document.createElement("p");
-    this.plain.className = "ssa-f32-plain";
-    this.guard = document.createElement("p");
-    this.guard.className = "ssa-f32-guard";
-    const legend = document.createElement("ul");
-    legend.className = "ssa-legend";
-    for (const key of ["plainDeg", "guardedDeg", "alphaErrorDeg"] as const) {
-      const st = STYLE[key];
-      const li = document.createElement("li");
-      const sw = document.createElementNS(SVG, "svg");
-      sw.setAttribute("viewBox", "0 0 30 12");
-      sw.setAttribute("class", "ssa-swatch");
-      sw.setAttribute("aria-hidden", "true");
-      // Colours as style, not attributes: presentation attributes take no var().
-      svgEl(
-        "line",
-        {
-          x1: "1",
-          x2: "29",
-          y1: "6",
-          y2: "6",
-          class: "ssa-curve",
-          style: `stroke:${st.colour}`,
-          "stroke-dasharray": st.dash,
-        },
-        sw,
-      );
-      svgEl(
-        "path",
-        { d: markerPath(st.marker, 15, 6, 3.4), style: `fill:${st.colour}`, class: "ssa-marker" },
-        sw,
-      );
-      li.append(sw, st.label);
-      legend.append(li);
-    }
+    const h = el(`h${headingLevel}`, { id: `${id}-h`, text: "The instability of the textbook formula" });
+    const method = el("p");
+    this.status = el("p", {
+      className: "ssa-f32-status",
+      attrs: { role: "status" },
+      text: "The float32 measurement runs when this panel comes into view.",
+    });
+    this.svg = svg(
+      "svg",
+      {
+        viewBox: `0 0 ${F32_BOX.width} ${F32_BOX.height}`,
+        class: "ssa-f32-svg",
+        role: "img",
+        "aria-labelledby": `${id}-t`,
+      },
+      svg(
+        "title",
+        { id: `${id}-t` },
+        "Log–log plot of the error of slerp in float32 against the angle α: the textbook formula and the guarded version; the sentences below say what it shows.",
+      ),
+    );
+    this.plain = el("p", { className: "ssa-f32-plain" });
+    this.guard = el("p", { className: "ssa-f32-guard" });
+    const legend = el(
+      "ul",
+      { className: "ssa-legend" },
+      ...(["plainDeg", "guardedDeg", "alphaErrorDeg"] as const).map((key) => {
+        const st = STYLE[key];
+        // Colours as style, not attributes: presentation attributes take no var().
+        const sw = curveSwatch(
+          { style: `stroke:${st.colour}`, "stroke-dasharray": st.dash },
+          { d: markerPath(st.marker, 15, 6, 3.4), style: `fill:${st.colour}` },
+        );
+        return el("li", {}, sw, st.label);
+      }),
+    );
     const words = f32Words({
       plainWorstDeg: 0,
       firstFailureAlpha: 0,
@@ -175,7 +149,17 @@ export class Float32Panel {
       guardedFailures: 0,
     });
     method.textContent = words.method;
-    this.element.append(h, method, this.status, this.svg, legend, this.plain, this.guard);
+    this.element = el(
+      "section",
+      { className: "ssa-panel ssa-f32", attrs: { "aria-labelledby": `${id}-h`, "data-state": "waiting" } },
+      h,
+      method,
+      this.status,
+      this.svg,
+      legend,
+      this.plain,
+      this.guard,
+    );
     this.drawFrame();
     this.ready = new Promise((r) => {
       this.resolve = r;
@@ -238,136 +222,83 @@ export class Float32Panel {
   }
 
   private drawFrame(): void {
-    const g = svgEl("g", { class: "ssa-axes" }, this.svg);
+    const g = svg("g", { class: "ssa-axes" });
+    this.svg.append(g);
     for (let e = Y_MIN_EXP; e <= Y_MAX_EXP; e++) {
-      const y = String(yOfError(10 ** e));
-      svgEl(
-        "line",
-        { class: "ssa-grid", x1: String(F32_PLOT_LEFT), x2: String(F32_PLOT_RIGHT), y1: y, y2: y },
-        g,
-      );
-      text(
-        g,
-        { class: "ssa-tick", x: String(F32_PLOT_LEFT - 4), y: String(Number(y) + 3.5), "text-anchor": "end" },
-        decadeLabel(e),
-      );
+      const y = yOfError(10 ** e);
+      line(g, { class: "ssa-grid", x1: F32_PLOT_LEFT, x2: F32_PLOT_RIGHT, y1: y, y2: y });
+      text(g, { class: "ssa-tick", x: F32_PLOT_LEFT - 4, y: y + 3.5, "text-anchor": "end" }, decadeLabel(e));
     }
     for (let e = X_MIN_EXP; e <= X_MAX_EXP; e++) {
-      const x = String(xOfAlpha(10 ** e));
-      svgEl(
-        "line",
-        { class: "ssa-tickmark", x1: x, x2: x, y1: String(F32_PLOT_BOTTOM), y2: String(F32_PLOT_BOTTOM + 4) },
-        g,
-      );
-      text(
-        g,
-        { class: "ssa-tick", x, y: String(F32_PLOT_BOTTOM + 15), "text-anchor": "middle" },
-        decadeLabel(e),
-      );
+      const x = xOfAlpha(10 ** e);
+      line(g, { class: "ssa-tickmark", x1: x, x2: x, y1: F32_PLOT_BOTTOM, y2: F32_PLOT_BOTTOM + 4 });
+      text(g, { class: "ssa-tick", x, y: F32_PLOT_BOTTOM + 15, "text-anchor": "middle" }, decadeLabel(e));
     }
-    svgEl(
-      "path",
-      {
-        class: "ssa-axis",
-        d: `M${F32_PLOT_LEFT} ${F32_PLOT_TOP}V${F32_PLOT_BOTTOM}H${F32_PLOT_RIGHT}`,
-        fill: "none",
-      },
-      g,
-    );
-    text(
-      g,
-      {
-        class: "ssa-axis-title",
-        x: String((F32_PLOT_LEFT + F32_PLOT_RIGHT) / 2),
-        y: String(F32_BOX.height - 6),
-        "text-anchor": "middle",
-      },
-      "α between p and q on the sphere, radians (log scale)",
-    );
-    text(
-      g,
-      {
-        class: "ssa-axis-title",
-        transform: `translate(12 ${(F32_PLOT_TOP + F32_PLOT_BOTTOM) / 2}) rotate(-90)`,
-        "text-anchor": "middle",
-      },
-      "error, degrees of rotation",
+    g.append(
+      ...axes(
+        {
+          left: F32_PLOT_LEFT,
+          right: F32_PLOT_RIGHT,
+          top: F32_PLOT_TOP,
+          bottom: F32_PLOT_BOTTOM,
+          height: F32_BOX.height,
+        },
+        {
+          x: "α between p and q on the sphere, radians (log scale)",
+          y: "error, degrees of rotation",
+          yAt: 12,
+        },
+      ),
     );
     // The band where failures are counted, and the two α that explain them.
-    svgEl(
-      "rect",
-      {
+    g.append(
+      svg("rect", {
         class: "ssa-fail-band",
-        x: String(F32_PLOT_LEFT),
-        y: String(FAIL_BAND.top),
-        width: String(F32_PLOT_RIGHT - F32_PLOT_LEFT),
-        height: String(FAIL_BAND.bottom - FAIL_BAND.top),
-      },
-      g,
+        x: F32_PLOT_LEFT,
+        y: FAIL_BAND.top,
+        width: F32_PLOT_RIGHT - F32_PLOT_LEFT,
+        height: FAIL_BAND.bottom - FAIL_BAND.top,
+      }),
     );
     text(
       g,
-      {
-        class: "ssa-fail-text",
-        x: String(F32_PLOT_LEFT - 4),
-        y: String(FAIL_BAND.bottom - 6),
-        "text-anchor": "end",
-      },
+      { class: "ssa-fail-text", x: F32_PLOT_LEFT - 4, y: FAIL_BAND.bottom - 6, "text-anchor": "end" },
       "NaN",
     );
-    const xg = String(xOfAlpha(FLOAT32_GUARD_ALPHA));
-    svgEl(
-      "line",
-      { class: "ssa-threshold", x1: xg, x2: xg, y1: String(FAIL_BAND.top), y2: String(F32_PLOT_BOTTOM) },
-      g,
-    );
-    text(
-      g,
-      { class: "ssa-note", x: String(Number(xg) - 4), y: String(F32_PLOT_TOP + 12), "text-anchor": "end" },
-      "guard",
-    );
-    const xc = String(xOfAlpha(COS_ROUNDS_TO_ONE));
-    svgEl(
-      "line",
-      { class: "ssa-threshold", x1: xc, x2: xc, y1: String(FAIL_BAND.top), y2: String(F32_PLOT_BOTTOM) },
-      g,
-    );
-    text(
-      g,
-      { class: "ssa-note", x: String(Number(xc) - 4), y: String(F32_PLOT_TOP + 12), "text-anchor": "end" },
-      "cos α ≈ 1",
-    );
+    for (const [alpha, words] of [
+      [FLOAT32_GUARD_ALPHA, "guard"],
+      [COS_ROUNDS_TO_ONE, "cos α ≈ 1"],
+    ] as const) {
+      const x = xOfAlpha(alpha);
+      line(g, { class: "ssa-threshold", x1: x, x2: x, y1: FAIL_BAND.top, y2: F32_PLOT_BOTTOM });
+      text(g, { class: "ssa-note", x: x - 4, y: F32_PLOT_TOP + 12, "text-anchor": "end" }, words);
+    }
   }
 
   private drawData(points: readonly SweepPoint[]): void {
-    const g = svgEl("g", { class: "ssa-f32-data" }, this.svg);
+    const g = svg("g", { class: "ssa-f32-data" });
+    this.svg.append(g);
     for (const b of failBars(points)) {
-      svgEl(
-        "rect",
-        { class: "ssa-fail-bar", x: String(b.x - 2.5), y: String(b.y), width: "5", height: String(b.height) },
-        g,
-      );
+      g.append(svg("rect", { class: "ssa-fail-bar", x: b.x - 2.5, y: b.y, width: 5, height: b.height }));
     }
     for (const key of ["alphaErrorDeg", "guardedDeg", "plainDeg"] as const) {
       const st = STYLE[key];
-      const path = svgEl(
-        "path",
-        {
+      g.append(
+        svg("path", {
           class: "ssa-curve",
           d: f32Path(points, key),
           style: `stroke:${st.colour}`,
           "stroke-dasharray": st.dash,
-        },
-        g,
+          "data-series": key,
+        }),
       );
-      path.dataset.series = key;
       let d = "";
       // A marker every other point: the line says where, the shape says which.
       points.forEach((p, i) => {
         const v = p[key];
         if (i % 2 === 0 && Number.isFinite(v)) d += markerPath(st.marker, xOfAlpha(p.alpha), yOfError(v), 3);
       });
-      svgEl("path", { class: "ssa-marker", d, style: `fill:${st.colour}` }, g);
+      g.append(svg("path", { class: "ssa-marker", d, style: `fill:${st.colour}` }));
     }
   }
 }

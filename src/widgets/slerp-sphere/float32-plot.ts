@@ -5,6 +5,7 @@
  */
 import type { SweepFindings, SweepPoint } from "../../math/float32-slerp";
 import { FLOAT32_GUARD_ALPHA, FLOAT32_NLERP_BELOW } from "../../math/float32-slerp";
+import { DEG_PER_RAD, MINUS, showDegrees } from "../kit/format";
 
 export const F32_BOX = { width: 480, height: 250, left: 56, right: 14, top: 40, bottom: 42 } as const;
 export const F32_PLOT_LEFT = F32_BOX.left;
@@ -108,7 +109,7 @@ export function showSci(v: number, digits = 3): string {
     m /= 10;
     exp += 1;
   }
-  const mant = m.toFixed(digits - 1).replace("-", "\u2212");
+  const mant = m.toFixed(digits - 1).replace("-", MINUS);
   if (exp === 0) return mant;
   return `${mant} × 10${superscript(exp)}`;
 }
@@ -142,7 +143,7 @@ export function f32Words(f: SweepFindings): F32Words {
         `for ${Math.round(f.failureShareBelow * 100)}% of the pairs.`;
   const guard =
     `Guarded: where 1 − cos α < 2⁻¹⁴ = ${showSci(FLOAT32_NLERP_BELOW)} (α < ${showSci(FLOAT32_GUARD_ALPHA)} rad, ` +
-    `a ${(2 * FLOAT32_GUARD_ALPHA * (180 / Math.PI)).toFixed(2)}° turn) it uses nlerp, whose own error there, ` +
+    `a ${showDegrees(2 * FLOAT32_GUARD_ALPHA * DEG_PER_RAD, 2)} turn) it uses nlerp, whose own error there, ` +
     `α³/(18√3) = ${showSci(FLOAT32_GUARD_ALPHA ** 3 / (18 * Math.sqrt(3)), 2)} rad, is already below float32's ` +
     `2⁻²⁴ ≈ 6 × 10⁻⁸, while 1 − cos α has only 10 of its 24 bits left. ` +
     (f.guardedFailures === 0

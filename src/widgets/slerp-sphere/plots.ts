@@ -18,6 +18,7 @@ import type { Quat } from "../../math/quat";
 import type { Method } from "../../math/interp-series";
 import { METHOD_COLOURS, METHOD_DASH, METHOD_LABELS, METHOD_MARKERS } from "./palette";
 import type { Scale, Summaries } from "./plot-geometry";
+import { el, setSvg, svg } from "../kit/dom";
 import { showNumber } from "../kit/format";
 import {
   BOX,
@@ -41,31 +42,56 @@ import {
   yOf,
 } from "./plot-geometry";
 
-const SVG = "http://www.w3.org/2000/svg";
 /** The nominal line width the dash patterns are scaled by (CSS may thicken the line). */
 const LINE = 2;
 const MARK = 4.5;
 
-function svgEl<K extends keyof SVGElementTagNameMap>(
-  name: K,
-  attrs: Record<string, string> = {},
-  parent?: Element,
-): SVGElementTagNameMap[K] {
-  const e = document.createElementNS(SVG, name);
-  for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
-  parent?.append(e);
-  return e;
+type Attrs = Readonly<Record<string, string | number>>;
+
+/**
+ * A legend's sample of a curve in a 30 × 12 box: its line, painted and dashed by `line`, and
+ * its marker (`marker` gives the path and its paint). The float32 panel's legend uses it too.
+ */
+export function curveSwatch(line: Attrs, marker: Attrs, box: Attrs = {}): SVGSVGElement {
+  return svg(
+    "svg",
+    { viewBox: "0 0 30 12", class: "ssa-swatch", "aria-hidden": "true", ...box },
+    svg("line", { class: "ssa-curve", x1: 1, x2: 29, y1: 6, y2: 6, ...line }),
+    svg("path", { class: "ssa-marker", ...marker }),
+  );
 }
 
-function htmlEl<K extends keyof HTMLElementTagNameMap>(
-  name: K,
-  className: string,
-  parent?: Element,
-): HTMLElementTagNameMap[K] {
-  const e = document.createElement(name);
-  e.className = className;
-  parent?.append(e);
-  return e;
+/**
+ * A plot's two axes, as one path, with their titles: under the x axis, and up the y axis at
+ * `yAt`. The float32 panel's plot has them too.
+ */
+export function axes(
+  f: {
+    readonly left: number;
+    readonly right: number;
+    readonly top: number;
+    readonly bottom: number;
+    readonly height: number;
+  },
+  titles: { readonly x: string; readonly y: string; readonly yAt: number },
+): SVGElement[] {
+  return [
+    svg("path", { class: "ssa-axis", d: `M${f.left} ${f.top}V${f.bottom}H${f.right}`, fill: "none" }),
+    svg(
+      "text",
+      { class: "ssa-axis-title", x: (f.left + f.right) / 2, y: f.height - 6, "text-anchor": "middle" },
+      titles.x,
+    ),
+    svg(
+      "text",
+      {
+        class: "ssa-axis-title",
+        transform: `translate(${titles.yAt} ${(f.top + f.bottom) / 2}) rotate(-90)`,
+        "text-anchor": "middle",
+      },
+      titles.y,
+    ),
+  ];
 }
 
 const dash = (m: Method): string => METHOD_DASH[m].map((d) => String(d * LINE)).join(" ");
@@ -94,83 +120,66 @@ class Plot {
     private readonly yTitle: string,
     private readonly scaleOf: (s: Series) => Scale,
   ) {
-    this.figure = htmlEl("figure", "ssa-plot");
-    this.figure.dataset.plot = name;
-    this.svg = svgEl("svg", {
-      viewBox: `0 0 ${BOX.width} ${BOX.height}`,
-      class: "ssa-plot-svg",
-      "aria-hidden": "true",
-      focusable: "false",
-    });
-    const caption = htmlEl("figcaption", "ssa-plot-caption", this.figure);
-    this.figure.append(this.svg);
-    htmlEl("span", "ssa-plot-title", caption).textContent = title;
-    this.summary = htmlEl("p", "ssa-plot-summary visually-hidden", caption);
-    this.axes = svgEl("g", { class: "ssa-axes" }, this.svg);
-    this.extras = svgEl("g", {}, this.svg);
-    this.cursor = svgEl(
-      "line",
-      { class: "ssa-cursor", y1: String(PLOT_TOP), y2: String(PLOT_BOTTOM) },
+    this.summary = el("p", { className: "ssa-plot-summary visually-hidden" });
+    this.axes = svg("g", { class: "ssa-axes" });
+    this.extras = svg("g");
+    this.cursor = svg("line", { class: "ssa-cursor", y1: PLOT_TOP, y2: PLOT_BOTTOM });
+    this.svg = svg(
+      "svg",
+      {
+        viewBox: `0 0 ${BOX.width} ${BOX.height}`,
+        class: "ssa-plot-svg",
+        "aria-hidden": "true",
+        focusable: "false",
+      },
+      this.axes,
+      this.extras,
+      this.cursor,
+    );
+    this.figure = el(
+      "figure",
+      { className: "ssa-plot", attrs: { "data-plot": name } },
+      el(
+        "figcaption",
+        { className: "ssa-plot-caption" },
+        el("span", { className: "ssa-plot-title", text: title }),
+        this.summary,
+      ),
       this.svg,
     );
   }
 
   addCurve(method: Method, values: (s: Series) => ArrayLike<number>): void {
-    const path = svgEl(
-      "path",
-      { class: "ssa-curve", stroke: METHOD_COLOURS[method], "stroke-dasharray": dash(method), fill: "none" },
-      this.svg,
-    );
-    path.dataset.method = method;
-    this.curves.push({ method, path, marker: svgEl("path", {}, undefined), values });
+    const path = svg("path", {
+      class: "ssa-curve",
+      stroke: METHOD_COLOURS[method],
+      "stroke-dasharray": dash(method),
+      fill: "none",
+      "data-method": method,
+    });
+    this.svg.append(path);
+    this.curves.push({ method, path, marker: svg("path"), values });
   }
 
   /** Markers go on top of every curve, so they are added once all curves are. */
   finishCurves(): void {
     for (const c of this.curves) {
-      const m = c.marker;
-      m.setAttribute("class", "ssa-marker");
-      m.setAttribute("fill", METHOD_COLOURS[c.method]);
-      m.dataset.method = c.method;
-      this.svg.append(m);
+      setSvg(c.marker, { class: "ssa-marker", fill: METHOD_COLOURS[c.method], "data-method": c.method });
+      this.svg.append(c.marker);
     }
   }
 
   /** The legend, in HTML under the plot: it takes the page's type size and never hides a curve. */
   legend(entries: readonly { method: Method; label: string }[]): void {
-    const list = htmlEl("ul", "ssa-legend");
-    for (const e of entries) {
-      const li = htmlEl("li", "", list);
-      const sw = svgEl(
-        "svg",
-        { viewBox: "0 0 30 12", class: "ssa-swatch", "aria-hidden": "true", focusable: "false" },
-        li,
+    const swatch = (m: Method): SVGSVGElement =>
+      curveSwatch(
+        { stroke: METHOD_COLOURS[m], "stroke-dasharray": dash(m) },
+        { d: markerPath(METHOD_MARKERS[m], 15, 6, 3.6), fill: METHOD_COLOURS[m] },
+        { focusable: "false" },
       );
-      svgEl(
-        "line",
-        {
-          class: "ssa-curve",
-          x1: "1",
-          x2: "29",
-          y1: "6",
-          y2: "6",
-          stroke: METHOD_COLOURS[e.method],
-          "stroke-dasharray": dash(e.method),
-        },
-        sw,
-      );
-      svgEl(
-        "path",
-        {
-          d: markerPath(METHOD_MARKERS[e.method], 15, 6, 3.6),
-          fill: METHOD_COLOURS[e.method],
-          class: "ssa-marker",
-        },
-        sw,
-      );
-      li.append(e.label);
-    }
-    this.svg.after(list);
+    this.svg.after(
+      el("ul", { className: "ssa-legend" }, ...entries.map((e) => el("li", {}, swatch(e.method), e.label))),
+    );
   }
 
   draw(series: Series): void {
@@ -179,66 +188,35 @@ class Plot {
     const s = this.scale;
     const step = s.ticks.length > 1 ? s.ticks[1]! - s.ticks[0]! : 1;
     for (const v of s.ticks) {
-      const y = String(yOf(v, s));
-      svgEl(
-        "line",
-        { class: "ssa-grid", x1: String(PLOT_LEFT), x2: String(PLOT_RIGHT), y1: y, y2: y },
-        this.axes,
+      const y = yOf(v, s);
+      this.axes.append(
+        svg("line", { class: "ssa-grid", x1: PLOT_LEFT, x2: PLOT_RIGHT, y1: y, y2: y }),
+        svg(
+          "text",
+          { class: "ssa-tick", x: PLOT_LEFT - 4, y: y + 3.5, "text-anchor": "end" },
+          tickLabel(v, step),
+        ),
       );
-      const label = svgEl(
-        "text",
-        { class: "ssa-tick", x: String(PLOT_LEFT - 4), y: String(Number(y) + 3.5), "text-anchor": "end" },
-        this.axes,
-      );
-      label.textContent = tickLabel(v, step);
     }
     for (const t of T_TICKS) {
-      const x = String(xOfT(t));
-      svgEl(
-        "line",
-        { class: "ssa-tickmark", x1: x, x2: x, y1: String(PLOT_BOTTOM), y2: String(PLOT_BOTTOM + 4) },
-        this.axes,
+      const x = xOfT(t);
+      this.axes.append(
+        svg("line", { class: "ssa-tickmark", x1: x, x2: x, y1: PLOT_BOTTOM, y2: PLOT_BOTTOM + 4 }),
+        svg("text", { class: "ssa-tick", x, y: PLOT_BOTTOM + 14, "text-anchor": "middle" }, showNumber(t, 2)),
       );
-      const label = svgEl(
-        "text",
-        { class: "ssa-tick", x, y: String(PLOT_BOTTOM + 14), "text-anchor": "middle" },
-        this.axes,
-      );
-      label.textContent = showNumber(t, 2);
     }
-    svgEl(
-      "path",
-      { class: "ssa-axis", d: `M${PLOT_LEFT} ${PLOT_TOP}V${PLOT_BOTTOM}H${PLOT_RIGHT}`, fill: "none" },
-      this.axes,
+    this.axes.append(
+      ...axes(
+        { left: PLOT_LEFT, right: PLOT_RIGHT, top: PLOT_TOP, bottom: PLOT_BOTTOM, height: BOX.height },
+        { x: "t", y: this.yTitle, yAt: 11 },
+      ),
     );
-    const xt = svgEl(
-      "text",
-      {
-        class: "ssa-axis-title",
-        x: String((PLOT_LEFT + PLOT_RIGHT) / 2),
-        y: String(BOX.height - 6),
-        "text-anchor": "middle",
-      },
-      this.axes,
-    );
-    xt.textContent = "t";
-    const yt = svgEl(
-      "text",
-      {
-        class: "ssa-axis-title",
-        transform: `translate(11 ${(PLOT_TOP + PLOT_BOTTOM) / 2}) rotate(-90)`,
-        "text-anchor": "middle",
-      },
-      this.axes,
-    );
-    yt.textContent = this.yTitle;
     for (const c of this.curves) c.path.setAttribute("d", seriesPath(series.t, c.values(series), s));
   }
 
   setT(series: Series, t: number): void {
     const x = xOfT(t);
-    this.cursor.setAttribute("x1", String(x));
-    this.cursor.setAttribute("x2", String(x));
+    setSvg(this.cursor, { x1: x, x2: x });
     for (const c of this.curves) {
       const v = sampleAt(c.values(series), t);
       if (Number.isFinite(v))
@@ -294,7 +272,7 @@ export class SeriesPlots {
   constructor({ n = 64, hemisphere = true }: SeriesPlotsOptions = {}) {
     this.n = n;
     this.hemisphere = hemisphere;
-    this.element = htmlEl("div", "ssa-plots");
+    this.element = el("div", { className: "ssa-plots" });
     this.speed = new Plot("speed", "How fast each turns", "degrees per unit t", speedScale);
     this.speed.addCurve("nlerp", (s) => speedDeg(s, "nlerp"));
     this.speed.addCurve("fast", (s) => speedDeg(s, "fast"));
@@ -307,16 +285,9 @@ export class SeriesPlots {
     ]);
 
     this.norm = new Plot("norm", "Length of lerp's point", "|lerp(t)|", normScale);
-    this.unitLine = svgEl(
-      "line",
-      { class: "ssa-unit", x1: String(PLOT_LEFT), x2: String(PLOT_RIGHT) },
-      this.norm.extras,
-    );
-    this.normText = svgEl(
-      "text",
-      { class: "ssa-note", x: String(xOfT(0.5)), "text-anchor": "middle" },
-      this.norm.extras,
-    );
+    this.unitLine = svg("line", { class: "ssa-unit", x1: PLOT_LEFT, x2: PLOT_RIGHT });
+    this.normText = svg("text", { class: "ssa-note", x: xOfT(0.5), "text-anchor": "middle" });
+    this.norm.extras.append(this.unitLine, this.normText);
     this.norm.addCurve("lerp", (s) => s.norm);
     this.norm.finishCurves();
     this.norm.legend([{ method: "lerp", label: `${METHOD_LABELS.lerp}: √(1 − 2t(1 − t)(1 − cos α))` }]);
@@ -329,16 +300,13 @@ export class SeriesPlots {
       { method: "nlerp", label: METHOD_LABELS.nlerp },
       { method: "fast", label: METHOD_LABELS.fast },
     ]);
-    const maxList = htmlEl("ul", "ssa-maxima");
+    const maxList = el("ul", { className: "ssa-maxima" });
     this.error.figure.append(maxList);
     const mk = (m: ApproxMethod): [HTMLLIElement, SVGPathElement] => {
-      const ring = svgEl(
-        "path",
-        { class: "ssa-max-ring", stroke: METHOD_COLOURS[m], fill: "none" },
-        this.error.extras,
-      );
-      const li = htmlEl("li", "", maxList);
-      li.dataset.max = m;
+      const ring = svg("path", { class: "ssa-max-ring", stroke: METHOD_COLOURS[m], fill: "none" });
+      const li = el("li", { attrs: { "data-max": m } });
+      this.error.extras.append(ring);
+      maxList.append(li);
       return [li, ring];
     };
     const [tn, rn] = mk("nlerp");
@@ -384,11 +352,10 @@ export class SeriesPlots {
     this.current = series;
     for (const plot of [this.speed, this.norm, this.error]) plot.draw(series);
     const ns = this.norm.scale;
-    const y1 = String(yOf(1, ns));
-    this.unitLine.setAttribute("y1", y1);
-    this.unitLine.setAttribute("y2", y1);
+    const y1 = yOf(1, ns);
+    setSvg(this.unitLine, { y1, y2: y1 });
     // Inside the U, under the line of 1: the one place the curve never is.
-    this.normText.setAttribute("y", String(yOf(1, ns) + 16));
+    setSvg(this.normText, { y: y1 + 16 });
     this.normText.textContent = `min ${showNumber(series.normMin.value)} = cos(α/2)`;
     for (const m of ["nlerp", "fast"] as const) {
       const e = series.maxErrorDeg[m];

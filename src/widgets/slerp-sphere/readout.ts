@@ -13,7 +13,8 @@ import { METHOD_LABELS } from "./palette";
 import type { Rotation } from "./paths";
 import { tipOf } from "./paths";
 import { TIP_VECTOR } from "./layout";
-import { MINUS, RAD_PER_DEG, showNumber, showQuat, showVec } from "../kit/format";
+import { parseQuat } from "../../math/parse";
+import { RAD_PER_DEG, showNumber, showQuat, showRounded, showVec } from "../kit/format";
 
 export interface SlerpState {
   /** Unit p and q: what the methods are given. */
@@ -80,10 +81,9 @@ export function stateOf(p: Quat, q: Quat, t: number, shortest: boolean, rotation
   };
 }
 
-/** An angle in degrees, to a tenth: the turns here are read, not computed with. */
-export function showDegrees(rad: number): string {
-  const t = (rad / RAD_PER_DEG).toFixed(1).replace(/\.0$/u, "");
-  return `${Number(t) === 0 ? "0" : t.replace("-", MINUS)}°`;
+/** An angle given in radians, in degrees to a tenth ("45°", "12.5°"): the turns here are read, not computed with. */
+export function turnDegrees(rad: number): string {
+  return `${showRounded(rad / RAD_PER_DEG, 1).text}°`;
 }
 
 export type ReadoutName =
@@ -109,11 +109,11 @@ export function readoutLines(s: SlerpState): ReadoutLine[] {
     { name: "q", text: `q = ${showQuat(s.q)}` },
     {
       name: "dot",
-      text: `p·q = ${showNumber(s.dot)}: q is ${showDegrees(sphereAngleOf(s.dot))} from p on the sphere of quaternions`,
+      text: `p·q = ${showNumber(s.dot)}: q is ${turnDegrees(sphereAngleOf(s.dot))} from p on the sphere of quaternions`,
     },
     {
       name: "used",
-      text: `q used = ${s.negated ? "−q" : "q"} = ${showQuat(s.used)}: a turn of ${showDegrees(2 * s.alpha)}`,
+      text: `q used = ${s.negated ? "−q" : "q"} = ${showQuat(s.used)}: a turn of ${turnDegrees(2 * s.alpha)}`,
     },
     { name: "lerp", text: `lerp(t) = ${showQuat(s.values.lerp)}` },
     { name: "lerp-norm", text: `|lerp(t)| = ${showNumber(s.lerpNorm)}${shrink}` },
@@ -138,8 +138,8 @@ const SAME = 1e-9;
  */
 export function choiceSentence(s: SlerpState): string {
   const d = showNumber(s.dot);
-  const turn = showDegrees(2 * s.alpha);
-  const otherTurn = showDegrees(2 * s.otherAlpha);
+  const turn = turnDegrees(2 * s.alpha);
+  const otherTurn = turnDegrees(2 * s.otherAlpha);
   const slides =
     " The slides take −p instead of p: the path from −p to q is this one negated point by point, the same rotations seen from the other end.";
   if (Math.abs(s.dot) >= 1 - SAME) {
@@ -178,7 +178,7 @@ export function describeState(s: SlerpState): string {
   const slerpTip = s.tips.slerp;
   const way = s.negated ? "to −q, the short way" : s.dot < 0 ? "to q, the long way" : "to q";
   return (
-    `t = ${showNumber(s.t, 2)}, from p ${way}, a turn of ${showDegrees(2 * s.alpha)}. ` +
+    `t = ${showNumber(s.t, 2)}, from p ${way}, a turn of ${turnDegrees(2 * s.alpha)}. ` +
     `slerp(t) = ${showQuat(s.values.slerp)}, |lerp(t)| = ${showNumber(s.lerpNorm)}` +
     (slerpTip ? `; slerp turns the nose to ${showVec(slerpTip)}.` : ".")
   );
@@ -195,4 +195,33 @@ export function quatText(q: Quat): string {
       return Object.is(r, -0) ? "0" : String(r);
     })
     .join(",");
+}
+
+/**
+ * A typed p or q as read, not yet normalized. Throws an Error whose message says in words
+ * why the text is no rotation (the field shows it, and that the value is kept).
+ */
+export function readQuatInput(text: string): Quat {
+  let raw: Quat;
+  try {
+    raw = parseQuat(text);
+  } catch (e) {
+    throw new Error(`Not a quaternion: ${e instanceof Error ? e.message : "give four numbers w, x, y, z"}.`, {
+      cause: e,
+    });
+  }
+  if (!(norm(raw) > 0))
+    throw new Error("The zero quaternion is no rotation: give four numbers, not all zero.");
+  return raw;
+}
+
+/** What the quaternion circle shows, for its SVG title (a screen reader's description). */
+export function circleDescription(s: SlerpState): string {
+  const to = s.negated ? "−q" : "q";
+  return (
+    `The great circle through p and q. lerp's chord runs straight from p to ${to}, inside the circle; ` +
+    `nlerp's points are lerp's pushed out to the circle, closer together near the ends; ` +
+    `slerp's ticks are evenly spaced round the arc, fast slerp's nearly so. ` +
+    `The faint chord and arc go the other way, to ${s.negated ? "q" : "−q"}.`
+  );
 }

@@ -17,8 +17,11 @@ import {
   Matrix4,
   Mesh,
   MeshBasicMaterial,
+  type OrthographicCamera,
+  type Scene,
   SphereGeometry,
   Vector3,
+  type WebGLRenderer,
 } from "three";
 import type { Method } from "../../math/interp-series";
 import { METHODS } from "../../math/interp-series";
@@ -27,8 +30,9 @@ import type { Vec3 } from "../../math/vec3";
 import { mergeGeometries } from "three/examples/jsm/utils/BufferGeometryUtils.js";
 import { buildAeroplane } from "../../scene/aeroplane";
 import { toThree } from "../../scene/convert";
+import { RAD_PER_DEG } from "../kit/format";
 import type { ViewMode } from "./layout";
-import { LANE, PLANE_SCALE, TIP_VECTOR } from "./layout";
+import { LANE, PLANE_SCALE, TIP_VECTOR, cells, halfHeight } from "./layout";
 import { METHOD_COLOUR_HEX } from "./palette";
 import type { TickFrame } from "./paths";
 import { PATH_STEPS, TICK_EVERY, sampleTips, tickFrames, tipOf } from "./paths";
@@ -148,8 +152,8 @@ function globe(): BufferGeometry {
     circle((a) => [Math.cos(a) * Math.cos(lon), Math.sin(a), Math.cos(a) * Math.sin(lon)]);
   }
   for (const lat of [-60, -30, 0, 30, 60]) {
-    const y = Math.sin((lat * Math.PI) / 180);
-    const r = Math.cos((lat * Math.PI) / 180);
+    const y = Math.sin(lat * RAD_PER_DEG);
+    const r = Math.cos(lat * RAD_PER_DEG);
     circle((a) => [r * Math.cos(a), y, r * Math.sin(a)]);
   }
   const g = new BufferGeometry();
@@ -285,4 +289,43 @@ export function orientTicks(scene: SlerpScene, towardViewer: Vec3, overlay: bool
 /** Shows only the methods of one viewport. */
 export function showOnly(scene: SlerpScene, methods: readonly Method[]): void {
   for (const m of METHODS) scene.methods[m].group.visible = methods.includes(m);
+}
+
+/**
+ * One frame of the four views (or the one overlaid): each cell is a viewport of the same
+ * scene showing only its methods' groups, seen through `camera` (orthographic, set here).
+ */
+export function drawCells(
+  renderer: WebGLRenderer,
+  scene: Scene,
+  objects: SlerpScene,
+  camera: OrthographicCamera,
+  mode: ViewMode,
+  width: number,
+  height: number,
+): void {
+  const half = halfHeight(mode);
+  // One pass over the matrices for all four views: showing or hiding a group moves nothing.
+  scene.updateMatrixWorld();
+  scene.matrixWorldAutoUpdate = false;
+  renderer.setScissorTest(true);
+  for (const cell of cells(mode, width, height)) {
+    if (cell.width <= 0 || cell.height <= 0) continue;
+    showOnly(objects, cell.methods);
+    // three.js counts viewport rows from the bottom, the layout from the top.
+    const y = height - cell.y - cell.height;
+    renderer.setViewport(cell.x, y, cell.width, cell.height);
+    renderer.setScissor(cell.x, y, cell.width, cell.height);
+    const aspect = cell.width / cell.height;
+    camera.left = -half * aspect;
+    camera.right = half * aspect;
+    camera.top = half;
+    camera.bottom = -half;
+    camera.position.set(0, 0, 10);
+    camera.updateProjectionMatrix();
+    renderer.render(scene, camera);
+  }
+  scene.matrixWorldAutoUpdate = true;
+  renderer.setScissorTest(false);
+  renderer.setViewport(0, 0, width, height);
 }

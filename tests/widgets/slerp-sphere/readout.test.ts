@@ -8,18 +8,21 @@ import { METHODS, interpolateBy } from "../../../src/math/interp-series";
 import { parseQuat } from "../../../src/math/parse";
 import * as Q from "../../../src/math/quat";
 import * as V from "../../../src/math/vec3";
+import { RAD_PER_DEG as DEG } from "../../../src/widgets/kit/format";
 import {
   choiceSentence,
+  circleDescription,
   quatText,
+  readQuatInput,
   readoutLines,
   rotationSentence,
   stateOf,
+  turnDegrees,
 } from "../../../src/widgets/slerp-sphere/readout";
 import { CHAIN, ROUNDING, expectClose, tUnit, unitQuat } from "../../math/support";
 
 const QUARTER = Q.quat(Math.SQRT1_2, Math.SQRT1_2, 0, 0);
 const LONG = Q.quat(-Math.SQRT1_2, Math.SQRT1_2, 0, 0);
-const DEG = Math.PI / 180;
 
 function line(s: ReturnType<typeof stateOf>, name: string): string {
   return readoutLines(s).find((l) => l.name === name)?.text ?? "";
@@ -137,5 +140,38 @@ describe("the text", () => {
       }),
       { numRuns: 1000 },
     );
+  });
+});
+
+describe("typed p and q", () => {
+  it("reads four numbers as typed, not yet normalized, √2/2 and all", () => {
+    expect(readQuatInput("0, 0, 2, 0")).toEqual(Q.quat(0, 0, 2, 0));
+    expectClose(readQuatInput("(√2/2, √2/2, 0, 0)"), QUARTER, ROUNDING);
+  });
+
+  it("refuses what is no quaternion, and the zero quaternion, saying why in words", () => {
+    expect(() => readQuatInput("1, 2, oops")).toThrow(/^Not a quaternion: .+\.$/u);
+    expect(() => readQuatInput("0,0,0,0")).toThrow(
+      "The zero quaternion is no rotation: give four numbers, not all zero.",
+    );
+  });
+});
+
+describe("degrees and the circle's description", () => {
+  it("writes a turn in degrees to a tenth, trailing .0 dropped, a true minus, never −0", () => {
+    expect(turnDegrees(Math.PI / 2)).toBe("90°");
+    expect(turnDegrees(12.5 * DEG)).toBe("12.5°");
+    expect(turnDegrees(-45 * DEG)).toBe("−45°");
+    expect(turnDegrees(-0.04 * DEG)).toBe("0°");
+    expect(turnDegrees(179.96 * DEG)).toBe("180°");
+  });
+
+  it("says which end lerp's chord runs to: q, or −q when the short way took it", () => {
+    const kept = circleDescription(stateOf(Q.IDENTITY, QUARTER, 0.5, true, "inverse"));
+    expect(kept).toMatch(/from p to q, inside the circle/u);
+    expect(kept).toMatch(/the other way, to −q\.$/u);
+    const taken = circleDescription(stateOf(Q.IDENTITY, LONG, 0.5, true, "inverse"));
+    expect(taken).toMatch(/from p to −q, inside the circle/u);
+    expect(taken).toMatch(/the other way, to q\.$/u);
   });
 });
