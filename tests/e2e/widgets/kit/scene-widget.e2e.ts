@@ -120,6 +120,35 @@ async function shown(page: Page, p: Placed): Promise<void> {
   );
 }
 
+/**
+ * How many colours (up to 16) the canvas itself shows: the labels and badges a widget lays
+ * over its picture are hidden for the shot, and its edge is left out (the stage's rounded,
+ * anti-aliased border shows there), so that a scene with nothing drawn, its clear colour
+ * alone, cannot pass for one.
+ */
+async function canvasColours(canvas: Locator): Promise<number> {
+  const hide = (c: Element, hidden: boolean): void => {
+    for (const e of c.parentElement?.children ?? [])
+      if (e !== c && e instanceof HTMLElement) e.style.visibility = hidden ? "hidden" : "";
+  };
+  await canvas.scrollIntoViewIfNeeded();
+  const box = await canvas.boundingBox();
+  if (!box || box.width < 16 || box.height < 16) return 0;
+  const inset = 6;
+  await canvas.evaluate(hide, true);
+  try {
+    const clip = {
+      x: box.x + inset,
+      y: box.y + inset,
+      width: box.width - 2 * inset,
+      height: box.height - 2 * inset,
+    };
+    return distinctColours(decodePng(await canvas.page().screenshot({ clip })), 16);
+  } finally {
+    await canvas.evaluate(hide, false);
+  }
+}
+
 interface Reference {
   /** What the widget shows on the lesson's clean URL. */
   readonly start: string;
@@ -180,10 +209,8 @@ describe.each(PLACED.map((p) => [`<${p.name}> (#${p.id} on ${p.path})`, p] as co
     expect(await canvases.count(), "canvases").toBeGreaterThan(0);
     for (let i = 0; i < (await canvases.count()); i++) {
       await expect
-        .poll(async () => distinctColours(decodePng(await canvases.nth(i).screenshot())), {
-          message: `colours in canvas ${i + 1}`,
-        })
-        .toBeGreaterThan(1);
+        .poll(() => canvasColours(canvases.nth(i)), { message: `colours drawn in canvas ${i + 1}` })
+        .toBeGreaterThan(2);
     }
     expect(await w.locator(".scene-notice:visible").count(), "3D notices shown").toBe(0);
     expect(await snapshot(page(), p.id), "after Reset, the lesson's state").toBe((await reference(p)).start);
@@ -321,23 +348,47 @@ describe.each(PLACED.map((p) => [`<${p.name}> (#${p.id} on ${p.path})`, p] as co
     expect(await canvases.count(), "canvases shown").toBeGreaterThan(0);
     for (let i = 0; i < (await canvases.count()); i++)
       await expect
-        .poll(async () => distinctColours(decodePng(await canvases.nth(i).screenshot())), {
+        .poll(() => canvasColours(canvases.nth(i)), {
           message: `colours in canvas ${i + 1}`,
         })
-        .toBeGreaterThan(1);
+        .toBeGreaterThan(2);
     expect(open.errors()).toEqual([]);
   });
 
-  it("frees its WebGL context when it leaves the page", async () => {
+  it("frees its WebGL context when it leaves the page, and draws anew when it comes back", async () => {
+    const w = host(page(), p.id);
+    const views = await w.locator("canvas").count();
+    expect(views, "canvases before").toBeGreaterThan(0);
     const freed = await page().evaluate(async (id) => {
-      const w = document.getElementById(id);
-      const gls = [...(w?.querySelectorAll("canvas") ?? [])].map((c) => c.getContext("webgl2"));
-      if (!w || gls.length === 0 || gls.some((gl) => !gl)) return "no context to free";
-      w.remove();
+      const el = document.getElementById(id);
+      const gls = [...(el?.querySelectorAll("canvas") ?? [])].map((c) => c.getContext("webgl2"));
+      if (!el || gls.length === 0 || gls.some((gl) => !gl)) return "no context to free";
+      const parent = el.parentElement;
+      const next = el.nextSibling;
+      el.remove();
       await new Promise((r) => setTimeout(r, 100));
-      return gls.every((gl) => gl?.isContextLost()) ? "freed" : "still held";
+      const verdict = gls.every((gl) => gl?.isContextLost()) ? "freed" : "still held";
+      // Back where it was, as when a slide is shown again or a page comes back from the cache.
+      parent?.insertBefore(el, next);
+      return verdict;
     }, p.id);
     expect(freed).toBe("freed");
+    // As many views as before, each a new context that is live, with a picture in it.
+    await w.scrollIntoViewIfNeeded();
+    await expect
+      .poll(() =>
+        w.evaluate((el) =>
+          [...el.querySelectorAll("canvas")].map((c) =>
+            c.getContext("webgl2")?.isContextLost() ? "lost" : "live",
+          ),
+        ),
+      )
+      .toEqual(Array.from({ length: views }, () => "live"));
+    const canvases = w.locator("canvas");
+    for (let i = 0; i < views; i++)
+      await expect
+        .poll(() => canvasColours(canvases.nth(i)), { message: `colours drawn in the new canvas ${i + 1}` })
+        .toBeGreaterThan(2);
     expect(open.errors()).toEqual([]);
   });
 });
