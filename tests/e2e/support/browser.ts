@@ -192,9 +192,13 @@ export async function gotoSettled(page: Page, path: string, options: SettleOptio
   await nextFrames(page);
 }
 
-/** Brings each undefined custom element near the viewport once, so its module loads, and scrolls back. */
-export async function wakeWidgets(page: Page): Promise<void> {
-  const woken = await page.evaluate(async () => {
+/**
+ * Brings each undefined custom element near the viewport once (a frame each, so that the
+ * loader's IntersectionObserver sees it), then scrolls back to where the page was. Returns
+ * how many it brought.
+ */
+export function scrollPastUndefined(page: Page): Promise<number> {
+  return page.evaluate(async () => {
     const frame = (): Promise<void> =>
       new Promise((resolve) => {
         requestAnimationFrame(() => {
@@ -214,6 +218,11 @@ export async function wakeWidgets(page: Page): Promise<void> {
     if (count > 0) window.scrollTo({ left: scrollX, top: scrollY, behavior: "instant" });
     return count;
   });
+}
+
+/** Brings each undefined custom element near the viewport once, so its module loads, and scrolls back. */
+export async function wakeWidgets(page: Page): Promise<void> {
+  const woken = await scrollPastUndefined(page);
   // The page has been network-idle since load, so Playwright's load state cannot tell when
   // the modules asked for now have arrived: wait until no new resource appears for 500 ms.
   if (woken > 0)

@@ -10,7 +10,7 @@
  * READY_MS the wait gives up and the test goes on to find what is missing.
  */
 import type { Page } from "playwright-core";
-import { gotoSettled, nextFrames, site, type SettleOptions } from "./browser";
+import { gotoSettled, nextFrames, scrollPastUndefined, site, type SettleOptions } from "./browser";
 
 /** As long as the old waits allowed a widget module to arrive after being woken (5 s), and then some. */
 const READY_MS = 10_000;
@@ -22,7 +22,7 @@ export async function gotoReady(page: Page, path: string, options: SettleOptions
   if (options.wake === false) return gotoSettled(page, path, options);
   await page.goto(site(path), { waitUntil: "load" });
   await page.evaluate(() => document.fonts.ready.then(() => undefined));
-  await wakeAll(page);
+  await scrollPastUndefined(page);
   await page
     .waitForFunction(
       () => {
@@ -50,30 +50,4 @@ export async function gotoReady(page: Page, path: string, options: SettleOptions
   // A widget may have brought a stylesheet with fonts of its own (KaTeX's).
   await page.evaluate(() => document.fonts.ready.then(() => undefined));
   await nextFrames(page);
-}
-
-/**
- * Brings each undefined custom element near the viewport once (a frame each, so that the
- * loader's IntersectionObserver sees it), then scrolls back to where the page was.
- */
-async function wakeAll(page: Page): Promise<void> {
-  await page.evaluate(async () => {
-    const frame = (): Promise<void> =>
-      new Promise((resolve) => {
-        requestAnimationFrame(() => {
-          requestAnimationFrame(() => {
-            resolve();
-          });
-        });
-      });
-    const { scrollX, scrollY } = window;
-    let count = 0;
-    for (const el of document.querySelectorAll("*")) {
-      if (!el.localName.includes("-") || customElements.get(el.localName)) continue;
-      el.scrollIntoView({ block: "center", behavior: "instant" });
-      count++;
-      await frame();
-    }
-    if (count > 0) window.scrollTo({ left: scrollX, top: scrollY, behavior: "instant" });
-  });
 }
