@@ -86,7 +86,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
     },
   });
   private dragTarget: DragTarget = "view";
-  private viewTurn: Quat = START_VIEW;
+  protected override viewQuat: Quat = START_VIEW;
   private sceneDirty = true;
   private shown: SlerpState | undefined;
   /** The pair the plots were last sampled for: t alone only moves their markers. */
@@ -218,12 +218,12 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
   /** Inside a frame: the world turned by the view, and the paths refilled only when the state changed. */
   private place(): void {
     if (!this.scene) return;
-    toThree(this.viewTurn, this.scene.world.quaternion);
+    toThree(this.viewQuat, this.scene.world.quaternion);
     if (this.sceneDirty) {
       this.sceneDirty = false;
       placeScene(this.scene, this.shown ?? this.current(), this.mode, this.thickness);
     }
-    orientTicks(this.scene, rotate(conj(this.viewTurn), Z_AXIS), this.mode === "overlay");
+    orientTicks(this.scene, rotate(conj(this.viewQuat), Z_AXIS), this.mode === "overlay");
   }
 
   /** Line thickness the theme asks for: the projector's --line is 3px, the others' 1px. */
@@ -307,16 +307,18 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
   /** Turns the view, or p or q, by a camera-space turn. */
   private turnTarget(target: DragTarget, turn: Quat, startView: Quat, start: Quat, draft: boolean): void {
     if (target === "view") {
-      this.viewTurn = dragView(startView, turn);
+      this.viewQuat = dragView(startView, turn);
       this.requestRender();
       return;
     }
     // The turn as seen on the screen, in world space: view⁻¹ · turn · view, applied after the orientation.
-    const world = mul(mul(conj(this.viewTurn), turn), this.viewTurn);
+    const world = mul(mul(conj(this.viewQuat), turn), this.viewQuat);
     const next = normalize(mul(world, start));
     this.setValues({ [target]: next }, { [target]: quatText(next) }, { draft });
   }
 
+  // Not the kit's arrowKey: here the radios choose what the arrows turn (the view, p or q),
+  // and Shift makes the step larger instead of turning the view.
   private onKey(e: KeyboardEvent): void {
     if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
     e.preventDefault();
@@ -326,8 +328,8 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
     this.turnTarget(
       target,
       turn,
-      this.viewTurn,
-      target === "view" ? this.viewTurn : this.unit(target),
+      this.viewQuat,
+      target === "view" ? this.viewQuat : this.unit(target),
       false,
     );
   }
@@ -347,9 +349,9 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
       pointer: e.pointerId,
       cell,
       from: cellPoint(cell, this.mode, x, y),
-      view: this.viewTurn,
+      view: this.viewQuat,
       target,
-      start: target === "view" ? this.viewTurn : this.unit(target),
+      start: target === "view" ? this.viewQuat : this.unit(target),
     };
   }
 
@@ -378,7 +380,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
   override reset(): void {
     this.motion.pause();
     this.clearMessages();
-    this.viewTurn = START_VIEW;
+    this.viewQuat = START_VIEW;
     super.reset();
   }
 }
