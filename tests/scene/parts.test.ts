@@ -14,9 +14,15 @@ describe("scene parts", () => {
     const first = point(line, 0);
     const mid = point(line, (ARC_POINTS - 1) / 2);
     const last = point(line, ARC_POINTS - 1);
-    [2, 0, 5].forEach((c, k) => expect(first[k]).toBeCloseTo(c, 6));
-    [Math.SQRT2, Math.SQRT2, 5].forEach((c, k) => expect(mid[k]).toBeCloseTo(c, 6));
-    [0, 2, 5].forEach((c, k) => expect(last[k]).toBeCloseTo(c, 6));
+    [2, 0, 5].forEach((c, k) => {
+      expect(first[k]).toBeCloseTo(c, 6);
+    });
+    [Math.SQRT2, Math.SQRT2, 5].forEach((c, k) => {
+      expect(mid[k]).toBeCloseTo(c, 6);
+    });
+    [0, 2, 5].forEach((c, k) => {
+      expect(last[k]).toBeCloseTo(c, 6);
+    });
     // Culling reads the bounds: they must follow the new points, not the origin they began at.
     const bounds = line.geometry.boundingSphere;
     expect(bounds?.center.z).toBeCloseTo(5, 6);
