@@ -32,7 +32,6 @@ export interface StageInput<D extends StageDrag> {
  * only (a right-click keeps its menu); the pointer is captured, so a drag that leaves the
  * canvas keeps following, and the press's default (text selection, scrolling) is held back.
  */
-import "./stage.css";
 export function wireStage<D extends StageDrag>(
   element: HTMLElement,
   options: StageOptions<D>,
@@ -81,7 +80,6 @@ export function wireStage<D extends StageDrag>(
  * context, one that left frees it (a page may hold only a few). Call from disconnectedCallback;
  * connectedCallback rebuilds what was disposed.
  */
-import "./stage.css";
 export function disposeWhenGone(host: HTMLElement, dispose: () => void): void {
   setTimeout(() => {
     if (!host.isConnected) dispose();

@@ -11,7 +11,6 @@ import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { parseVec3 } from "../../math/parse";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
-import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import { field, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
@@ -42,7 +41,7 @@ interface Drag {
   readonly start: Quat;
 }
 
-class AxisAngle extends SceneWidget<"axis-angle"> {
+class AxisAngle extends SceneWidget<"axis-angle", Drag> {
   private readonly stage = el("div", { className: "aa-stage kit-stage scene-stage" });
   private readonly tex = el("div", { className: "aa-tex", attrs: { "aria-hidden": "true" } });
   // The same values in words; the typeset formula beside it is for the eye.
@@ -80,16 +79,7 @@ class AxisAngle extends SceneWidget<"axis-angle"> {
     },
   });
 
-  private readonly input = wireStage<Drag>(this.stage, {
-    label: "The axis on its sphere and the aeroplane it turns",
-    key: (e) => {
-      this.onKey(e);
-    },
-    press: (e) => this.onPointerDown(e),
-    move: (e, d) => {
-      this.onPointerMove(e, d);
-    },
-  });
+  private readonly input = this.takeInput(this.stage, "The axis on its sphere and the aeroplane it turns");
 
   constructor() {
     super("axis-angle");
@@ -202,12 +192,12 @@ class AxisAngle extends SceneWidget<"axis-angle"> {
     this.setValues({ axis: a });
   }
 
-  private onKey(e: KeyboardEvent): void {
+  protected override stageKey(e: KeyboardEvent): void {
     const key = this.arrowKey(e, 3 * KEY_STEP);
     if (key) this.setAxis(turnInView(this.viewQuat, keyTurn(key, KEY_STEP), V.normalize(this.state.axis)));
   }
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     const view = this.view;
     if (!view?.drawing) return undefined;
     const p = view.cameraPoint(e.clientX, e.clientY);
@@ -216,7 +206,7 @@ class AxisAngle extends SceneWidget<"axis-angle"> {
     return { pointer: e.pointerId, kind: nearTip ? "axis" : "view", from: p, start: this.viewQuat };
   }
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     const view = this.view;
     if (!view) return;
     const p = view.cameraPoint(e.clientX, e.clientY);

@@ -13,6 +13,7 @@ import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { parseAttr, WIDGETS } from "../../core/schema";
 import { defineWidget } from "../base";
+import type { StageInput } from "../../scene/stage";
 import type { SceneView } from "../../scene/view";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
@@ -22,7 +23,7 @@ import { LiveTex } from "../live-tex";
 import type { Frame } from "./compose";
 import { S_MAX, clampS, isFrame, nextStop, previousStop } from "./compose";
 import { AXIS_LENGTH, HALF_HEIGHT, START_VIEW } from "./layout";
-import type { Panel, QName, ViewFrame } from "./panel";
+import type { Panel, QName } from "./panel";
 import { buildPanel, label } from "./panel";
 import type { ComposeState, ReadoutLine, Side } from "./readout";
 import {
@@ -55,7 +56,15 @@ function roundS(s: number): number {
   return Math.round(clampS(s) * 100) / 100;
 }
 
-class ComposeOrder extends SceneWidget<"compose-order"> {
+interface Drag {
+  readonly pointer: number;
+  readonly side: Side;
+  readonly from: { x: number; y: number };
+  readonly start: Quat;
+}
+
+class ComposeOrder extends SceneWidget<"compose-order", Drag> {
+  private input: StageInput<Drag> | undefined;
   private readonly motion = new Motion({
     advance: (dt) => this.advance(dt),
     jump: () => this.jump(),
@@ -74,7 +83,6 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
   private liveTex: LiveTex | undefined;
 
   protected override viewQuat: Quat = START_VIEW;
-  private drag: { pointer: number; side: Side; from: { x: number; y: number }; start: Quat } | undefined;
   /** While playing smoothly: the s drawn, ahead of the state. */
   private liveS: number | undefined;
   /** A clicker step's stop, for the motion about to start; Play runs to the end. */
@@ -156,10 +164,10 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
           .join("; "),
       };
     });
-    panel.viewsBox.addEventListener("keydown", (e) => {
-      this.onKey(e);
-    });
-    for (const v of panel.views) this.listen(v);
+    this.input = this.takeInput(
+      panel.viewsBox,
+      "The two aeroplanes, q₂ q₁ on the left and q₁ q₂ on the right",
+    );
     this.body.append(...panel.nodes);
     this.keepsArrowKeys(panel.viewsBox, "Arrow keys turn both views; so does dragging either of them.");
     for (const v of panel.views) {
@@ -182,20 +190,6 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
         },
       );
     }
-  }
-
-  private listen(v: ViewFrame): void {
-    v.stage.addEventListener("pointerdown", (e) => {
-      this.onPointerDown(e, v);
-    });
-    v.stage.addEventListener("pointermove", (e) => {
-      this.onPointerMove(e);
-    });
-    const end = (e: PointerEvent): void => {
-      if (this.drag?.pointer === e.pointerId) this.drag = undefined;
-    };
-    v.stage.addEventListener("pointerup", end);
-    v.stage.addEventListener("pointercancel", end);
   }
 
   /* ---------------------------------------------------------- drawing the state */
@@ -248,7 +242,7 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
       const li = this.items.get(l.name);
       if (li && li.textContent !== l.text) li.textContent = l.text;
     }
-    this.liveTex?.update(busy || this.drag !== undefined || this.scrubbing);
+    this.liveTex?.update(busy || this.input?.drag !== undefined || this.scrubbing);
     this.requestRender();
   }
 
@@ -355,7 +349,7 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
 
   /* ---------------------------------------------------------- turning the views */
 
-  private onKey(e: KeyboardEvent): void {
+  protected override stageKey(e: KeyboardEvent): void {
     // Only the view turns here: the rotations are set in the panel.
     this.arrowKey(e, e.shiftKey ? 3 * KEY_STEP : KEY_STEP, true);
   }
@@ -364,19 +358,21 @@ class ComposeOrder extends SceneWidget<"compose-order"> {
     return this.viewAt(side === "left" ? 0 : 1);
   }
 
-  private onPointerDown(e: PointerEvent, v: ViewFrame): void {
-    const view = this.viewOf(v.side);
-    if (!view?.drawing || (e.pointerType === "mouse" && e.button !== 0)) return;
-    const p = view.cameraPoint(e.clientX, e.clientY);
-    this.drag = { pointer: e.pointerId, side: v.side, from: p, start: this.viewQuat };
-    v.stage.setPointerCapture(e.pointerId);
+  /** A press on either view turns both: the drag remembers which view's camera it is read in. */
+  protected override stagePress(e: PointerEvent): Drag | undefined {
+    const v = this.panel?.views.find((f) => e.target instanceof Node && f.stage.contains(e.target));
+    const view = v && this.viewOf(v.side);
+    if (!v || !view?.drawing) return undefined;
     this.panel?.viewsBox.focus({ preventScroll: true });
-    e.preventDefault();
+    return {
+      pointer: e.pointerId,
+      side: v.side,
+      from: view.cameraPoint(e.clientX, e.clientY),
+      start: this.viewQuat,
+    };
   }
 
-  private onPointerMove(e: PointerEvent): void {
-    const d = this.drag;
-    if (!d || d.pointer !== e.pointerId) return;
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     const view = this.viewOf(d.side);
     if (!view) return;
     const p = view.cameraPoint(e.clientX, e.clientY);

@@ -170,16 +170,10 @@ export function buildPanel(host: PanelHost): Panel {
   const views = [viewFrame("left"), viewFrame("right")] as const;
   const viewsBox = el(
     "div",
-    {
-      className: "co-views",
-      attrs: {
-        role: "application",
-        "aria-label": "The two aeroplanes, q₂ q₁ on the left and q₁ q₂ on the right",
-      },
-    },
+    // Keys and drags, its role and its name: given by the widget (SceneWidget.takeInput).
+    { className: "co-views" },
     ...views.map((v) => v.figure),
   );
-  viewsBox.tabIndex = 0;
 
   const tex = el("div", { className: "co-tex" });
   const powerNote = el("p", {

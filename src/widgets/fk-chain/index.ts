@@ -10,7 +10,6 @@ import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
-import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import type { Range } from "../kit/controls";
 import { range } from "../kit/controls";
@@ -30,7 +29,7 @@ interface Drag {
   readonly start: Quat;
 }
 
-class FkChain extends SceneWidget<"fk-chain"> {
+class FkChain extends SceneWidget<"fk-chain", Drag> {
   /** One slider a joint, j1 to j3. */
   private readonly sliders: Range[] = [];
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
@@ -44,23 +43,27 @@ class FkChain extends SceneWidget<"fk-chain"> {
 
   constructor() {
     super("fk-chain");
-    wireStage<Drag>(this.stage, {
-      label: "The chain of three links, its end effector's axes at the tip",
-      // The joints are set on the sliders: the arrows only turn the view.
-      key: (e) => this.arrowKey(e, VIEW_STEP, true),
-      press: (e) =>
-        this.view?.drawing
-          ? { pointer: e.pointerId, from: this.view.cameraPoint(e.clientX, e.clientY), start: this.viewQuat }
-          : undefined,
-      move: (e, d) => {
-        if (!this.view) return;
-        this.viewQuat = dragView(
-          d.start,
-          arcballTurn(d.from, this.view.cameraPoint(e.clientX, e.clientY), HALF_HEIGHT),
-        );
-        this.requestRender();
-      },
-    });
+    this.takeInput(this.stage, "The chain of three links, its end effector's axes at the tip");
+  }
+
+  // The joints are set on the sliders: the arrows only turn the view, and so does a drag.
+  protected override stageKey(e: KeyboardEvent): void {
+    this.arrowKey(e, VIEW_STEP, true);
+  }
+
+  protected override stagePress(e: PointerEvent): Drag | undefined {
+    return this.view?.drawing
+      ? { pointer: e.pointerId, from: this.view.cameraPoint(e.clientX, e.clientY), start: this.viewQuat }
+      : undefined;
+  }
+
+  protected override stageMove(e: PointerEvent, d: Drag): void {
+    if (!this.view) return;
+    this.viewQuat = dragView(
+      d.start,
+      arcballTurn(d.from, this.view.cameraPoint(e.clientX, e.clientY), HALF_HEIGHT),
+    );
+    this.requestRender();
   }
 
   private angles(): number[] {

@@ -13,7 +13,6 @@ import type { Quat } from "../../math/quat";
 import { rotate } from "../../math/quat";
 import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
-import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
@@ -61,7 +60,7 @@ interface Drag {
   readonly startQ: Quat;
 }
 
-class GimbalLock extends SceneWidget<"gimbal-lock"> {
+class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
   private rings: RingAssembly | undefined;
 
   protected override viewQuat: Quat = START_VIEW;
@@ -169,16 +168,7 @@ class GimbalLock extends SceneWidget<"gimbal-lock"> {
       },
     );
 
-    wireStage<Drag>(this.stage, {
-      label: "The gimbal: three rings and the aeroplane they carry",
-      key: (e) => {
-        this.onKey(e);
-      },
-      press: (e) => this.onPointerDown(e),
-      move: (e, d) => {
-        this.onPointerMove(e, d);
-      },
-    });
+    this.takeInput(this.stage, "The gimbal: three rings and the aeroplane they carry");
     this.stage.append(...Object.values(this.labels), this.badge);
     // Cached so that placing the labels inside a frame never reads layout.
     onResize(this.stage, () => {
@@ -349,20 +339,20 @@ class GimbalLock extends SceneWidget<"gimbal-lock"> {
     this.setValues(after);
   }
 
-  private onKey(e: KeyboardEvent): void {
+  protected override stageKey(e: KeyboardEvent): void {
     // In Euler mode the angles are set on the sliders: the arrows only turn the view.
     const key = this.arrowKey(e, 3 * KEY_STEP, this.mode === "euler");
     if (key) this.setQuat(turnSeenThrough(this.viewQuat, keyTurn(key, KEY_STEP), this.q));
   }
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     if (!this.view?.drawing) return undefined;
     const from = this.view.cameraPoint(e.clientX, e.clientY);
     const kind = this.mode === "quaternion" && !e.shiftKey ? "plane" : "view";
     return { pointer: e.pointerId, kind, from, startView: this.viewQuat, startQ: this.q };
   }
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     const view = this.view;
     if (!view) return;
     const turn = arcballTurn(d.from, view.cameraPoint(e.clientX, e.clientY), ARCBALL_RADIUS);

@@ -13,7 +13,6 @@ import * as V from "../../math/vec3";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
-import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import type { Field } from "../kit/controls";
 import { field } from "../kit/controls";
@@ -47,7 +46,7 @@ interface Drag {
   readonly depth: number;
 }
 
-class IkCcd extends SceneWidget<"ik-ccd"> {
+class IkCcd extends SceneWidget<"ik-ccd", Drag> {
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
   private readonly stage = el("div", { className: "kin-stage kit-stage scene-stage" });
   private readonly readout = el("ul", {
@@ -131,12 +130,7 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
     );
     const side = el("div", {}, this.readout, this.statusLine);
     this.body.append(controls, el("div", { className: "kin-layout kit-layout" }, this.stage, side));
-    wireStage<Drag>(this.stage, {
-      label: "The three-link arm and its target",
-      key: this.onKey,
-      press: this.onPointerDown,
-      move: this.onPointerMove,
-    });
+    this.takeInput(this.stage, "The three-link arm and its target");
     this.keepsArrowKeys(
       this.stage,
       "Arrow keys move the target in the plane of the screen; Shift+arrows turn the view. Drag the red target to move it, drag elsewhere to turn the view.",
@@ -220,12 +214,12 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
     super.reset();
   }
 
-  private readonly onKey = (e: KeyboardEvent): void => {
+  protected override stageKey(e: KeyboardEvent): void {
     const key = this.arrowKey(e, VIEW_STEP);
     if (key) this.setValues({ target: keyMoved(this.viewQuat, this.target, key) });
-  };
+  }
 
-  private readonly onPointerDown = (e: PointerEvent): Drag | undefined => {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     if (!this.view?.drawing) return undefined;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     const c = toCamera(this.viewQuat, this.target);
@@ -237,9 +231,9 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
       start: this.viewQuat,
       depth: c.z,
     };
-  };
+  }
 
-  private readonly onPointerMove = (e: PointerEvent, d: Drag): void => {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     if (!this.view) return;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     if (d.kind === "target") {
@@ -248,7 +242,7 @@ class IkCcd extends SceneWidget<"ik-ccd"> {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, HALF_HEIGHT));
       this.requestRender();
     }
-  };
+  }
 }
 
 defineWidget("ik-ccd", IkCcd);

@@ -10,7 +10,8 @@ import type { Quat } from "../../math/quat";
 import { IDENTITY } from "../../math/quat";
 import type { ArrowKey } from "../../scene/arcball";
 import { dragView, isArrowKey, keyTurn } from "../../scene/arcball";
-import { disposeWhenGone } from "../../scene/stage";
+import type { StageDrag, StageInput } from "../../scene/stage";
+import { disposeWhenGone, wireStage } from "../../scene/stage";
 import type { SceneViewOptions } from "../../scene/view";
 import { SceneView } from "../../scene/view";
 import { WidgetElement } from "../base";
@@ -23,7 +24,13 @@ interface Slot {
   view: SceneView | undefined;
 }
 
-export abstract class SceneWidget<N extends WidgetName> extends WidgetElement<N> {
+/**
+ * `D` is what the widget remembers while a drag on its stage lasts (see takeInput).
+ */
+export abstract class SceneWidget<
+  N extends WidgetName,
+  D extends StageDrag = StageDrag,
+> extends WidgetElement<N> {
   private readonly slots: Slot[] = [];
   /** Where the camera looks from; Shift+arrows and a drag off the handles turn it (an arcball). */
   protected viewQuat: Quat = IDENTITY;
@@ -72,6 +79,36 @@ export abstract class SceneWidget<N extends WidgetName> extends WidgetElement<N>
     this.requestRender();
     return undefined;
   }
+
+  /**
+   * Makes `stage` take the keyboard and the pointer (src/scene/stage.ts), named `label` for a
+   * screen reader. Keys go to stageKey; a press to stagePress, which begins a drag or lets the
+   * press pass; the drag's moves to stageMove, its end to stageEnd. The widget overrides them.
+   */
+  protected takeInput(stage: HTMLElement, label: string): StageInput<D> {
+    return wireStage<D>(stage, {
+      label,
+      key: (e) => {
+        this.stageKey?.(e);
+      },
+      press: (e) => this.stagePress?.(e),
+      move: (e, d) => {
+        this.stageMove?.(e, d);
+      },
+      end: (d) => {
+        this.stageEnd?.(d);
+      },
+    });
+  }
+
+  /** A key on the stage. */
+  protected stageKey?(e: KeyboardEvent): void;
+  /** A press on the stage: the drag it begins, or undefined to let it pass (nothing to grab). */
+  protected stagePress?(e: PointerEvent): D | undefined;
+  /** A move of the pointer that began `drag`. */
+  protected stageMove?(e: PointerEvent, drag: D): void;
+  /** The drag is over: released, cancelled, or the capture lost. */
+  protected stageEnd?(drag: D): void;
 
   /** Stops what moves (an animation, a timer) when the widget leaves the page. */
   protected leave(): void {

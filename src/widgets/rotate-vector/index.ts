@@ -17,7 +17,6 @@ import { parseQuat, parseVec3 } from "../../math/parse";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
-import { wireStage } from "../../scene/stage";
 import type { SceneView } from "../../scene/view";
 import { notify } from "../../core/notice";
 import { WIDGETS } from "../../core/schema";
@@ -64,7 +63,7 @@ type Drag = {
   scale: number;
 };
 
-class RotateVector extends SceneWidget<"rotate-vector"> {
+class RotateVector extends SceneWidget<"rotate-vector", Drag> {
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
   private readonly stage = el("div", { className: "kit-stage rv-stage scene-stage" });
   private readonly labels = new Labels();
@@ -76,21 +75,7 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
 
   private stepShown: Step = 0;
   protected override viewQuat: Quat = START_VIEW;
-  private readonly input = wireStage<Drag>(this.stage, {
-    label: "The vector p, its image p′ and the axis of q, in 3D",
-    key: (e) => {
-      this.onKey(e);
-    },
-    press: (e) => this.onPointerDown(e),
-    move: (e, d) => {
-      this.onPointerMove(e, d);
-    },
-    end: () => {
-      this.classList.remove("is-dragging");
-      // The last typesetting of a drag may have been held back: the readout ends exact.
-      this.liveTex?.update(false);
-    },
-  });
+  private readonly input = this.takeInput(this.stage, "The vector p, its image p′ and the axis of q, in 3D");
   private stageSize = { width: 0, height: 0 };
   /** The objects need placing again: the state or the step changed since the last frame. */
   private sceneDirty = true;
@@ -313,7 +298,13 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
     this.setValues({ p: roundVec(v) });
   }
 
-  private onKey(e: KeyboardEvent): void {
+  protected override stageEnd(): void {
+    this.classList.remove("is-dragging");
+    // The last typesetting of a drag may have been held back: the readout ends exact.
+    this.liveTex?.update(false);
+  }
+
+  protected override stageKey(e: KeyboardEvent): void {
     const key = this.arrowKey(e, 3 * KEY_STEP);
     if (!key) return;
     const p = this.s.p;
@@ -324,7 +315,7 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
     this.setP(turnInView(this.viewQuat, keyTurn(key, KEY_STEP), p));
   }
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     if (!this.view?.drawing) return undefined;
     const s = this.s;
     const k = sceneScale(s);
@@ -344,7 +335,7 @@ class RotateVector extends SceneWidget<"rotate-vector"> {
     };
   }
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     if (!this.view) return;
     const at = this.view.cameraPoint(e.clientX, e.clientY);
     if (d.kind === "p") {

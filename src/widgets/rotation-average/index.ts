@@ -9,7 +9,6 @@ import "./rotation-average.css";
 import type { Quat } from "../../math/quat";
 import { conj, mul, neg, normalize, quat } from "../../math/quat";
 import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
-import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import type { RadioGroup } from "../kit/controls";
 import { radioGroup } from "../kit/controls";
@@ -60,7 +59,7 @@ function overlay(className: string, text: string, at: Point, dy: number): HTMLSp
   return label;
 }
 
-class RotationAverage extends SceneWidget<"rotation-average"> {
+class RotationAverage extends SceneWidget<"rotation-average", Drag> {
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
   private readonly stage = el("div", { className: "ra-stage kit-stage scene-stage" });
   private readonly readout = el("ul", {
@@ -125,12 +124,7 @@ class RotationAverage extends SceneWidget<"rotation-average"> {
       this.naiveLabel,
     );
     this.body.append(controls, el("div", { className: "ra-layout" }, this.stage, this.readout));
-    wireStage<Drag>(this.stage, {
-      label: "Six aeroplanes on a ring and their two means in the middle",
-      key: this.onKey,
-      press: this.onPointerDown,
-      move: this.onPointerMove,
-    });
+    this.takeInput(this.stage, "Six aeroplanes on a ring and their two means in the middle");
     this.keepsArrowKeys(
       this.stage,
       "Arrow keys turn the chosen member by 5°; Shift+arrows turn the view. Drag a plane to turn it, drag elsewhere to turn the view.",
@@ -193,13 +187,13 @@ class RotationAverage extends SceneWidget<"rotation-average"> {
     this.setValues({ [memberName(i)]: normalize(mul(world, start)) });
   }
 
-  private readonly onKey = (e: KeyboardEvent): void => {
+  protected override stageKey(e: KeyboardEvent): void {
     const key = this.arrowKey(e, 3 * KEY_STEP);
     const q = this.members()[this.selected];
     if (key && q) this.turnMember(this.selected, q, keyTurn(key, KEY_STEP));
-  };
+  }
 
-  private readonly onPointerDown = (e: PointerEvent): Drag | undefined => {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     if (!this.view?.drawing) return undefined;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     const member = memberAt(p);
@@ -209,9 +203,9 @@ class RotationAverage extends SceneWidget<"rotation-average"> {
       return { pointer: e.pointerId, member, from: p, start, centre: MEMBER_AT[member] ?? p };
     }
     return { pointer: e.pointerId, member, from: p, start: this.viewQuat, centre: { x: 0, y: 0 } };
-  };
+  }
 
-  private readonly onPointerMove = (e: PointerEvent, d: Drag): void => {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     if (!this.view) return;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     if (d.member !== undefined) {
@@ -221,7 +215,7 @@ class RotationAverage extends SceneWidget<"rotation-average"> {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, HALF_HEIGHT));
       this.requestRender();
     }
-  };
+  }
 }
 
 defineWidget("rotation-average", RotationAverage);

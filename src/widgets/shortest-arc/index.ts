@@ -17,7 +17,6 @@ import { rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
-import { wireStage } from "../../scene/stage";
 import { frameLog } from "../../scene/frame-log";
 import { defineWidget } from "../base";
 import type { Field } from "../kit/controls";
@@ -60,7 +59,7 @@ type Drag = {
   box: DOMRect;
 };
 
-class ShortestArc extends SceneWidget<"shortest-arc"> {
+class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
   // scene-stage: the look every 3D stage shares (src/scene/stage.css).
   private readonly stage = el("div", { className: "sa-stage kit-stage-square scene-stage" });
   private fields: Readonly<Record<Which, Field>> | undefined;
@@ -78,20 +77,10 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
   private scene: ShortestArcScene | undefined;
 
   protected override viewQuat: Quat = START_VIEW;
-  private readonly input = wireStage<Drag>(this.stage, {
-    label: "The directions a and b on their sphere, the arc between them and its axis",
-    key: (e) => {
-      this.onKey(e);
-    },
-    press: (e) => this.onPointerDown(e),
-    move: (e, d) => {
-      this.onPointerMove(e, d);
-    },
-    end: () => {
-      // The last typesetting of a drag may have been skipped by the throttle.
-      this.liveTex?.update(false);
-    },
-  });
+  private readonly input = this.takeInput(
+    this.stage,
+    "The directions a and b on their sphere, the arc between them and its axis",
+  );
 
   constructor() {
     super("shortest-arc");
@@ -243,7 +232,12 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
     else this.setValues({ b: d });
   }
 
-  private onKey(e: KeyboardEvent): void {
+  protected override stageEnd(): void {
+    // The last typesetting of a drag may have been skipped by the throttle.
+    this.liveTex?.update(false);
+  }
+
+  protected override stageKey(e: KeyboardEvent): void {
     if (e.altKey || e.ctrlKey || e.metaKey) return;
     if (e.key === " ") {
       e.preventDefault();
@@ -263,7 +257,7 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
     return rotate(this.viewQuat, V.scale(V.normalize(which === "a" ? this.a : this.b), SPHERE));
   }
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     if (!this.view?.drawing) return undefined;
     const p = this.view.cameraPoint(e.clientX, e.clientY);
     let kind: Which | "view" = "view";
@@ -282,7 +276,7 @@ class ShortestArc extends SceneWidget<"shortest-arc"> {
     return { pointer: e.pointerId, kind, from: p, start: this.viewQuat, box };
   }
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     if (!this.view) return;
     const start = performance.now();
     const p = cameraPointIn(d.box, e.clientX, e.clientY);

@@ -16,7 +16,6 @@ import { Z_AXIS } from "../../math/vec3";
 import { parseQuat } from "../../math/parse";
 import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
-import { wireStage } from "../../scene/stage";
 import { defineWidget } from "../base";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
@@ -57,7 +56,7 @@ interface Drag {
   readonly start: Quat;
 }
 
-class SlerpSphere extends SceneWidget<"slerp-sphere"> {
+class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
   private scene: SlerpScene | undefined;
   private readonly camera = new OrthographicCamera(-1, 1, 1, -1, 0.1, 50);
   private panel: Panel | undefined;
@@ -152,19 +151,10 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
       },
     });
     this.panel = panel;
-    wireStage<Drag>(panel.stage, {
-      label: "The path of the aeroplane's nose for lerp, nlerp, slerp and fast slerp, on the unit sphere",
-      key: (e) => {
-        this.onKey(e);
-      },
-      press: (e) => this.onPointerDown(e),
-      move: (e, d) => {
-        this.onPointerMove(e, d);
-      },
-      end: (d) => {
-        if (d.target !== "view") this.commitUrl([d.target]);
-      },
-    });
+    this.takeInput(
+      panel.stage,
+      "The path of the aeroplane's nose for lerp, nlerp, slerp and fast slerp, on the unit sphere",
+    );
     this.body.append(...panel.nodes);
     this.keepsArrowKeys(
       panel.stage,
@@ -317,9 +307,13 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
     this.setValues({ [target]: next }, { [target]: quatText(next) }, { draft });
   }
 
+  protected override stageEnd(d: Drag): void {
+    if (d.target !== "view") this.commitUrl([d.target]);
+  }
+
   // Not the kit's arrowKey: here the radios choose what the arrows turn (the view, p or q),
   // and Shift makes the step larger instead of turning the view.
-  private onKey(e: KeyboardEvent): void {
+  protected override stageKey(e: KeyboardEvent): void {
     if (!isArrowKey(e.key) || e.altKey || e.ctrlKey || e.metaKey) return;
     e.preventDefault();
     const turn = keyTurn(e.key, e.shiftKey ? 3 * KEY_STEP : KEY_STEP);
@@ -334,7 +328,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
     );
   }
 
-  private onPointerDown(e: PointerEvent): Drag | undefined {
+  protected override stagePress(e: PointerEvent): Drag | undefined {
     const view = this.view;
     if (!view?.drawing) return undefined;
     const r = view.canvas.getBoundingClientRect();
@@ -355,7 +349,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere"> {
     };
   }
 
-  private onPointerMove(e: PointerEvent, d: Drag): void {
+  protected override stageMove(e: PointerEvent, d: Drag): void {
     const view = this.view;
     if (!view) return;
     const r = view.canvas.getBoundingClientRect();

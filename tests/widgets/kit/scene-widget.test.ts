@@ -13,8 +13,15 @@ import { SceneWidget } from "../../../src/widgets/kit/scene-widget";
 const builds: string[] = [];
 const releases: string[] = [];
 
-class TestScene extends SceneWidget<"fk-chain"> {
+interface TestDrag {
+  readonly pointer: number;
+  readonly x: number;
+}
+
+class TestScene extends SceneWidget<"fk-chain", TestDrag> {
   readonly stage = el("div", { className: "kit-stage scene-stage" });
+  readonly input = this.takeInput(this.stage, "A test stage");
+  readonly heard: string[] = [];
   leaves = 0;
   constructor() {
     super("fk-chain");
@@ -36,6 +43,19 @@ class TestScene extends SceneWidget<"fk-chain"> {
   }
   protected override leave(): void {
     this.leaves++;
+  }
+  protected override stageKey(e: KeyboardEvent): void {
+    this.heard.push(`key ${e.key}`);
+  }
+  protected override stagePress(e: PointerEvent): TestDrag | undefined {
+    // Only a press right of x = 10 grabs something.
+    return e.clientX > 10 ? { pointer: e.pointerId, x: e.clientX } : undefined;
+  }
+  protected override stageMove(e: PointerEvent, d: TestDrag): void {
+    this.heard.push(`move ${d.x}→${e.clientX}`);
+  }
+  protected override stageEnd(d: TestDrag): void {
+    this.heard.push(`end ${d.x}`);
   }
   get hasView(): boolean {
     return this.view !== undefined;
@@ -123,6 +143,38 @@ describe("SceneWidget", () => {
     });
     expect(w.press({ key: "a" })).toEqual({ key: undefined, prevented: false });
     expect(w.viewNow).toEqual(before);
+    w.remove();
+  });
+
+  it("hands its stage's keys and drags to the widget's stage methods, and names the stage", () => {
+    const w = new TestScene();
+    document.body.append(w);
+    expect([w.stage.getAttribute("role"), w.stage.getAttribute("aria-label"), w.stage.tabIndex]).toEqual([
+      "application",
+      "A test stage",
+      0,
+    ]);
+    const pointer = (type: string, clientX: number): void => {
+      w.stage.dispatchEvent(
+        new PointerEvent(type, {
+          pointerId: 7,
+          pointerType: "touch",
+          clientX,
+          bubbles: true,
+          cancelable: true,
+        }),
+      );
+    };
+    w.stage.dispatchEvent(new KeyboardEvent("keydown", { key: "ArrowUp", bubbles: true }));
+    pointer("pointerdown", 5); // nothing grabbed: the moves after it are not a drag
+    pointer("pointermove", 6);
+    pointer("pointerup", 6);
+    pointer("pointerdown", 20);
+    expect(w.input.drag).toEqual({ pointer: 7, x: 20 });
+    pointer("pointermove", 30);
+    pointer("pointerup", 30);
+    expect(w.input.drag).toBeUndefined();
+    expect(w.heard).toEqual(["key ArrowUp", "move 20→30", "end 20"]);
     w.remove();
   });
 });
