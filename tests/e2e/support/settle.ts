@@ -26,9 +26,12 @@ export async function gotoReady(page: Page, path: string, options: SettleOptions
   await page
     .waitForFunction(
       () => {
+        // A widget with no box (in a slide presentation mode hides) cannot be woken by
+        // scrolling: waiting for it would only wait out READY_MS.
         const ready = [...document.querySelectorAll("*")].every(
           (e) =>
             !e.localName.includes("-") ||
+            e.getClientRects().length === 0 ||
             (customElements.get(e.localName) && e.classList.contains("widget-ready")),
         );
         if (!ready) return false;
