@@ -5,7 +5,6 @@
  * every 3D widget must do (idle frames, lost context, freeing it, no WebGL, bad URL values)
  * is in kit/scene-widget.e2e.ts.
  */
-import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import { fromAxisAngle, rotate } from "../../../src/math/quat";
@@ -19,7 +18,7 @@ import { describeFrames, frameEntries as frameEntries_ } from "../support/frames
 import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { requirePage, withQuery } from "../support/site";
-import { takingScreenshots } from "../support/screenshots";
+import { takingScreenshots, shootPresenting, shootWidgets, themeShots } from "../support/screenshots";
 
 const LESSON = "lessons/03-rotation-quaternions.html";
 const ID = "axis-angle-z";
@@ -228,35 +227,16 @@ describe(`<axis-angle> on ${LESSON}`, () => {
   it.runIf(takingScreenshots)(
     "looks right: screenshots in light, dark, projector, phone and presentation",
     async () => {
-      mkdirSync("/tmp/axis-angle", { recursive: true });
-      const shots: { name: string; query: string; viewport: { width: number; height: number } }[] = [
-        { name: "light", query: "theme=light", viewport: { width: 1280, height: 800 } },
-        { name: "dark", query: "theme=dark", viewport: { width: 1280, height: 800 } },
-        { name: "projector", query: "theme=projector", viewport: { width: 1280, height: 800 } },
-        { name: "phone", query: "theme=light", viewport: { width: 390, height: 844 } },
+      await shootWidgets("/tmp/axis-angle", [
+        ...themeShots(LESSON, ID),
         {
           name: "turned-120-about-111",
+          lesson: LESSON,
+          id: ID,
           query: `theme=light&${ID}.axis=1,1,1&${ID}.angle=120`,
-          viewport: { width: 1280, height: 800 },
         },
-      ];
-      for (const s of shots) {
-        open = await openContext({ viewport: s.viewport });
-        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-        const w = open.page.locator(`[id="${ID}"]`);
-        await w.scrollIntoViewIfNeeded();
-        await nextFrames(open.page, 3);
-        writeFileSync(`/tmp/axis-angle/${s.name}.png`, await w.screenshot());
-        await open.close();
-        open = undefined;
-      }
-      open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#axis-angle");
-      await open.page.waitForTimeout(800);
-      writeFileSync("/tmp/axis-angle/present-section.png", await open.page.screenshot());
-      await open.page.locator(`[id="${ID}"]`).scrollIntoViewIfNeeded();
-      await nextFrames(open.page, 3);
-      writeFileSync("/tmp/axis-angle/present.png", await open.page.screenshot());
+      ]);
+      await shootPresenting("/tmp/axis-angle", "present", LESSON, "axis-angle", ID);
     },
   );
 });

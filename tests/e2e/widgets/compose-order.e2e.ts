@@ -7,7 +7,6 @@
  * together while dragging, and saves screenshots under /tmp/compose-order/. What every 3D
  * widget must do (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
  */
-import { mkdirSync, writeFileSync } from "node:fs";
 import type { Locator, Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import type { Quat } from "../../../src/math/quat";
@@ -18,7 +17,7 @@ import { nextFrames, openContext, type Watched } from "../support/browser";
 
 import { gotoReady } from "../support/settle";
 import { requirePage, sectionState, withQuery } from "../support/site";
-import { takingScreenshots } from "../support/screenshots";
+import { takingScreenshots, shootPresenting, shootWidgets, themeShots } from "../support/screenshots";
 
 const LESSON_4 = "lessons/04-rotating-vectors.html";
 const LESSON_3 = "lessons/03-rotation-quaternions.html";
@@ -435,96 +434,36 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it.runIf(takingScreenshots)(
     "looks right: screenshots in light, dark, projector, phone and presentation",
     async () => {
-      mkdirSync("/tmp/compose-order", { recursive: true });
-      const shots: {
-        name: string;
-        lesson: string;
-        id: string;
-        query: string;
-        viewport: { width: number; height: number };
-      }[] = [
-        {
-          name: "l4-light",
-          lesson: LESSON_4,
-          id: ID,
-          query: "theme=light",
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "l4-dark-mid",
-          lesson: LESSON_4,
-          id: ID,
-          query: `theme=dark&${ID}.s=1.5`,
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "l4-projector-body",
-          lesson: LESSON_4,
-          id: ID,
-          query: `theme=projector&${ID}.s=1.5&${ID}.frame=body`,
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "l4-phone",
-          lesson: LESSON_4,
-          id: ID,
-          query: `theme=light&${ID}.s=0.5`,
-          viewport: { width: 390, height: 844 },
-        },
-        {
-          name: "l3-light",
-          lesson: LESSON_3,
-          id: ID_3,
-          query: "theme=light",
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "l3-dark",
-          lesson: LESSON_3,
-          id: ID_3,
-          query: "theme=dark",
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "l3-projector",
-          lesson: LESSON_3,
-          id: ID_3,
-          query: "theme=projector",
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "l3-phone",
-          lesson: LESSON_3,
-          id: ID_3,
-          query: "theme=dark",
-          viewport: { width: 390, height: 844 },
-        },
-      ];
-      for (const s of shots) {
-        open = await openContext({ viewport: s.viewport });
-        await gotoReady(open.page, withQuery(requirePage(s.lesson), s.query));
-        await loaded(open.page, s.id);
-        await nextFrames(open.page, 3);
-        await open.page.waitForTimeout(300);
-        writeFileSync(`/tmp/compose-order/${s.name}.png`, await widget(open.page, s.id).screenshot());
-        await open.close();
-        open = undefined;
-      }
-      for (const [name, lesson, hash] of [
-        ["l4-present", LESSON_4, "#composition"],
-        ["l3-present", LESSON_3, "#exercise-1-revisited"],
-      ] as const) {
-        open = await openContext({ viewport: { width: 1280, height: 720 } });
-        await gotoReady(open.page, withQuery(requirePage(lesson), "present") + hash);
-        await open.page.waitForTimeout(800);
-        writeFileSync(`/tmp/compose-order/${name}-section.png`, await open.page.screenshot());
-        await loaded(open.page, lesson === LESSON_4 ? ID : ID_3);
-        await nextFrames(open.page, 3);
-        await open.page.waitForTimeout(300);
-        writeFileSync(`/tmp/compose-order/${name}.png`, await open.page.screenshot());
-        await open.close();
-        open = undefined;
-      }
+      const dir = "/tmp/compose-order";
+      const prepare = (id: string) => async (page: Page) => {
+        await loaded(page, id);
+        await nextFrames(page, 3);
+      };
+      const tall = { width: 1280, height: 900 };
+      await shootWidgets(
+        dir,
+        [
+          { name: "l4-light", lesson: LESSON_4, id: ID, query: "theme=light", viewport: tall },
+          { name: "l4-dark-mid", lesson: LESSON_4, id: ID, query: `theme=dark&${ID}.s=1.5`, viewport: tall },
+          {
+            name: "l4-projector-body",
+            lesson: LESSON_4,
+            id: ID,
+            query: `theme=projector&${ID}.s=1.5&${ID}.frame=body`,
+            viewport: tall,
+          },
+          {
+            name: "l4-phone",
+            lesson: LESSON_4,
+            id: ID,
+            query: `theme=light&${ID}.s=0.5`,
+            viewport: { width: 390, height: 844 },
+          },
+          ...themeShots(LESSON_3, ID_3, "l3-").map((s) => ({ ...s, viewport: s.viewport ?? tall })),
+        ].map((s) => ({ ...s, prepare: prepare(s.id) })),
+      );
+      await shootPresenting(dir, "l4-present", LESSON_4, "composition", ID, prepare(ID));
+      await shootPresenting(dir, "l3-present", LESSON_3, "exercise-1-revisited", ID_3, prepare(ID_3));
     },
   );
 });

@@ -9,8 +9,6 @@
  * frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
  */
 import { AxeBuilder } from "@axe-core/playwright";
-import { mkdirSync, writeFileSync } from "node:fs";
-import { resolve } from "node:path";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import { toEuler } from "../../../src/math/euler";
@@ -29,7 +27,7 @@ import { nextFrames, openContext, type Watched } from "../support/browser";
 import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { requirePage, withQuery } from "../support/site";
-import { takingScreenshots } from "../support/screenshots";
+import { takingScreenshots, shootPresenting, shootWidgets, themeShots } from "../support/screenshots";
 
 const LESSON = "lessons/06-gimbal-lock.html";
 const FREE = "gimbal-free";
@@ -506,48 +504,23 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
   it.runIf(takingScreenshots)(
     "looks right: light, dark, projector, phone, presentation, and at the lock",
     async () => {
-      mkdirSync(SHOTS, { recursive: true });
-      const results = resolve("test-results", "screenshots");
-      mkdirSync(results, { recursive: true });
-      const shots: {
-        name: string;
-        id: string;
-        query: string;
-        viewport: { width: number; height: number };
-      }[] = [
-        { name: "light", id: FREE, query: "theme=light", viewport: { width: 1280, height: 800 } },
-        { name: "dark", id: FREE, query: "theme=dark", viewport: { width: 1280, height: 800 } },
-        { name: "projector", id: LOCKED, query: "theme=projector", viewport: { width: 1280, height: 800 } },
-        { name: "phone", id: FREE, query: "theme=light", viewport: { width: 390, height: 844 } },
-        {
-          name: "compare",
-          id: FREE,
-          query: `theme=light&${FREE}.compare=true&${FREE}.t=0.3`,
-          viewport: { width: 1280, height: 800 },
-        },
-        { name: "at-lock", id: LOCKED, query: "theme=light", viewport: { width: 1280, height: 800 } },
-        { name: "at-lock-dark", id: LOCKED, query: "theme=dark", viewport: { width: 1280, height: 800 } },
-      ];
-      for (const s of shots) {
-        open = await openContext({ viewport: s.viewport });
-        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-        await ready(open.page, s.id);
-        await nextFrames(open.page, 3);
-        const png = await open.page.locator(`[id="${s.id}"]`).screenshot();
-        writeFileSync(`${SHOTS}/${s.name}.png`, png);
-        if (s.name === "at-lock") {
-          expect(await open.page.locator(`[id="${s.id}"]`).getAttribute("data-locked")).toBe("true");
-          writeFileSync(resolve(results, "gimbal-lock-at-lock.png"), png);
-        }
-        await open.close();
-        open = undefined;
-      }
-      open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#lock");
-      await open.page.waitForTimeout(800);
-      await ready(open.page, LOCKED);
-      await nextFrames(open.page, 3);
-      writeFileSync(`${SHOTS}/present.png`, await open.page.screenshot());
+      const prepare = (id: string) => (page: Page) => ready(page, id);
+      await shootWidgets(
+        SHOTS,
+        [
+          ...themeShots(LESSON, FREE),
+          {
+            name: "compare",
+            lesson: LESSON,
+            id: FREE,
+            query: `theme=light&${FREE}.compare=true&${FREE}.t=0.3`,
+          },
+          { name: "at-lock", lesson: LESSON, id: LOCKED, query: "theme=light" },
+          { name: "at-lock-dark", lesson: LESSON, id: LOCKED, query: "theme=dark" },
+          { name: "locked-projector", lesson: LESSON, id: LOCKED, query: "theme=projector" },
+        ].map((s) => ({ ...s, prepare: prepare(s.id) })),
+      );
+      await shootPresenting(SHOTS, "present", LESSON, "lock", LOCKED, prepare(LOCKED));
     },
   );
 });

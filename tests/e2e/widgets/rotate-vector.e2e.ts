@@ -8,7 +8,6 @@
  * the JS time per frame while dragging, and saves screenshots under /tmp/rotate-vector/.
  * What every 3D widget must do (idle frames, freeing its context…) is in kit/scene-widget.e2e.ts.
  */
-import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import type { Quat } from "../../../src/math/quat";
@@ -24,7 +23,7 @@ import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { decodePng, distinctColours } from "../support/png";
 import { requirePage, sectionState, withQuery } from "../support/site";
-import { takingScreenshots } from "../support/screenshots";
+import { takingScreenshots, shootPresenting, shootWidgets, themeShots } from "../support/screenshots";
 
 const LESSON = "lessons/04-rotating-vectors.html";
 const UNIT = "rotate-x-about-z";
@@ -470,64 +469,37 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it.runIf(takingScreenshots)(
     "looks right: screenshots in light, dark, projector, phone and presentation",
     async () => {
-      mkdirSync("/tmp/rotate-vector", { recursive: true });
-      const shots: {
-        name: string;
-        id: string;
-        query: string;
-        viewport: { width: number; height: number };
-      }[] = [
-        { name: "light", id: UNIT, query: "theme=light", viewport: { width: 1280, height: 800 } },
-        { name: "dark", id: UNIT, query: "theme=dark", viewport: { width: 1280, height: 800 } },
-        { name: "projector", id: UNIT, query: "theme=projector", viewport: { width: 1280, height: 800 } },
-        { name: "phone", id: UNIT, query: "theme=light", viewport: { width: 390, height: 844 } },
-        {
-          name: "non-unit-light",
-          id: NON_UNIT,
-          query: "theme=light",
-          viewport: { width: 1280, height: 800 },
-        },
-        { name: "non-unit-dark", id: NON_UNIT, query: "theme=dark", viewport: { width: 1280, height: 800 } },
-        { name: "non-unit-phone", id: NON_UNIT, query: "theme=dark", viewport: { width: 390, height: 844 } },
+      const step = (id: string, name: string) => async (page: Page) => {
+        await ready(page, id);
+        await page.locator(`[id="${id}"]`).getByRole("button", { name }).click();
+      };
+      const lesson = requirePage(LESSON);
+      await shootWidgets("/tmp/rotate-vector", [
+        ...themeShots(lesson, UNIT).map((s) => ({ ...s, prepare: (page: Page) => ready(page, UNIT) })),
+        ...[
+          { name: "non-unit-light", query: "theme=light" },
+          { name: "non-unit-dark", query: "theme=dark" },
+          { name: "non-unit-phone", query: "theme=dark", viewport: { width: 390, height: 844 } },
+        ].map((s) => ({ ...s, lesson, id: NON_UNIT, prepare: step(NON_UNIT, "Step 2: (q p) q⁻¹") })),
         {
           name: "tilted-step1",
+          lesson,
           id: UNIT,
           query: `theme=light&${UNIT}.p=1,0,1`,
-          viewport: { width: 1280, height: 800 },
+          prepare: step(UNIT, "Step 1: q p"),
         },
-      ];
-      for (const s of shots) {
-        open = await openContext({ viewport: s.viewport });
-        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-        await ready(open.page, s.id);
-        const w = open.page.locator(`[id="${s.id}"]`);
-        if (s.name.endsWith("step1")) await w.getByRole("button", { name: "Step 1: q p" }).click();
-        if (s.name.startsWith("non-unit")) await w.getByRole("button", { name: "Step 2: (q p) q⁻¹" }).click();
-        await w.scrollIntoViewIfNeeded();
-        await open.page.waitForTimeout(300);
-        await nextFrames(open.page, 3);
-        writeFileSync(`/tmp/rotate-vector/${s.name}.png`, await w.screenshot());
-        await open.close();
-        open = undefined;
-      }
-      open = await openContext({ viewport: { width: 700, height: 800 } });
-      await gotoReady(open.page, `embed.html?widget=rotate-vector&rotate-vector.q=(√2,0,0,√2)&theme=light`);
-      await ready(open.page, "rotate-vector");
-      await nextFrames(open.page, 3);
-      writeFileSync("/tmp/rotate-vector/embed.png", await open.page.screenshot({ fullPage: true }));
-      await open.close();
-      open = undefined;
-      for (const section of ["pure", "conjugate-vs-inverse"]) {
-        open = await openContext({ viewport: { width: 1280, height: 720 } });
-        await gotoReady(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
-        await open.page.waitForTimeout(800);
-        const id = section === "pure" ? UNIT : NON_UNIT;
-        await ready(open.page, id);
-        await nextFrames(open.page, 3);
-        writeFileSync(`/tmp/rotate-vector/present-${section}.png`, await open.page.screenshot());
-        await open.close();
-        open = undefined;
-      }
+      ]);
+      await shootPresenting("/tmp/rotate-vector", "present-pure", lesson, "pure", UNIT, (page) =>
+        ready(page, UNIT),
+      );
+      await shootPresenting(
+        "/tmp/rotate-vector",
+        "present-conjugate-vs-inverse",
+        lesson,
+        "conjugate-vs-inverse",
+        NON_UNIT,
+        (page) => ready(page, NON_UNIT),
+      );
     },
   );
 });

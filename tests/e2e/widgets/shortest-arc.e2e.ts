@@ -6,7 +6,6 @@
  * dragging, and saves screenshots under /tmp/shortest-arc/. What every 3D widget must do
  * (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
  */
-import { mkdirSync, writeFileSync } from "node:fs";
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import type { Quat } from "../../../src/math/quat";
@@ -20,7 +19,7 @@ import { frameStats as stats } from "../support/frames";
 import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { requirePage, withQuery } from "../support/site";
-import { takingScreenshots } from "../support/screenshots";
+import { takingScreenshots, shootPresenting, shootWidgets, themeShots } from "../support/screenshots";
 
 const LESSON = "lessons/05-shortest-arc.html";
 const ID = "shortest-arc-xy";
@@ -367,53 +366,20 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
   it.runIf(takingScreenshots)(
     "looks right: screenshots in light, dark, projector, phone and presentation",
     async () => {
-      mkdirSync("/tmp/shortest-arc", { recursive: true });
-      const shots: {
-        name: string;
-        query: string;
-        id: string;
-        viewport: { width: number; height: number };
-      }[] = [
-        { name: "light", query: "theme=light", id: ID, viewport: { width: 1280, height: 800 } },
-        { name: "dark", query: "theme=dark", id: ID, viewport: { width: 1280, height: 800 } },
-        { name: "projector", query: "theme=projector", id: ID, viewport: { width: 1280, height: 800 } },
-        { name: "phone", query: "theme=light", id: ID, viewport: { width: 390, height: 844 } },
-        {
-          name: "antiparallel-plane",
-          query: `theme=light&${ANTI_ID}.b=0,0,-1&${ANTI_ID}.plane=true`,
-          id: ANTI_ID,
-          viewport: { width: 1280, height: 800 },
-        },
-        {
-          name: "dark-antiparallel",
-          query: "theme=dark",
-          id: ANTI_ID,
-          viewport: { width: 1280, height: 800 },
-        },
-      ];
-      for (const s of shots) {
-        open = await openContext({ viewport: s.viewport });
-        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-        await ready(open.page, s.id);
-        await open.page.waitForTimeout(300);
-        writeFileSync(
-          `/tmp/shortest-arc/${s.name}.png`,
-          await open.page.locator(`[id="${s.id}"]`).screenshot(),
-        );
-        await open.close();
-        open = undefined;
-      }
-      open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#melax");
-      await open.page.waitForTimeout(800);
-      writeFileSync("/tmp/shortest-arc/present-section.png", await open.page.screenshot());
-      await ready(open.page);
-      await open.page.locator(`[id="${ID}"] .sa-stage`).scrollIntoViewIfNeeded();
-      await open.page.waitForTimeout(300);
-      writeFileSync("/tmp/shortest-arc/present.png", await open.page.screenshot());
-      await open.page.locator(`[id="${ID}"] .sa-panels`).scrollIntoViewIfNeeded();
-      await nextFrames(open.page, 2);
-      writeFileSync("/tmp/shortest-arc/present-plot.png", await open.page.screenshot());
+      await shootWidgets(
+        "/tmp/shortest-arc",
+        [
+          ...themeShots(LESSON, ID),
+          {
+            name: "antiparallel-plane",
+            lesson: LESSON,
+            id: ANTI_ID,
+            query: `theme=light&${ANTI_ID}.b=0,0,-1&${ANTI_ID}.plane=true`,
+          },
+          { name: "dark-antiparallel", lesson: LESSON, id: ANTI_ID, query: "theme=dark" },
+        ].map((s) => ({ ...s, prepare: (page: Page) => ready(page, s.id) })),
+      );
+      await shootPresenting("/tmp/shortest-arc", "present", LESSON, "melax", ID, (page) => ready(page));
     },
   );
 });

@@ -7,7 +7,6 @@
  * that nothing is drawn while idle (after Play too), and saves screenshots under
  * /tmp/slerp-sphere/.
  */
-import { mkdirSync, writeFileSync } from "node:fs";
 import type { Locator, Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
 import type { Method } from "../../../src/math/interp-series";
@@ -24,7 +23,7 @@ import { numbers } from "../support/numbers";
 import { gotoReady } from "../support/settle";
 import { decodePng, type Image } from "../support/png";
 import { requirePage, withQuery } from "../support/site";
-import { takingScreenshots } from "../support/screenshots";
+import { takingScreenshots, shootPresenting, shootWidgets } from "../support/screenshots";
 
 const LESSON = "lessons/07-interpolation.html";
 const QUARTER = "slerp-quarter";
@@ -575,45 +574,28 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
   it.runIf(takingScreenshots)(
     "looks right: screenshots at t = 0.5, short way and long way, in every theme, on a phone and presenting",
     async () => {
-      mkdirSync(SHOTS, { recursive: true });
-      const shots: {
-        name: string;
-        id: string;
-        query: string;
-        viewport: { width: number; height: number };
-      }[] = [
-        { name: "short-way-light", id: SHORT, query: "theme=light", viewport: { width: 1280, height: 900 } },
-        { name: "long-way-light", id: LONG, query: "theme=light", viewport: { width: 1280, height: 900 } },
-        { name: "short-way-dark", id: SHORT, query: "theme=dark", viewport: { width: 1280, height: 900 } },
-        {
-          name: "long-way-projector",
-          id: LONG,
-          query: "theme=projector",
-          viewport: { width: 1280, height: 900 },
-        },
-        {
-          name: "quarter-overlay-conjugate",
-          id: QUARTER,
-          query: `theme=light&${QUARTER}.view=overlay&${QUARTER}.rotate=conjugate&${QUARTER}.t=0.5`,
-          viewport: { width: 1280, height: 900 },
-        },
-        { name: "short-way-phone", id: SHORT, query: "theme=light", viewport: { width: 390, height: 844 } },
-      ];
-      for (const s of shots) {
-        open = await openContext({ viewport: s.viewport });
-        await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
-        await shown(open.page, s.id);
-        writeFileSync(`${SHOTS}/${s.name}.png`, await widget(open.page, s.id).screenshot());
-        await open.close();
-        open = undefined;
-      }
-      open = await openContext({ viewport: { width: 1280, height: 720 } });
-      await gotoReady(open.page, withQuery(requirePage(LESSON), "present") + "#short-way");
-      await open.page.waitForTimeout(800);
-      writeFileSync(`${SHOTS}/present-section.png`, await open.page.screenshot());
-      await shown(open.page, LONG);
-      writeFileSync(`${SHOTS}/present.png`, await open.page.screenshot());
-      expect(open.errors()).toEqual([]);
+      const prepare = (id: string) => (page: Page) => shown(page, id);
+      await shootWidgets(
+        SHOTS,
+        [
+          { name: "short-way-light", id: SHORT, query: "theme=light" },
+          { name: "long-way-light", id: LONG, query: "theme=light" },
+          { name: "short-way-dark", id: SHORT, query: "theme=dark" },
+          { name: "long-way-projector", id: LONG, query: "theme=projector" },
+          {
+            name: "quarter-overlay-conjugate",
+            id: QUARTER,
+            query: `theme=light&${QUARTER}.view=overlay&${QUARTER}.rotate=conjugate&${QUARTER}.t=0.5`,
+          },
+          { name: "short-way-phone", id: SHORT, query: "theme=light", viewport: { width: 390, height: 844 } },
+        ].map((s) => ({
+          ...s,
+          lesson: LESSON,
+          viewport: s.viewport ?? { width: 1280, height: 900 },
+          prepare: prepare(s.id),
+        })),
+      );
+      await shootPresenting(SHOTS, "present", LESSON, "short-way", LONG, prepare(LONG));
     },
   );
 });
