@@ -221,7 +221,7 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
     expect(open.errors()).toEqual([]);
   });
 
-  // a11y.e2e.ts audits the page as it loads; the error excerpt and the open steps appear only
+  // a11y-lessons-1.e2e.ts audits the page as it loads; the error excerpt and the open steps appear only
   // once a student acts, so they are audited here, in each theme.
   it.each(["light", "dark", "projector"])(
     "has no axe violation (WCAG 2.2 AA) with an error shown and the steps open, in the %s theme",
