@@ -57,6 +57,18 @@ function listenForFlush(): void {
   });
 }
 
+/**
+ * Where a widget is in its presentation steps: `at` steps taken of `of`. The deck shows it
+ * as "at / of"; `step(1)` is taken exactly while at < of and `step(-1)` while at > 0.
+ */
+export interface StepPosition {
+  readonly at: number;
+  readonly of: number;
+}
+
+/** Dispatched (bubbling) by a widget whenever `stepPosition()` changes, so the deck need not poll. */
+export const WIDGET_STEP_EVENT = "widget-step";
+
 function messageOf(e: unknown): string {
   return e instanceof Error ? e.message : "not a valid value";
 }
@@ -76,6 +88,8 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   private announceTimer: ReturnType<typeof setTimeout> | undefined;
   private lastAnnounce = 0;
   private pendingAnnouncement = "";
+  /** The step position the page was last told of (undefined: none). */
+  private toldStep: StepPosition | undefined;
   /** Where a subclass puts its view. */
   protected readonly body: HTMLDivElement;
   protected readonly bar: HTMLDivElement;
@@ -107,6 +121,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     // Moving the element in the DOM calls this again; the state must not be read twice.
     if (this.started) return;
     this.started = true;
+    this.followUpdates();
     this.readAttributes();
     this.readUrl();
     this.buildChrome();
@@ -141,6 +156,33 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   // eslint-disable-next-line @typescript-eslint/no-unused-vars -- the signature is the contract subclasses override
   step(direction: 1 | -1): boolean {
     return false;
+  }
+
+  /** Where the widget is in its presentation steps: `at` steps taken of `of` (0 ≤ at ≤ of), or undefined when it has none now. */
+  stepPosition(): StepPosition | undefined {
+    return undefined;
+  }
+
+  /**
+   * Has every update() tell the page when the step position moved. Widgets redraw from more
+   * places than setValues (a step of their own that is not state, the start of a motion),
+   * and each of those must move the deck's counter: following update() catches them all
+   * here, instead of in each widget.
+   */
+  private followUpdates(): void {
+    const draw = this.update.bind(this);
+    this.update = (): void => {
+      draw();
+      this.tellStepPosition();
+    };
+  }
+
+  private tellStepPosition(): void {
+    const now = this.stepPosition();
+    const was = this.toldStep;
+    if (now?.at === was?.at && now?.of === was?.of) return;
+    this.toldStep = now && { at: now.at, of: now.of };
+    this.dispatchEvent(new CustomEvent(WIDGET_STEP_EVENT, { bubbles: true }));
   }
 
   private attrSpec(name: string): AttrSpec | undefined {
