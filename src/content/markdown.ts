@@ -47,6 +47,14 @@ export interface Section {
   readonly html: string;
   /** Speaker notes, HTML; empty when the section has none. */
   readonly notesHtml: string;
+  /** The section cut into slides at its `---` lines: at least one. */
+  readonly slides: readonly Slide[];
+}
+
+/** One slide of the deck: a part of a section, with the notes written inside it. */
+export interface Slide {
+  readonly html: string;
+  readonly notesHtml: string;
 }
 
 export interface WidgetUse {
@@ -181,6 +189,13 @@ function createMarkdown(): Md {
   md.renderer.rules.erratum = (tokens, i) => tokens[i]!.content;
   md.renderer.rules.notes_open = () => '<aside class="notes" hidden>\n';
   md.renderer.rules.notes_close = () => "</aside>\n";
+  // A slide-only block is hidden in the reading view by the attribute, so that a page read
+  // without the deck's CSS (a feed reader, print of the reading view) does not show it twice.
+  md.renderer.rules.view_open = (tokens, i) =>
+    tokens[i]!.info === "slide"
+      ? '<div class="slide-only" hidden>\n'
+      : `<div class="${tokens[i]!.info === "steps" ? "steps" : "reading-only"}">\n`;
+  md.renderer.rules.view_close = () => "</div>\n";
   return md;
 }
 
@@ -277,7 +292,10 @@ function widgetBlock(state: StateBlock, startLine: number, endLine: number, sile
 }
 
 // ---------------------------------------------------------------------------------------
-// :::notes … ::: and :::erratum ID :::
+// :::notes … :::, :::slide, :::reading and :::steps … ::: and :::erratum ID :::
+
+/** Blocks that say in which view their content appears (src/content/README.md, "Slides"). */
+const VIEW_BLOCKS = new Set(["slide", "reading", "steps"]);
 
 function container(state: StateBlock, startLine: number, endLine: number, silent: boolean): boolean {
   const start = state.bMarks[startLine]! + state.tShift[startLine]!;
@@ -297,8 +315,11 @@ function container(state: StateBlock, startLine: number, endLine: number, silent
   }
   if (close >= endLine)
     throw new ContentError(env.file, lineOf(state, startLine), `:::${kind} is never closed by a ::: line`);
-  if (kind === "notes") {
-    state.push("notes_open", "aside", 1).map = [startLine, close + 1];
+  if (kind === "notes" || VIEW_BLOCKS.has(kind)) {
+    const notes = kind === "notes";
+    const open = state.push(notes ? "notes_open" : "view_open", notes ? "aside" : "div", 1);
+    open.map = [startLine, close + 1];
+    open.info = kind;
     const oldParent = state.parentType;
     const oldMax = state.lineMax;
     state.parentType = "blockquote";
@@ -306,7 +327,7 @@ function container(state: StateBlock, startLine: number, endLine: number, silent
     state.md.block.tokenize(state, startLine + 1, close);
     state.parentType = oldParent;
     state.lineMax = oldMax;
-    state.push("notes_close", "aside", -1);
+    state.push(notes ? "notes_close" : "view_close", notes ? "aside" : "div", -1);
   } else if (kind === "erratum") {
     if (!/^[a-z0-9-]+$/u.test(arg))
       throw new ContentError(env.file, lineOf(state, startLine), ":::erratum needs an id");
@@ -324,7 +345,7 @@ function container(state: StateBlock, startLine: number, endLine: number, silent
     throw new ContentError(
       env.file,
       lineOf(state, startLine),
-      `unknown block :::${kind} (use :::notes or :::erratum ID)`,
+      `unknown block :::${kind} (use :::notes, :::slide, :::reading, :::steps or :::erratum ID)`,
     );
   }
   state.line = close + 1;
@@ -539,20 +560,38 @@ function splitSections(md: Md, tokens: Token[], env: Env, meta: DocMeta): Sectio
     groups.at(-1)!.tokens.push(t);
   }
   return groups.map((g) => {
-    const body: Token[] = [];
-    const notes: Token[] = [];
+    const slides: { body: Token[]; notes: Token[] }[] = [{ body: [], notes: [] }];
+    let notesDepth = 0;
     let depth = 0;
     for (const t of g.tokens) {
-      if (t.type === "notes_open") depth++;
-      if (depth > 0 && t.type !== "notes_open" && t.type !== "notes_close") notes.push(t);
-      else if (depth === 0) body.push(t);
-      if (t.type === "notes_close") depth--;
+      if (t.type === "hr") {
+        // A slide break inside a block would leave the block's halves on two slides.
+        if (depth > 0)
+          throw new ContentError(
+            env.file,
+            env.offset + (t.map?.[0] ?? 0) + 1,
+            "a slide break (---) cannot be inside a ::: block or a list",
+          );
+        slides.push({ body: [], notes: [] });
+        continue;
+      }
+      const slide = slides.at(-1)!;
+      if (t.type === "notes_open") notesDepth++;
+      if (notesDepth > 0 && t.type !== "notes_open" && t.type !== "notes_close") slide.notes.push(t);
+      else if (notesDepth === 0) slide.body.push(t);
+      if (t.type === "notes_close") notesDepth--;
+      depth += t.nesting;
     }
+    const rendered = slides.map((p) => ({
+      html: md.renderer.render(p.body, md.options, env),
+      notesHtml: p.notes.length > 0 ? md.renderer.render(p.notes, md.options, env) : "",
+    }));
     return {
       id: g.id,
       title: g.title,
-      html: md.renderer.render(body, md.options, env),
-      notesHtml: notes.length > 0 ? md.renderer.render(notes, md.options, env) : "",
+      html: rendered.map((p) => p.html).join(""),
+      notesHtml: rendered.map((p) => p.notesHtml).join(""),
+      slides: rendered,
     };
   });
 }

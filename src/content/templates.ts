@@ -175,11 +175,21 @@ export function lessonPage(
           <p class="summary">${esc(doc.meta.summary)}</p>
           ${goals(doc.meta.goals)}`
         : "";
-    const notes = s.notesHtml ? `<aside class="notes" hidden>${s.notesHtml}</aside>` : "";
-    return `<section class="lesson-section" id="${s.id}" aria-labelledby="${s.id}-h" data-title="${esc(s.title)}">
-          ${heading}
-          ${s.html}
+    const slides = s.slides.map((slide, n) => {
+      const notes = slide.notesHtml ? `<aside class="notes" hidden>${slide.notesHtml}</aside>` : "";
+      // The first slide is reached by the section's own id; a later one gets `why.2`, a
+      // link the reading view also follows, and repeats the section's title on the slide.
+      const open =
+        n === 0
+          ? `<div class="slide" data-slide="${s.id}">${heading}`
+          : `<div class="slide" data-slide="${s.id}.${n + 1}" id="${s.id}.${n + 1}"><p class="slide-title" aria-hidden="true">${esc(s.title)}</p>`;
+      return `${open}
+          ${slide.html}
           ${notes}
+          </div>`;
+    });
+    return `<section class="lesson-section" id="${s.id}" aria-labelledby="${s.id}-h" data-title="${esc(s.title)}">
+          ${slides.join("\n")}
         </section>`;
   });
   const toc = `<nav class="toc" aria-label="Sections in this lesson">

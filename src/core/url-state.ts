@@ -169,7 +169,8 @@ export function withoutPrefix(search: string, prefix: string): string {
   return stringifyQuery(splitQuery(search).filter(([key]) => !key.startsWith(prefix)));
 }
 
-const SECTION_ID = /^[A-Za-z][\w-]{0,99}$/u;
+/** A section (`why`) or a later slide of it (`why.2`). */
+const SECTION_ID = /^[A-Za-z][\w-]{0,99}(?:\.\d{1,3})?$/u;
 
 /** The section id named by a hash ("#why" → "why"), or undefined if it cannot be one. */
 export function sectionFromHash(hash: string): string | undefined {

@@ -202,3 +202,43 @@ describe("helpers", () => {
     expect(html.startsWith("the norm <span")).toBe(true);
   });
 });
+
+describe("slides", () => {
+  const slidesOf = (body: string) => renderDoc(FM + body, "x.md").sections;
+
+  it("a section is one slide; each --- line inside it starts another, and the line itself is not shown", () => {
+    const [intro, why] = slidesOf("\nIntro.\n\n## Why {#why}\n\nFirst.\n\n---\n\nSecond.\n\n---\n\nThird.\n");
+    expect(intro!.slides).toHaveLength(1);
+    // The heading stays on the section's first slide.
+    expect(why!.slides.map((s) => s.html.replace(/<[^>]+>|\s/gu, ""))).toEqual([
+      "WhyFirst.",
+      "Second.",
+      "Third.",
+    ]);
+    expect(why!.html).not.toContain("<hr");
+    expect(why!.html).toContain("Second.");
+  });
+
+  it("notes belong to the slide they are written in", () => {
+    const [, s] = slidesOf("\n## S\n\nA.\n\n:::notes\nNote A.\n:::\n\n---\n\nB.\n\n:::notes\nNote B.\n:::\n");
+    expect(s!.slides.map((p) => p.notesHtml.replace(/<[^>]+>|\s/gu, ""))).toEqual(["NoteA.", "NoteB."]);
+    expect(s!.slides[0]!.html).not.toContain("Note");
+  });
+
+  it(":::slide is hidden from the reading view, :::reading from the slide, :::steps is in both", () => {
+    const [, s] = slidesOf(
+      "\n## S\n\n:::slide\n- terse\n:::\n\n:::reading\nLong prose.\n:::\n\n:::steps\n- one\n- two\n:::\n",
+    );
+    const html = s!.html;
+    expect(html).toMatch(/<div class="slide-only" hidden>\s*<ul>\s*<li>terse/u);
+    expect(html).toMatch(/<div class="reading-only">\s*<p>Long prose\./u);
+    expect(html).toMatch(/<div class="steps">\s*<ul>\s*<li>one<\/li>\s*<li>two/u);
+  });
+
+  it("a slide break inside a block is refused with its line, and so is an unknown block", () => {
+    const e = errorOf("\n## S\n\n:::reading\nA.\n\n---\n\nB.\n:::\n");
+    expect(e.message).toMatch(/slide break/u);
+    expect(e.line).toBe(14);
+    expect(errorOf("\n## S\n\n:::slides\nA.\n:::\n").message).toMatch(/:::slide, :::reading, :::steps/u);
+  });
+});
