@@ -22,7 +22,17 @@ export interface Modifiers {
 }
 
 export type KeyAction =
-  "next" | "prev" | "enter" | "leave" | "fullscreen" | "blank" | "unblank" | "presenter" | "qr" | "none";
+  | "next"
+  | "prev"
+  | "enter"
+  | "leave"
+  | "fullscreen"
+  | "blank"
+  | "unblank"
+  | "presenter"
+  | "qr"
+  | "overview"
+  | "none";
 
 const FORWARD = new Set(["ArrowRight", " ", "Spacebar"]);
 const BACK = new Set(["ArrowLeft"]);
@@ -53,5 +63,7 @@ export function decideKey(key: string, target: TargetKind, state: KeyState, mods
   // The toolbar (and its QR code button) is hidden while presenting: the lecturer shows the
   // current slide's link to the room with a key.
   if (letter === "q") return state.blanked ? "unblank" : "qr";
+  // O, as in reveal.js: every slide of the lesson in a grid.
+  if (letter === "o") return state.blanked ? "unblank" : "overview";
   return "none";
 }

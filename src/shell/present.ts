@@ -1,23 +1,31 @@
 /**
- * Presentation mode (`html.presenting`): one section at a time, full screen when allowed.
- * The keys are decided in present-keys.ts; this module applies them to the page and keeps
- * the presenter view in step through the BroadcastChannel.
+ * Presentation mode (`html.presenting`): the lesson as a deck. One slide at a time on a stage
+ * of one authored size (DECK_WIDTH × DECK_HEIGHT), scaled uniformly to the screen as reveal.js
+ * scales its slides, so that what fits at 1280×720 fits on any projector. The keys are
+ * decided in present-keys.ts; this module applies them and keeps the presenter view in step
+ * through the BroadcastChannel.
  */
-import { WidgetElement } from "../widgets/base";
 import type { KeyAction, TargetKind } from "./present-keys";
 import { decideKey } from "./present-keys";
+import type { Slide } from "./deck";
 import {
-  indexOfSection,
-  isWhereMessage,
-  lessonSections,
-  openChannel,
-  pageSlug,
-  parseGoto,
-  showAll,
-  showOnly,
-} from "./sections";
+  deckSlides,
+  indexOfSlide,
+  resetReveals,
+  showAllSlides,
+  showSlide,
+  slideStepPosition,
+  stepSlide,
+} from "./deck";
+import { openOverview } from "./overview";
+import { isMoveMessage, isWhereMessage, openChannel, pageSlug, parseGoto } from "./sections";
 import { showQr } from "./share";
 import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "../core/url-state";
+import { DECK_QR, DECK_QR_LABEL, deckPositionText, deckStepText } from "../widgets/kit/strings";
+
+/** The slide's authored size in CSS px: 16:9, and 1280×720 is where the type sizes are judged. */
+export const DECK_WIDTH = 1280;
+export const DECK_HEIGHT = 720;
 
 const TEXT_INPUTS = new Set(["text", "search", "email", "url", "tel", "password", "number", "date", "time"]);
 
@@ -34,36 +42,70 @@ export function targetKind(target: EventTarget | null): TargetKind {
   return "other";
 }
 
+/** The uniform scale that fits the authored slide in a window, letterboxed on the long side. */
+export function deckScale(width: number, height: number): number {
+  return Math.max(0.1, Math.min(width / DECK_WIDTH, height / DECK_HEIGHT));
+}
+
 export interface Presentation {
   enter(): void;
   goto(id: string, broadcast?: boolean): void;
 }
 
 export function setupPresentation(startPresenting: boolean): Presentation | undefined {
-  const sections = lessonSections();
+  const slides = deckSlides();
   const root = document.documentElement;
-  if (sections.length === 0) return undefined;
+  if (slides.length === 0) return undefined;
   const channel = openChannel();
-  let index = indexOfSection(sections, currentSectionId());
+  let index = indexOfSlide(slides, currentSectionId());
+  const chrome = addChrome();
 
   const presenting = (): boolean => root.classList.contains("presenting");
+  const current = (): Slide | undefined => slides[index];
 
-  const show = (i: number, broadcast: boolean): void => {
-    index = Math.min(sections.length - 1, Math.max(0, i));
-    const section = sections[index];
-    if (!section) return;
+  const fit = (): void => {
+    root.style.setProperty("--deck-scale", String(deckScale(window.innerWidth, window.innerHeight)));
+  };
+
+  const steps = (): string => {
+    const slide = current();
+    const p = slide ? slideStepPosition(slide.el) : undefined;
+    return p ? `${p.at}/${p.of}` : "";
+  };
+
+  const broadcast = (): void => {
+    const slide = current();
+    if (slide) channel?.postMessage({ type: "goto", page: pageSlug(), section: slide.id, steps: steps() });
+  };
+
+  const refreshChrome = (): void => {
+    const slide = current();
+    if (!slide) return;
+    chrome.position.textContent = deckPositionText(index + 1, slides.length);
+    const p = slideStepPosition(slide.el);
+    chrome.steps.textContent = p ? deckStepText(p.at, p.of) : "";
+    chrome.steps.hidden = !p;
+  };
+
+  const show = (i: number, send: boolean, arriving: 1 | -1 = 1): void => {
+    index = Math.min(slides.length - 1, Math.max(0, i));
+    const slide = current();
+    if (!slide) return;
     if (presenting()) {
-      showOnly(sections, index);
+      resetReveals(slide.el, arriving === -1);
+      showSlide(slides, index);
       window.scrollTo(0, 0);
     }
-    replaceHash(section.id);
-    if (broadcast) channel?.postMessage({ type: "goto", page: pageSlug(), section: section.id });
+    replaceHash(slide.id);
+    refreshChrome();
+    if (send) broadcast();
   };
 
   const enter = (fromUserGesture: boolean): void => {
     if (presenting()) return;
-    index = indexOfSection(sections, currentSectionId());
-    root.classList.add("presenting");
+    index = indexOfSlide(slides, currentSectionId());
+    fit();
+    root.classList.add("presenting", "deck");
     show(index, true);
     // Browsers refuse full screen without a key press or click (so not for ?present on
     // load), and say so in the console: there the page simply fills the window.
@@ -71,40 +113,29 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
   };
 
   const leave = (): void => {
-    root.classList.remove("presenting", "blanked");
-    showAll(sections);
+    root.classList.remove("presenting", "deck", "blanked");
+    showAllSlides(slides);
     if (document.fullscreenElement) document.exitFullscreen().catch(() => undefined);
-    sections[index]?.scrollIntoView({ block: "start" });
+    const slide = current();
+    (slide && slide.el.id !== "" ? slide.el : slide?.section)?.scrollIntoView({ block: "start" });
   };
 
-  const widgetsOfCurrent = (): WidgetElement[] =>
-    [...(sections[index]?.querySelectorAll("*") ?? [])].filter(
-      (el): el is WidgetElement => el instanceof WidgetElement,
-    );
-
   const move = (direction: 1 | -1): void => {
-    // A widget with steps (an animation in stages) takes the key before the slide changes.
-    for (const w of widgetsOfCurrent()) {
-      if (w.step(direction)) {
-        // The audience must see what the step changed: a widget below the fold is brought in.
-        const box = w.getBoundingClientRect();
-        if (box.top < 0 || box.bottom > window.innerHeight) {
-          const smooth = !window.matchMedia("(prefers-reduced-motion: reduce)").matches;
-          w.scrollIntoView({
-            block: box.height > window.innerHeight ? "start" : "center",
-            behavior: smooth ? "smooth" : "instant",
-          });
-        }
-        return;
-      }
+    const slide = current();
+    // A list revealed item by item, or a widget with steps, takes the press before the slide changes.
+    if (slide && stepSlide(slide.el, direction)) {
+      refreshChrome();
+      broadcast();
+      return;
     }
-    show(index + direction, true);
+    if (index + direction < 0 || index + direction >= slides.length) return;
+    show(index + direction, true, direction);
   };
 
   const openPresenterView = (): void => {
     const query = splitQuery(location.search).filter(([k]) => k !== "present" && k !== "presenter");
     const search = stringifyQuery([...query, ["presenter", ""]]);
-    const hash = sections[index]?.id ?? "";
+    const hash = current()?.id ?? "";
     window.open(`${location.pathname}${search}#${hash}`, "rotations-presenter", "popup,width=900,height=640");
   };
 
@@ -138,6 +169,11 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
       case "qr":
         void showQr();
         break;
+      case "overview":
+        openOverview(slides, index, (i) => {
+          show(i, true);
+        });
+        break;
       case "none":
         break;
     }
@@ -158,56 +194,85 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
     act(action);
   });
 
+  // A widget moved by a click or a drag (not by the clicker) moves its steps too.
+  document.addEventListener("widget-step", () => {
+    if (!presenting()) return;
+    refreshChrome();
+    broadcast();
+  });
+
+  window.addEventListener("resize", fit);
+
   channel?.addEventListener("message", (e: MessageEvent<unknown>) => {
     if (isWhereMessage(e.data, pageSlug())) {
-      const id = sections[index]?.id;
-      if (id !== undefined) channel.postMessage({ type: "goto", page: pageSlug(), section: id });
+      broadcast();
+      return;
+    }
+    // The presenter view's Next is a press here: it takes exactly the steps PageDown takes.
+    const direction = isMoveMessage(e.data, pageSlug());
+    if (direction !== undefined) {
+      if (presenting()) move(direction);
+      else broadcast();
       return;
     }
     const msg = parseGoto(e.data);
     if (!msg || msg.page !== pageSlug()) return;
-    const i = sections.findIndex((s) => s.id === msg.section);
-    if (i >= 0 && i !== index) show(i, false);
+    const i = indexOfSlide(slides, msg.section);
+    if (i !== index) show(i, false);
   });
 
   // A link to a section (#why) followed while presenting shows that section.
   window.addEventListener("hashchange", () => {
     const id = currentSectionId();
-    const i = id === undefined ? -1 : sections.findIndex((s) => s.id === id);
-    if (i >= 0 && i !== index) show(i, true);
+    if (id === undefined) return;
+    const i = indexOfSlide(slides, id);
+    if (i !== index) show(i, true);
   });
 
-  addCornerControls();
   if (startPresenting) enter(false);
   return {
     enter: () => {
       enter(true);
     },
-    goto: (id: string, broadcast = true) => {
-      show(indexOfSection(sections, id), broadcast);
+    goto: (id: string, send = true) => {
+      show(indexOfSlide(slides, id), send);
     },
   };
 }
 
+interface Chrome {
+  readonly position: HTMLElement;
+  readonly steps: HTMLElement;
+}
+
 /**
- * A small, faint QR button in a corner of the slide (CSS shows it only while presenting):
- * for a lecturer with a mouse who does not know the Q key.
+ * The deck's corner, inside the stage so that it scales with the slide: the slide number, a
+ * slide's step counter, and a small QR button for a lecturer with a mouse who does not know
+ * the Q key (CSS shows the corner only while presenting).
  */
-function addCornerControls(): void {
-  if (document.querySelector(".present-corner")) return;
+function addChrome(): Chrome {
+  const main = document.querySelector("main") ?? document.body;
   const corner = document.createElement("div");
   corner.className = "present-corner";
+  const steps = document.createElement("p");
+  steps.className = "deck-steps";
+  steps.hidden = true;
+  // Polite: a screen reader user presenting hears where the steps are, without an interruption.
+  steps.setAttribute("aria-live", "polite");
+  const position = document.createElement("p");
+  position.className = "deck-position";
   const qr = document.createElement("button");
   qr.type = "button";
   qr.className = "present-qr";
-  qr.textContent = "QR";
-  qr.setAttribute("aria-label", "QR code of this slide");
-  qr.title = "QR code of this slide (Q)";
+  qr.textContent = DECK_QR;
+  qr.setAttribute("aria-label", DECK_QR_LABEL);
+  qr.title = `${DECK_QR_LABEL} (Q)`;
   qr.addEventListener("click", () => {
     void showQr();
   });
-  corner.append(qr);
-  document.body.append(corner);
+  corner.append(steps, position, qr);
+  main.append(corner);
+  return { position, steps };
 }
 
 export function addPresentButton(toolbar: HTMLElement, presentation: Presentation): void {

@@ -39,15 +39,34 @@ export const CHANNEL_NAME = "rotations-present";
 export interface GotoMessage {
   readonly type: "goto";
   readonly page: string;
+  /** The slide's id (`why`, `why.2`): the name kept for the presenter views already open. */
   readonly section: string;
+  /** The slide's steps as "at/of" ("" when it has none): what the presenter view counts. */
+  readonly steps: string;
 }
 
 /** A message from the channel, if it is a well-formed goto; anything else is dropped. */
 export function parseGoto(data: unknown): GotoMessage | undefined {
   if (typeof data !== "object" || data === null) return undefined;
-  const { type, page, section } = data as Record<string, unknown>;
+  const { type, page, section, steps } = data as Record<string, unknown>;
   if (type !== "goto" || typeof page !== "string" || typeof section !== "string") return undefined;
-  return { type, page, section };
+  return {
+    type,
+    page,
+    section,
+    steps: typeof steps === "string" && /^\d{1,4}\/\d{1,4}$/u.test(steps) ? steps : "",
+  };
+}
+
+/**
+ * `{ type: "move", page, direction }`: the presenter view's Next or Previous, sent to the
+ * projected window, which takes it as a PageDown or PageUp. Returns the direction, if any.
+ */
+export function isMoveMessage(data: unknown, page: string): 1 | -1 | undefined {
+  if (typeof data !== "object" || data === null) return undefined;
+  const { type, page: p, direction } = data as Record<string, unknown>;
+  if (type !== "move" || p !== page) return undefined;
+  return direction === 1 || direction === -1 ? direction : undefined;
 }
 
 /**

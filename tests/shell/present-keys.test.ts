@@ -77,3 +77,13 @@ describe("presentation keys", () => {
     expect(decideKey("p", "other", READING, { alt: true })).toBe("none");
   });
 });
+
+describe("the overview key", () => {
+  it("O opens the overview while presenting, not in a text field, and unblanks first", () => {
+    expect(decideKey("o", "other", PRESENTING)).toBe("overview");
+    expect(decideKey("O", "control", PRESENTING)).toBe("overview");
+    expect(decideKey("o", "text", PRESENTING)).toBe("none");
+    expect(decideKey("o", "other", BLANKED)).toBe("unblank");
+    expect(decideKey("o", "other", READING)).toBe("none");
+  });
+});

@@ -17,3 +17,21 @@ export function unknownAttributeText(title: string, name: string, known: readonl
 export function reasonOf(e: unknown, fallback: string): string {
   return e instanceof Error && e.message !== "" ? e.message : fallback;
 }
+
+// The deck (src/shell/present.ts, overview.ts, presenter.ts): kept here so that the shell's
+// new words wait for the translations in the same file as the kit's.
+
+export const DECK_QR = "QR";
+export const DECK_QR_LABEL = "QR code of this slide";
+export const DECK_OVERVIEW = "All slides of this lesson";
+export const DECK_OVERVIEW_CLOSE = "Close";
+
+/** The slide number in the deck's corner. */
+export function deckPositionText(n: number, total: number): string {
+  return `${n} / ${total}`;
+}
+
+/** A slide's step counter: how many of its clicker steps have been taken. */
+export function deckStepText(at: number, of: number): string {
+  return `Step ${at} / ${of}`;
+}
