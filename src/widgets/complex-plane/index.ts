@@ -10,6 +10,7 @@ import "./complex-plane.css";
 import type { Complex } from "../../math/complex";
 import { complex } from "../../math/complex";
 import { vec3 } from "../../math/vec3";
+import type { StepPosition } from "../base";
 import { WidgetElement, defineWidget } from "../base";
 import { Motion } from "../kit/motion";
 import { LiveTex } from "../live-tex";
@@ -30,6 +31,7 @@ import {
   place,
   stateOf,
   stepTheta,
+  thetaStepPosition,
   toView,
   transformShape,
 } from "./plane";
@@ -301,9 +303,17 @@ class ComplexPlane extends WidgetElement<"complex-plane"> {
 
   /* ------------------------------------------------------------ θ: steps and play */
 
+  /** θ's steps are only shown, and taken, where θ is: in the euler and rotate modes. */
+  private get stepsTheta(): boolean {
+    return this.mode === "euler" || this.mode === "rotate";
+  }
+
+  override stepPosition(): StepPosition | undefined {
+    return this.stepsTheta ? thetaStepPosition(this.state.theta) : undefined;
+  }
+
   override step(direction: 1 | -1): boolean {
-    const m = this.mode;
-    if (m !== "euler" && m !== "rotate") return false;
+    if (!this.stepsTheta) return false;
     const next = stepTheta(this.state.theta, direction);
     if (next === undefined) return false;
     this.motion.pause();

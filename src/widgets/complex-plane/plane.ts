@@ -6,7 +6,9 @@
  */
 import type { Complex } from "../../math/complex";
 import { abs, add, arg, complex, conj, expi, fromPolar, mul } from "../../math/complex";
+import type { StepPosition } from "../base";
 import { RAD_PER_DEG } from "../kit/format";
+import { evenStops, positionAmong, stopFrom } from "../kit/steps";
 
 export type Mode = "product" | "euler" | "rotate" | "scale";
 export const MODES: readonly { value: Mode; label: string }[] = [
@@ -238,20 +240,28 @@ export function shapePath(points: readonly Complex[], extent: number): string {
 /** One presentation step moves θ by this much, through one turn (0° to 360°). */
 export const THETA_STEP = 30;
 
+/** The clicker's stops for θ: 0°, 30°, … 360°. */
+export const THETA_STOPS = evenStops(0, THETA_STEP, 360 / THETA_STEP);
+
+/** A θ a hair off a stop (from a slider or rounding) counts as on it. */
+const THETA_SLACK = 1e-9 * THETA_STEP;
+
+/** θ where the slider shows it, on one turn: −90° is where 270° is, the same rotation. */
+function onTurn(theta: number): number {
+  return theta >= 0 && theta <= 360 ? theta : ((theta % 360) + 360) % 360;
+}
+
+/** Where θ is in the clicker's steps: the 30° stops it has reached (see kit/steps). */
+export function thetaStepPosition(theta: number): StepPosition | undefined {
+  return positionAmong(THETA_STOPS, onTurn(theta), THETA_SLACK);
+}
+
 /**
- * The θ after a clicker step: the next multiple of 30° in the direction asked, within
+ * The θ after a clicker step: the stop after (or before) the last one θ has reached, within
  * 0°…360°; undefined at the ends, so that the slide moves on.
  */
 export function stepTheta(theta: number, direction: 1 | -1): number | undefined {
-  // A θ a hair off a multiple (from a slider or rounding) counts as on it.
-  const k = theta / THETA_STEP;
-  const near = Math.round(k);
-  const on = Math.abs(k - near) < 1e-9;
-  const next = direction > 0 ? (on ? near + 1 : Math.ceil(k)) : on ? near - 1 : Math.floor(k);
-  // `|| 0` turns Math.ceil's −0 into 0: "θ = −0°" is no way to greet a lecture hall.
-  const value = next * THETA_STEP || 0;
-  if (value > 360 || value < 0) return undefined;
-  return value;
+  return stopFrom(THETA_STOPS, onTurn(theta), direction, THETA_SLACK);
 }
 
 export function stateOf(state: PlaneState): {

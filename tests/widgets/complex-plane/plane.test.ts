@@ -20,6 +20,8 @@ import {
   place,
   snapPoint,
   stepTheta,
+  THETA_STOPS,
+  thetaStepPosition,
   toView,
   transformShape,
 } from "../../../src/widgets/complex-plane/plane";
@@ -272,10 +274,42 @@ describe("the presentation steps", () => {
     expect(stepTheta(0, -1)).toBeUndefined();
   });
 
-  it("go to the next multiple of 30° from a θ between them", () => {
+  it("go on to the next multiple of 30° from a θ between them, and back one step from the last one passed", () => {
     expect(stepTheta(45, 1)).toBe(60);
-    expect(stepTheta(45, -1)).toBe(30);
+    // 45° has passed the 30° stop, one step taken: one step back is 0°, as the counter says.
+    expect(stepTheta(45, -1)).toBe(0);
+    expect(stepTheta(15, -1)).toBeUndefined();
     expect(stepTheta(350, 1)).toBe(360);
-    expect(stepTheta(-20, 1)).toBe(0);
+    // −20° is where 340° is, on the slider and as a rotation.
+    expect(stepTheta(-20, 1)).toBe(360);
+    expect(stepTheta(-20, -1)).toBe(300);
+  });
+
+  it("are counted as the deck shows them: 12 steps, θ's position the stops it has reached", () => {
+    expect(THETA_STOPS).toHaveLength(13);
+    expect(thetaStepPosition(0)).toEqual({ at: 0, of: 12 });
+    expect(thetaStepPosition(30)).toEqual({ at: 1, of: 12 });
+    expect(thetaStepPosition(59.99999999999)).toEqual({ at: 2, of: 12 });
+    expect(thetaStepPosition(359)).toEqual({ at: 11, of: 12 });
+    expect(thetaStepPosition(360)).toEqual({ at: 12, of: 12 });
+    expect(thetaStepPosition(-90)).toEqual({ at: 9, of: 12 });
+    expect(thetaStepPosition(-360)).toEqual({ at: 0, of: 12 });
+  });
+
+  it("agree with the position from any θ: forward iff at < of, to at + 1; back iff at > 0, to at − 1", () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: -360, max: 360, noNaN: true }),
+        fc.constantFrom<1 | -1>(1, -1),
+        (theta, d) => {
+          const p = thetaStepPosition(theta);
+          if (!p) return false;
+          const next = stepTheta(theta, d);
+          const can = d > 0 ? p.at < p.of : p.at > 0;
+          if (next === undefined) return !can;
+          return can && thetaStepPosition(next)?.at === p.at + d;
+        },
+      ),
+    );
   });
 });
