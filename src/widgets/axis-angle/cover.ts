@@ -3,6 +3,8 @@
  * from 1 to −1 and back, while the plane has come back to where it started at 360°. This is
  * the geometry of its small plot and the stops of its steps, without the DOM.
  */
+import type { StepPosition } from "../base";
+import { evenStops, positionAmong, stopFrom } from "../kit/steps";
 
 /** The plot's θ range, in degrees: two full turns of the plane, one full turn of q. */
 export const COVER_MAX = 720;
@@ -42,13 +44,25 @@ export function coverPlot(angleDeg: number, width = 320, height = 120, pad = 28)
   };
 }
 
-/** The next stop from θ in direction dir, or undefined past the ends of 0…720°. */
+/** The clicker's stops: 0°, 90°, … 720°. */
+export const COVER_STOPS = evenStops(0, COVER_STEP, COVER_MAX / COVER_STEP);
+
+/** An angle a hair off a stop (typed, or rounded) counts as on it. */
+const COVER_SLACK = 1e-9 * COVER_STEP;
+
+/** θ on the demo's 0…720°: q = (cos θ/2, sin θ/2 · axis) repeats every 720°, so −90° is where 630° is. */
+function onCover(angleDeg: number): number {
+  return angleDeg >= 0 && angleDeg <= COVER_MAX ? angleDeg : ((angleDeg % COVER_MAX) + COVER_MAX) % COVER_MAX;
+}
+
+/** Where θ is in the demo's clicker steps: the quarter turns it has reached (see kit/steps). */
+export function coverStepPosition(angleDeg: number): StepPosition | undefined {
+  return positionAmong(COVER_STOPS, onCover(angleDeg), COVER_SLACK);
+}
+
+/** The next stop from θ in direction dir (one step from its position), or undefined past the ends of 0…720°. */
 export function coverStep(angleDeg: number, dir: 1 | -1): number | undefined {
-  const next =
-    dir > 0
-      ? Math.floor(angleDeg / COVER_STEP + 1e-9) * COVER_STEP + COVER_STEP
-      : Math.ceil(angleDeg / COVER_STEP - 1e-9) * COVER_STEP - COVER_STEP;
-  return next < 0 || next > COVER_MAX ? undefined : next;
+  return stopFrom(COVER_STOPS, onCover(angleDeg), dir, COVER_SLACK);
 }
 
 /** What the demo says about θ: where the plane is, and where q is. */

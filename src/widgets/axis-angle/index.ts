@@ -11,6 +11,7 @@ import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { parseVec3 } from "../../math/parse";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
+import type { StepPosition } from "../base";
 import { defineWidget } from "../base";
 import { field, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
@@ -18,7 +19,7 @@ import { RAD_PER_DEG, showAngle, spacedList } from "../kit/format";
 import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { LiveTex } from "../live-tex";
-import { COVER_MAX, coverSentence, coverStep } from "./cover";
+import { COVER_MAX, coverSentence, coverStep, coverStepPosition } from "./cover";
 import { coverView } from "./cover-view";
 import type { CoverView } from "./cover-view";
 import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
@@ -216,6 +217,10 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, SPHERE));
       this.requestRender();
     }
+  }
+
+  override stepPosition(): StepPosition | undefined {
+    return this.cover ? coverStepPosition(this.state.angle) : undefined;
   }
 
   override step(direction: 1 | -1): boolean {
