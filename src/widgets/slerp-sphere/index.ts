@@ -16,14 +16,23 @@ import { Z_AXIS } from "../../math/vec3";
 import { parseQuat } from "../../math/parse";
 import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
-import { defineWidget } from "../base";
+import { defineWidget, type StepPosition } from "../base";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
 import { Motion } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { circleFigure } from "./circle";
 import type { Cell, ViewMode } from "./layout";
-import { ARCBALL_RADIUS, START_VIEW, cellAt, cellPoint, cells, halfHeight, nextStop } from "./layout";
+import {
+  ARCBALL_RADIUS,
+  START_VIEW,
+  cellAt,
+  cellPoint,
+  cells,
+  halfHeight,
+  nextStop,
+  tStepPosition,
+} from "./layout";
 import type { DragTarget, Panel, QName } from "./panel";
 import { buildPanel, showLabels } from "./panel";
 import type { Rotation } from "./paths";
@@ -358,6 +367,10 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
   }
 
   /* ------------------------------------------------------------------ t: play and steps */
+
+  override stepPosition(): StepPosition | undefined {
+    return tStepPosition(this.state.t);
+  }
 
   override step(direction: 1 | -1): boolean {
     const next = nextStop(this.state.t, direction);

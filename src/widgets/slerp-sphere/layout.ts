@@ -8,7 +8,9 @@ import type { Quat } from "../../math/quat";
 import { fromAxisAngle, mul } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
+import type { StepPosition } from "../base";
 import { RAD_PER_DEG } from "../kit/format";
+import { positionAmong, stopFrom } from "../kit/steps";
 
 export type ViewMode = "side" | "overlay";
 
@@ -136,9 +138,15 @@ export const PRESETS: readonly Preset[] = [
 /** The clicker's stops for t. */
 export const T_STOPS: readonly number[] = [0, 0.25, 0.5, 0.75, 1];
 
-/** The next stop after t in a direction, or undefined at the end. */
+/** A t that is a stop up to rounding counts as being there. */
+const T_SLACK = 1e-9;
+
+/** Where t is in the clicker's steps: the stops it has reached (see kit/steps). */
+export function tStepPosition(t: number): StepPosition | undefined {
+  return positionAmong(T_STOPS, t, T_SLACK);
+}
+
+/** The stop one clicker step from t's position in a direction, or undefined at the end. */
 export function nextStop(t: number, direction: 1 | -1): number | undefined {
-  // 1e-9: a t that is a stop up to rounding counts as being there.
-  if (direction > 0) return T_STOPS.find((s) => s > t + 1e-9);
-  return [...T_STOPS].reverse().find((s) => s < t - 1e-9);
+  return stopFrom(T_STOPS, t, direction, T_SLACK);
 }

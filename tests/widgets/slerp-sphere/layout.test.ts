@@ -10,6 +10,7 @@ import {
   cellPoint,
   cells,
   nextStop,
+  tStepPosition,
 } from "../../../src/widgets/slerp-sphere/layout";
 
 describe("the viewports", () => {
@@ -86,7 +87,24 @@ describe("the clicker's stops", () => {
     expect(nextStop(0.5, 1)).toBe(0.75);
     expect(nextStop(1, 1)).toBeUndefined();
     expect(nextStop(0.5, -1)).toBe(0.25);
-    expect(nextStop(0.3, -1)).toBe(0.25);
+    // 0.3 has passed the ¼ stop, one step taken: one step back is 0, as the counter says.
+    expect(nextStop(0.3, -1)).toBe(0);
+    expect(nextStop(0.1, -1)).toBeUndefined();
     expect(nextStop(0, -1)).toBeUndefined();
+  });
+
+  it("count 4 steps, t's position the stops it has reached, and step from it", () => {
+    expect(tStepPosition(0)).toEqual({ at: 0, of: 4 });
+    expect(tStepPosition(0.25)).toEqual({ at: 1, of: 4 });
+    expect(tStepPosition(0.3)).toEqual({ at: 1, of: 4 });
+    expect(tStepPosition(0.7499999999999)).toEqual({ at: 3, of: 4 });
+    expect(tStepPosition(1)).toEqual({ at: 4, of: 4 });
+    for (let t = 0; t <= 1; t += 0.05)
+      for (const d of [1, -1] as const) {
+        const p = tStepPosition(t);
+        const next = nextStop(t, d);
+        expect(next !== undefined).toBe(p !== undefined && (d > 0 ? p.at < p.of : p.at > 0));
+        if (next !== undefined && p) expect(tStepPosition(next)).toEqual({ at: p.at + d, of: p.of });
+      }
   });
 });
