@@ -1,0 +1,215 @@
+/**
+ * Does every step of every slide fit the projector? Each lesson in `?present`, stepped with
+ * PageDown (what a clicker sends) at 1024×768, 1280×720 and 1920×1080; at each step the test
+ * asks what a lecturer with a clicker in hand cannot fix:
+ *
+ * - the page scrolls (the document is taller or wider than the screen);
+ * - something visible on the slide lies outside the screen or outside the slide's stage;
+ * - a box inside it scrolls, or clips what it holds (a formula cut at the right edge);
+ * - a widget on the slide is not wholly visible.
+ *
+ * At 1280×720 it also saves a picture of each slide with all its steps taken
+ * (test-results/screenshots/deck/), the artefacts to look at.
+ */
+import type { Page } from "playwright-core";
+import { afterAll, describe, expect, it } from "vitest";
+import { openContext, type Watched } from "./support/browser";
+import { lessonPages, withQuery } from "./support/site";
+import { gotoReady } from "./support/settle";
+import { saveScreenshot } from "./support/screenshots";
+
+const SIZES = [
+  { width: 1024, height: 768 },
+  { width: 1280, height: 720 },
+  { width: 1920, height: 1080 },
+] as const;
+
+/** A press that changes nothing this many times in a row is the end of the lesson. */
+const STILL = 2;
+const MAX_PRESSES = 400;
+
+/** What is wrong with the step on screen now: short reasons, none when it fits. */
+function problemsNow(): string[] {
+  // Everything this needs is inside it: page.evaluate sends the function's text alone.
+  /** The smallest type a widget on a slide may show at 1280×720: read from the back of a hall. */
+  const MIN_WIDGET_PX = 24;
+
+  /**
+   * The text inside the slide's widgets drawn smaller than MIN_WIDGET_PX on screen: each element
+   * that holds visible text of its own, by its font size on the stage (the size on screen at
+   * 1280×720, where the stage's scale is 1; at other sizes the whole slide scales). SVG text is
+   * sized by its viewBox, not by CSS px, and is left out; so is text for screen readers only.
+   */
+  function smallWidgetText(slide: Element): string[] {
+    const out: string[] = [];
+    for (const w of slide.querySelectorAll(".widget")) {
+      for (const e of w.querySelectorAll("*")) {
+        if (
+          e instanceof SVGElement ||
+          !e.checkVisibility({ visibilityProperty: true, opacityProperty: true })
+        )
+          continue;
+        if (e.closest(".visually-hidden, .katex-mathml, svg")) continue;
+        const own = [...e.childNodes].some(
+          (n) => n.nodeType === Node.TEXT_NODE && (n.textContent ?? "").trim() !== "",
+        );
+        if (!own) continue;
+        const r = e.getBoundingClientRect();
+        if (r.width <= 1 || r.height <= 1) continue;
+        const px = parseFloat(getComputedStyle(e).fontSize);
+        if (px < MIN_WIDGET_PX - 0.05)
+          out.push(
+            `${w.id}: ${e.localName}.${e.classList.item(0) ?? ""} ${px.toFixed(1)} px "${e.textContent.trim().slice(0, 24)}"`,
+          );
+      }
+    }
+    return out;
+  }
+
+  const w = innerWidth;
+  const h = innerHeight;
+  const out: string[] = [];
+  const doc = document.documentElement;
+  if (doc.scrollHeight > h + 1) out.push(`page scrolls down (${doc.scrollHeight} > ${h} px)`);
+  if (doc.scrollWidth > w + 1) out.push(`page scrolls sideways (${doc.scrollWidth} > ${w} px)`);
+  const slide =
+    document.querySelector<HTMLElement>(".slide.is-current") ??
+    document.querySelector<HTMLElement>("section.lesson-section.is-current");
+  if (!slide) return ["no current slide"];
+  // The stage (main, scaled) when there is one; the screen in any case.
+  const m = document.querySelector("main")?.getBoundingClientRect();
+  const box = {
+    left: Math.max(0, m?.left ?? 0),
+    top: Math.max(0, m?.top ?? 0),
+    right: Math.min(w, m?.right ?? w),
+    bottom: Math.min(h, m?.bottom ?? h),
+  };
+  const seen = (e: Element): boolean =>
+    e.checkVisibility({ visibilityProperty: true, opacityProperty: true });
+  const name = (e: Element): string => {
+    const text = e.textContent.replace(/\s+/gu, " ").trim().slice(0, 40);
+    return `${e.localName}${e.id ? `#${e.id}` : ""}${e.classList[0] ? `.${e.classList[0]}` : ""} "${text}"`;
+  };
+  const outside: string[] = [];
+  const scrolling: string[] = [];
+  for (const e of slide.querySelectorAll("*")) {
+    if (!seen(e)) continue;
+    const r = e.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) continue;
+    if (r.bottom > box.bottom + 1 || r.right > box.right + 1 || r.top < box.top - 1 || r.left < box.left - 1)
+      outside.push(name(e));
+    const s = getComputedStyle(e);
+    if (e instanceof SVGElement && !(e instanceof SVGSVGElement)) continue;
+    // Text for screen readers only (KaTeX's MathML, .visually-hidden) is a 1 px box on purpose.
+    if (e.clientWidth <= 1 && e.clientHeight <= 1) continue;
+    const boxed = (v: string): boolean => /auto|scroll|hidden|clip/u.test(v);
+    // A KaTeX strut is taller than its line on purpose; what is cut is what matters.
+    const overX = boxed(s.overflowX) && e.scrollWidth > e.clientWidth + 1;
+    const overY = boxed(s.overflowY) && e.scrollHeight > e.clientHeight + 1;
+    if (overX || overY)
+      scrolling.push(`${name(e)} (${e.scrollWidth}×${e.scrollHeight} in ${e.clientWidth}×${e.clientHeight})`);
+  }
+  if (outside.length > 0)
+    out.push(`${outside.length} visible elements off the slide: ${outside.slice(0, 3).join(", ")}`);
+  if (scrolling.length > 0)
+    out.push(`${scrolling.length} boxes scroll or clip: ${scrolling.slice(0, 3).join(", ")}`);
+  const cut = [...slide.querySelectorAll("*")]
+    .filter((e) => e.localName.includes("-") && seen(e))
+    .filter((e) => {
+      const r = e.getBoundingClientRect();
+      return (
+        r.top < box.top - 1 || r.left < box.left - 1 || r.bottom > box.bottom + 1 || r.right > box.right + 1
+      );
+    });
+  if (cut.length > 0)
+    out.push(`widget not wholly visible: ${cut.map((e) => e.id || e.localName).join(", ")}`);
+  const small = smallWidgetText(slide);
+  if (small.length > 0) out.push(`widget text under ${MIN_WIDGET_PX} px: ${small.slice(0, 3).join(", ")}`);
+  return out;
+}
+
+interface Where {
+  readonly key: string;
+  readonly position: string;
+  readonly steps: string;
+}
+
+function whereNow(): Where {
+  const position = document.querySelector(".deck-position")?.textContent ?? "";
+  const stepsEl = document.querySelector<HTMLElement>(".deck-steps");
+  const steps = stepsEl && !stepsEl.hidden ? stepsEl.textContent : "";
+  const slide = document.querySelector(".slide.is-current, section.lesson-section.is-current");
+  const text = slide?.textContent ?? "";
+  return { key: `${location.hash}|${position}|${steps}|${scrollY}|${text.length}`, position, steps };
+}
+
+/** "Step 3 / 12" → true when all the slide's steps are taken (or it has none). */
+function complete(steps: string): boolean {
+  const m = /(\d+)\s*\/\s*(\d+)/u.exec(steps);
+  return !m || m[1] === m[2];
+}
+
+interface Run {
+  readonly steps: number;
+  readonly failures: string[];
+  readonly last: string;
+}
+
+async function stepThrough(page: Page, lesson: string, shoot: boolean): Promise<Run> {
+  let steps = 0;
+  let still = 0;
+  let slideShots = 0;
+  const failures: string[] = [];
+  let where = await page.evaluate(whereNow);
+  for (let press = 0; press < MAX_PRESSES && still < STILL; press++) {
+    if (still === 0) {
+      steps++;
+      const problems = await page.evaluate(problemsNow);
+      if (problems.length > 0)
+        failures.push(`step ${steps} (${where.key.split("|")[0]}, ${where.steps}): ${problems.join("; ")}`);
+      if (shoot && complete(where.steps)) {
+        slideShots++;
+        const slide = where.position.split("/")[0]?.trim().padStart(2, "0") ?? String(slideShots);
+        saveScreenshot(
+          await page.screenshot(),
+          `deck-${lesson.replace(/^lessons\/|\.html$/gu, "")}-${slide}.png`,
+        );
+      }
+    }
+    await page.keyboard.press("PageDown");
+    // Reduced motion: a step is drawn in the frame after the press.
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const next = await page.evaluate(whereNow);
+    still = next.key === where.key ? still + 1 : 0;
+    where = next;
+  }
+  return { steps, failures, last: where.position };
+}
+
+const totals = new Map<string, { steps: number; failing: number }>();
+
+afterAll(() => {
+  for (const [size, t] of totals) console.log(`deck-fit: ${size}: ${t.failing} of ${t.steps} steps overflow`);
+});
+
+describe.each(SIZES)("every slide step fits at $width×$height", (size) => {
+  let open: Watched | undefined;
+  afterAll(async () => {
+    await open?.close();
+  });
+  it.each(lessonPages())("%s", async (lesson) => {
+    open ??= await openContext({ viewport: size, reducedMotion: "reduce" });
+    const page = open.page;
+    await gotoReady(page, withQuery(lesson, "present"));
+    const run = await stepThrough(page, lesson, size.width === 1280);
+    const label = `${size.width}×${size.height}`;
+    const t = totals.get(label) ?? { steps: 0, failing: 0 };
+    totals.set(label, { steps: t.steps + run.steps, failing: t.failing + run.failures.length });
+    const [n, total] = run.last.split("/").map((x) => x.trim());
+    expect(n, `the presses reached the last slide (${run.last})`).toBe(total);
+    expect(
+      run.failures,
+      `${run.failures.length} of ${run.steps} steps of ${lesson} at ${label} do not fit`,
+    ).toEqual([]);
+  });
+});
