@@ -14,6 +14,8 @@
 import type { Quat } from "../../math/quat";
 import { IDENTITY, fromAxisAngle, mul, rotate, toAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
+import type { StepPosition } from "../base";
+import { positionAmong, stopFrom } from "../kit/steps";
 
 export type Frame = "world" | "body";
 export const FRAMES: readonly Frame[] = ["world", "body"];
@@ -128,22 +130,23 @@ export function axisLines(p: Product, frame: Frame, s: number): readonly [AxisLi
   return [line("left"), line("right")];
 }
 
-/** s a stage boundary further on (1 or 2), or undefined at the end: the clicker's stops. */
-export function nextStop(s: number): number | undefined {
-  const c = clampS(s);
-  // A hair short of a stop (a slider, rounding) counts as on it.
-  if (c < 1 - STOP_SLACK) return 1;
-  if (c < S_MAX - STOP_SLACK) return S_MAX;
-  return undefined;
-}
-
-/** s a stage boundary back (1 or 0), or undefined at the start. */
-export function previousStop(s: number): number | undefined {
-  const c = clampS(s);
-  if (c > 1 + STOP_SLACK) return 1;
-  if (c > STOP_SLACK) return 0;
-  return undefined;
-}
-
 /** Half a step of the scrubber (0.01): closer than this to a stop is on it. */
 const STOP_SLACK = 0.005;
+
+/** The clicker's stops: no turn, the first turn done, both. */
+export const S_STOPS: readonly number[] = [0, 1, S_MAX];
+
+/** Where s is in the clicker's steps: the stage boundaries it has reached (see kit/steps). */
+export function sStepPosition(s: number): StepPosition | undefined {
+  return positionAmong(S_STOPS, clampS(s), STOP_SLACK);
+}
+
+/** s one stage boundary further on (1 or 2), or undefined at the end. */
+export function nextStop(s: number): number | undefined {
+  return stopFrom(S_STOPS, clampS(s), 1, STOP_SLACK);
+}
+
+/** s one stage boundary back (1 or 0), or undefined at the start. */
+export function previousStop(s: number): number | undefined {
+  return stopFrom(S_STOPS, clampS(s), -1, STOP_SLACK);
+}

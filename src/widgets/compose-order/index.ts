@@ -12,7 +12,7 @@ import "./compose-order.css";
 import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { parseAttr, WIDGETS } from "../../core/schema";
-import { defineWidget } from "../base";
+import { defineWidget, type StepPosition } from "../base";
 import type { StageInput } from "../../scene/stage";
 import type { SceneView } from "../../scene/view";
 import { el } from "../kit/dom";
@@ -21,7 +21,7 @@ import { Motion, reducedMotion } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { LiveTex } from "../live-tex";
 import type { Frame } from "./compose";
-import { S_MAX, clampS, isFrame, nextStop, previousStop } from "./compose";
+import { S_MAX, clampS, isFrame, nextStop, previousStop, sStepPosition } from "./compose";
 import { AXIS_LENGTH, HALF_HEIGHT, START_VIEW } from "./layout";
 import type { Panel, QName } from "./panel";
 import { buildPanel, label } from "./panel";
@@ -267,10 +267,17 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
 
   /* ---------------------------------------------------------- the scrubber in motion */
 
+  /** The s a step goes on from: during a smooth motion, where that motion is heading. */
+  private get stepFrom(): number {
+    return this.liveS !== undefined ? this.target : this.s;
+  }
+
+  override stepPosition(): StepPosition | undefined {
+    return sStepPosition(this.stepFrom);
+  }
+
   override step(direction: 1 | -1): boolean {
-    // A step during a smooth motion goes on from where that motion was heading.
-    const from = this.liveS !== undefined ? this.target : this.s;
-    const to = direction > 0 ? nextStop(from) : previousStop(from);
+    const to = direction > 0 ? nextStop(this.stepFrom) : previousStop(this.stepFrom);
     if (to === undefined) return false;
     this.stop();
     if (direction > 0 && !reducedMotion()) {

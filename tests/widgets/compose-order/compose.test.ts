@@ -12,6 +12,7 @@ import {
   nextStop,
   partial,
   previousStop,
+  sStepPosition,
   products,
   stageAt,
 } from "../../../src/widgets/compose-order/compose";
@@ -136,9 +137,30 @@ describe("compose-order: stages and the clicker's stops", () => {
     expect(nextStop(1.999)).toBeUndefined();
     expect(nextStop(2)).toBeUndefined();
     expect(previousStop(2)).toBe(1);
-    expect(previousStop(1.5)).toBe(1);
+    // 1.5 has passed the stop at 1, one step taken: one step back is 0, as the counter says.
+    expect(previousStop(1.5)).toBe(0);
+    expect(previousStop(0.5)).toBeUndefined();
     expect(previousStop(1)).toBe(0);
     expect(previousStop(0)).toBeUndefined();
+  });
+
+  it("counts 2 steps, s's position the stage boundaries it has reached", () => {
+    expect(sStepPosition(0)).toEqual({ at: 0, of: 2 });
+    expect(sStepPosition(0.5)).toEqual({ at: 0, of: 2 });
+    expect(sStepPosition(0.999)).toEqual({ at: 1, of: 2 });
+    expect(sStepPosition(1.5)).toEqual({ at: 1, of: 2 });
+    expect(sStepPosition(2)).toEqual({ at: 2, of: 2 });
+    // Out of range is read as the scrubber reads it, clamped.
+    expect(sStepPosition(5)).toEqual({ at: 2, of: 2 });
+    for (let s = 0; s <= 2; s += 0.125) {
+      const p = sStepPosition(s);
+      const next = nextStop(s);
+      const back = previousStop(s);
+      expect(next !== undefined).toBe(p !== undefined && p.at < p.of);
+      expect(back !== undefined).toBe(p !== undefined && p.at > 0);
+      if (next !== undefined && p) expect(sStepPosition(next)).toEqual({ at: p.at + 1, of: p.of });
+      if (back !== undefined && p) expect(sStepPosition(back)).toEqual({ at: p.at - 1, of: p.of });
+    }
   });
 });
 
