@@ -20,7 +20,7 @@ import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "..
 import type { SceneView } from "../../scene/view";
 import { notify } from "../../core/notice";
 import { WIDGETS } from "../../core/schema";
-import { defineWidget } from "../base";
+import { defineWidget, type StepPosition } from "../base";
 import type { Field } from "../kit/controls";
 import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
@@ -35,6 +35,7 @@ import {
   compareText,
   describeState,
   nextStep,
+  stepShownPosition,
   parseUsableQuat,
   parseUsableVec,
   quatProblem,
@@ -264,6 +265,10 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
 
   protected describe(): string {
     return describeState(this.s, this.stepShown);
+  }
+
+  override stepPosition(): StepPosition {
+    return stepShownPosition(this.stepShown);
   }
 
   override step(direction: 1 | -1): boolean {

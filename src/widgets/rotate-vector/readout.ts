@@ -5,6 +5,7 @@
  * readout and unit tests check it. Every number is src/math's; degrees appear only here,
  * at the edge the student sees.
  */
+import type { StepPosition } from "../base";
 import type { Quat } from "../../math/quat";
 import { conj, inverse, isFiniteQuat, mul, normSq, pure, toAxisAngle, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
@@ -44,6 +45,11 @@ export const STEPS: readonly { readonly step: Step; readonly label: string }[] =
   { step: 1, label: "Step 1: q p" },
   { step: 2, label: "Step 2: (q p) q⁻¹" },
 ];
+
+/** Where the shown step is in the clicker's steps: two of them, to q p and to (q p) q⁻¹. */
+export function stepShownPosition(step: Step): StepPosition {
+  return { at: step, of: STEPS.length - 1 };
+}
 
 /** The next step in `direction`, or undefined past either end (the presentation then moves on). */
 export function nextStep(step: Step, direction: 1 | -1): Step | undefined {

@@ -21,6 +21,7 @@ import {
   describeState,
   isZeroW,
   nextStep,
+  stepShownPosition,
   quatProblem,
   readoutLines,
   readoutTex,
@@ -185,6 +186,15 @@ describe("the rotate-vector readout", () => {
     expect(nextStep(2, -1)).toBe(1);
     expect(nextStep(1, -1)).toBe(0);
     expect(nextStep(0, -1)).toBeUndefined();
+  });
+
+  it("counts 2 steps, the shown step's position its number", () => {
+    expect(stepShownPosition(0)).toEqual({ at: 0, of: 2 });
+    expect(stepShownPosition(2)).toEqual({ at: 2, of: 2 });
+    for (const step of [0, 1, 2] as const) {
+      expect(nextStep(step, 1) !== undefined).toBe(stepShownPosition(step).at < 2);
+      expect(nextStep(step, -1) !== undefined).toBe(stepShownPosition(step).at > 0);
+    }
   });
 
   it("refuses a q without an inverse and components too large to draw, in words", () => {
