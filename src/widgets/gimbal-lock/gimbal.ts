@@ -12,7 +12,9 @@ import { angleBetween, conj, fromAxisAngle, mul, normalize, rotate, toAxisAngle 
 import type { Vec3 } from "../../math/vec3";
 import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
 import { parseAttr, WIDGETS } from "../../core/schema";
+import type { StepPosition } from "../base";
 import { DIGITS, MINUS, RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
+import { positionAmong, stopFrom } from "../kit/steps";
 
 /** Four decimals, as every readout of the course: enough to see 89.9999° is not 90°. */
 const SCALE = 10 ** DIGITS;
@@ -356,16 +358,24 @@ function round1(n: number): number {
 /** The pitches a presentation clicker walks through on the way into the lock. */
 export const PITCH_STOPS: readonly number[] = [0, 30, 60, 80, 89, 90];
 
+/** Half a shown unit: a pitch typed as 89.99999 is at the stop 90, not before it. */
+const PITCH_SLACK = 0.5 / SCALE;
+
 /**
- * The next pitch from `pitch` in `direction`, or undefined when the walk is over: forward
- * through the stops above, back through those below but never past `start` (the lesson's
- * own pitch), so that ← leaves the slide as soon as the widget is back where it began.
+ * The stops of the walk from `start`, the lesson's own pitch: it, then those of PITCH_STOPS
+ * above it. ← never goes below `start`, so that it leaves the slide as soon as the widget is
+ * back where it began; a lesson that starts in the lock has no walk.
  */
+export function pitchStops(start: number): readonly number[] {
+  return [start, ...PITCH_STOPS.filter((p) => p > start + PITCH_SLACK)];
+}
+
+/** Where `pitch` is in the walk from `start`: the stops it has reached (see kit/steps); below `start` is at 0. */
+export function pitchStepPosition(pitch: number, start = -90): StepPosition | undefined {
+  return positionAmong(pitchStops(start), pitch, PITCH_SLACK);
+}
+
+/** The pitch one clicker step from `pitch`'s position in the walk from `start`, or undefined when it is over. */
 export function stepPitch(pitch: number, direction: 1 | -1, start = -90): number | undefined {
-  // Half a shown unit: a pitch typed as 89.99999 is at the stop 90, not before it.
-  const eps = 0.5 / SCALE;
-  if (direction > 0) return PITCH_STOPS.find((p) => p > pitch + eps);
-  if (pitch <= start + eps) return undefined;
-  const below = [...PITCH_STOPS].reverse().find((p) => p < pitch - eps);
-  return below === undefined || below < start ? start : below;
+  return stopFrom(pitchStops(start), pitch, direction, PITCH_SLACK);
 }

@@ -13,7 +13,7 @@ import type { Quat } from "../../math/quat";
 import { rotate } from "../../math/quat";
 import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
-import { defineWidget } from "../base";
+import { defineWidget, type StepPosition } from "../base";
 import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
@@ -34,6 +34,7 @@ import {
   orientation,
   readoutLines,
   ringFrames,
+  pitchStepPosition,
   ringJump,
   stateOf,
   stepPitch,
@@ -367,6 +368,10 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
   /* ------------------------------------------------------------ presentation steps */
 
   /** → walks the pitch towards the lock (0°, 30°, 60°, 80°, 89°, 90°), ← back to the lesson's pitch. */
+  override stepPosition(): StepPosition | undefined {
+    return pitchStepPosition(this.angles.pitch, this.lessonPitch);
+  }
+
   override step(direction: 1 | -1): boolean {
     const next = stepPitch(this.angles.pitch, direction, this.lessonPitch);
     if (next === undefined) return false;

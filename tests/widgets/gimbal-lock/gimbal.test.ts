@@ -21,6 +21,7 @@ import {
   ringJump,
   ringTurns,
   stateOf,
+  pitchStepPosition,
   stepPitch,
   turnSeenThrough,
   worldTurn,
@@ -299,5 +300,34 @@ describe("typing, the readout and the clicker", () => {
     // The locked widget starts at 90°: ← leaves its slide at once.
     expect(stepPitch(90, -1, 90)).toBeUndefined();
     expect(stepPitch(0, -1, 0)).toBeUndefined();
+  });
+
+  it("counts the walk from the lesson's pitch: 5 steps from 20° or 0°, none from the lock", () => {
+    expect(pitchStepPosition(20, 20)).toEqual({ at: 0, of: 5 });
+    expect(pitchStepPosition(0, 0)).toEqual({ at: 0, of: 5 });
+    expect(pitchStepPosition(-45, -45)).toEqual({ at: 0, of: 6 });
+    expect(pitchStepPosition(90, 90)).toBeUndefined();
+    expect(pitchStepPosition(89.99999, 20)).toEqual({ at: 5, of: 5 });
+    // Moved between stops, or below where the lesson began (a slider, a link).
+    expect(pitchStepPosition(45, 20)).toEqual({ at: 1, of: 5 });
+    expect(pitchStepPosition(-30, 20)).toEqual({ at: 0, of: 5 });
+    expect(stepPitch(45, -1, 20)).toBe(20);
+    expect(stepPitch(-30, 1, 20)).toBe(30);
+    expect(stepPitch(-30, -1, 20)).toBeUndefined();
+  });
+
+  it("steps as its position says, from any pitch and any lesson pitch", () => {
+    const deg = fc.double({ min: -90, max: 90, noNaN: true });
+    fc.assert(
+      fc.property(deg, deg, fc.constantFrom<1 | -1>(1, -1), (pitch, start, d) => {
+        const p = pitchStepPosition(pitch, start);
+        const next = stepPitch(pitch, d, start);
+        if (!p) return next === undefined;
+        const can = d > 0 ? p.at < p.of : p.at > 0;
+        if (next === undefined) return !can;
+        const q = pitchStepPosition(next, start);
+        return can && q?.at === p.at + d && q.of === p.of;
+      }),
+    );
   });
 });
