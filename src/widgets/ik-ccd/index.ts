@@ -13,7 +13,7 @@ import * as V from "../../math/vec3";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
-import { defineWidget } from "../base";
+import { defineWidget, type StepPosition } from "../base";
 import type { Field } from "../kit/controls";
 import { field } from "../kit/controls";
 import { button, el } from "../kit/dom";
@@ -22,16 +22,13 @@ import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { solve } from "./ccd";
 import { readoutLines, status } from "./readout";
+import { MAX_STEPS, iterationPosition, iterationsNeeded } from "./stops";
 import { fromCamera, keyMoved, round2, toCamera } from "./target";
 
-/** The schema's limit: far more than CCD needs here (about 30 to reach, to 1e-8). */
-const MAX_STEPS = 300;
 /** One iteration per this many ms while playing: slow enough to follow which joint turns. */
 const PLAY_MS = 250;
 /** With reduced motion the arm still jumps once per iteration, only less often. */
 const REDUCED_PLAY_MS = 700;
-/** A pass that brings the end effector less than this much closer means CCD has stopped moving. */
-const STALLED = 1e-7;
 /** A press this close to the target's centre (scene units) grabs it. */
 const GRAB = 0.4;
 /** Shift+arrow turns the view by 15°. */
@@ -60,6 +57,7 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
   private targetMesh: Mesh | undefined;
   /** Time played since the last iteration, in ms. */
   private elapsed = 0;
+  private neededFor: { readonly target: Vec3; readonly n: number } | undefined;
 
   private readonly motion = new Motion({
     advance: (dt) => {
@@ -180,10 +178,14 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
     return `${this.steps} iterations, distance ${s.distance.toFixed(4)}. ${status(s, t)}`;
   }
 
+  override stepPosition(): StepPosition | undefined {
+    return iterationPosition(this.needed, this.steps);
+  }
+
   override step(direction: 1 | -1): boolean {
-    const next = this.steps + direction;
-    if (next < 0 || next > MAX_STEPS) return false;
-    if (direction === 1 && this.finished(this.steps)) return false;
+    const p = this.stepPosition();
+    const next = p && p.at + direction;
+    if (p === undefined || next === undefined || next < 0 || next > p.of) return false;
     this.motion.pause();
     this.setValues({ steps: next });
     return true;
@@ -198,11 +200,14 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
 
   /** Reached, or one more pass would not bring the end effector measurably closer. */
   private finished(steps: number): boolean {
+    return steps >= this.needed;
+  }
+
+  /** iterationsNeeded for the target, kept until the target changes: update() asks on every drag frame. */
+  private get needed(): number {
     const t = this.target;
-    const now = solve(t, steps);
-    if (now.reached || steps >= MAX_STEPS) return true;
-    const pass = ARM_OFFSETS.length;
-    return steps >= pass && solve(t, steps - pass).distance - now.distance < STALLED;
+    if (this.neededFor?.target !== t) this.neededFor = { target: t, n: iterationsNeeded(t) };
+    return this.neededFor.n;
   }
 
   protected override leave(): void {
