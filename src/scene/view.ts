@@ -31,6 +31,7 @@ import {
   Sprite,
 } from "three";
 import { frameLog } from "./frame-log";
+import { isStillRequest, STILL_EVENT } from "./still";
 import { webglContext } from "./webgl";
 
 /** More pixels than twice the CSS size cost fill rate and look no sharper. */
@@ -296,8 +297,25 @@ export class SceneView {
     canvas.className = "scene-canvas";
     canvas.setAttribute("role", "img");
     canvas.setAttribute("aria-label", this.options.label);
+    canvas.addEventListener(STILL_EVENT, this.onStill);
     return canvas;
   }
+
+  /**
+   * A still of the picture for a handout (the deck's PDF): drawn now and read in the same
+   * task, before the browser may clear the drawing buffer, so no context needs
+   * preserveDrawingBuffer (and its cost on every frame). Empty when there is no picture.
+   */
+  private readonly onStill = (e: Event): void => {
+    if (!(e instanceof CustomEvent) || !isStillRequest(e.detail)) return;
+    this.render();
+    if (!this.renderer || this.width === 0 || this.height === 0) return;
+    try {
+      e.detail.url = this.current.toDataURL("image/png");
+    } catch {
+      // A canvas that cannot be read (it never can here: no cross-origin textures) has no still.
+    }
+  };
 
   private startRenderer(context: WebGL2RenderingContext): boolean {
     try {

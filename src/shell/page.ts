@@ -73,7 +73,7 @@ function start(): void {
   if (has("presenter")) {
     setupPresenterView();
   } else {
-    const presentation = setupPresentation(has("present"));
+    const presentation = setupPresentation(has("present"), has("print-pdf"));
     if (toolbar) {
       if (presentation && !has("embed")) addPresentButton(toolbar, presentation);
       setupShare(toolbar);

@@ -18,10 +18,18 @@ import {
   stepSlide,
 } from "./deck";
 import { openOverview } from "./overview";
+import { prepareHandout, setupDeckPrint } from "./handout";
 import { isMoveMessage, isWhereMessage, openChannel, pageSlug, parseGoto } from "./sections";
 import { showQr } from "./share";
 import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "../core/url-state";
-import { DECK_QR, DECK_QR_LABEL, deckPositionText, deckStepText } from "../widgets/kit/strings";
+import {
+  DECK_PRINT,
+  DECK_PRINT_TITLE,
+  DECK_QR,
+  DECK_QR_LABEL,
+  deckPositionText,
+  deckStepText,
+} from "../widgets/kit/strings";
 
 /** The slide's authored size in CSS px: 16:9, and 1280×720 is where the type sizes are judged. */
 export const DECK_WIDTH = 1280;
@@ -52,7 +60,7 @@ export interface Presentation {
   goto(id: string, broadcast?: boolean): void;
 }
 
-export function setupPresentation(startPresenting: boolean): Presentation | undefined {
+export function setupPresentation(startPresenting: boolean, printPdf = false): Presentation | undefined {
   const slides = deckSlides();
   const root = document.documentElement;
   if (slides.length === 0) return undefined;
@@ -113,7 +121,9 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
   };
 
   const leave = (): void => {
-    root.classList.remove("presenting", "deck", "blanked");
+    root.classList.remove("presenting", "deck", "blanked", "handout", "print-ready");
+    // The slide's page size is the deck's: the reading view prints on the reader's paper.
+    document.getElementById("deck-page")?.remove();
     showAllSlides(slides);
     if (document.fullscreenElement) document.exitFullscreen().catch(() => undefined);
     const slide = current();
@@ -229,7 +239,17 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
     if (i !== index) show(i, true);
   });
 
-  if (startPresenting) enter(false);
+  setupDeckPrint(presenting, slides);
+  const printHandout = async (openDialog: boolean): Promise<void> => {
+    await prepareHandout(slides, index);
+    if (openDialog) window.print();
+  };
+  chrome.print.addEventListener("click", () => {
+    void printHandout(true);
+  });
+
+  if (startPresenting || printPdf) enter(false);
+  if (printPdf) void printHandout(false);
   return {
     enter: () => {
       enter(true);
@@ -243,12 +263,14 @@ export function setupPresentation(startPresenting: boolean): Presentation | unde
 interface Chrome {
   readonly position: HTMLElement;
   readonly steps: HTMLElement;
+  readonly print: HTMLButtonElement;
 }
 
 /**
  * The deck's corner, inside the stage so that it scales with the slide: the slide number, a
- * slide's step counter, and a small QR button for a lecturer with a mouse who does not know
- * the Q key (CSS shows the corner only while presenting).
+ * slide's step counter, a Print button (the handout: every slide, a page each) and a small
+ * QR button for a lecturer with a mouse who does not know the Q key (CSS shows the corner
+ * only while presenting).
  */
 function addChrome(): Chrome {
   const main = document.querySelector("main") ?? document.body;
@@ -270,9 +292,14 @@ function addChrome(): Chrome {
   qr.addEventListener("click", () => {
     void showQr();
   });
-  corner.append(steps, position, qr);
+  const print = document.createElement("button");
+  print.type = "button";
+  print.className = "present-print";
+  print.textContent = DECK_PRINT;
+  print.title = DECK_PRINT_TITLE;
+  corner.append(steps, position, print, qr);
   main.append(corner);
-  return { position, steps };
+  return { position, steps, print };
 }
 
 export function addPresentButton(toolbar: HTMLElement, presentation: Presentation): void {

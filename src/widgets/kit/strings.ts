@@ -24,6 +24,8 @@ export function reasonOf(e: unknown, fallback: string): string {
 export const DECK_QR = "QR";
 export const DECK_QR_LABEL = "QR code of this slide";
 export const DECK_OVERVIEW = "All slides of this lesson";
+export const DECK_PRINT = "Print";
+export const DECK_PRINT_TITLE = "Print the slides, one per page, or save them as a PDF";
 export const DECK_OVERVIEW_CLOSE = "Close";
 
 /** The slide number in the deck's corner. */
