@@ -1,6 +1,7 @@
 /**
- * Presentation mode and the presenter view, on the algebra lesson: the keys a lecturer and a
- * clicker send, and the second window that follows the projected one.
+ * Presentation mode (the deck) and the presenter view, on the algebra lesson: the keys a
+ * lecturer and a clicker send, the stage's scale, the step counter, the overview, and the
+ * second window that follows the projected one and takes the same steps.
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
@@ -29,8 +30,9 @@ async function present(query = "present"): Promise<Page> {
 
 async function currentIndex(page: Page): Promise<number> {
   const s = await sectionState(page);
+  expect(s.currentSlides, "exactly one current slide").toHaveLength(1);
   expect(s.current, "exactly one current section").toHaveLength(1);
-  return s.ids.indexOf(s.current[0]!);
+  return s.slides.indexOf(s.currentSlides[0]!);
 }
 
 /**
@@ -45,23 +47,26 @@ async function pressAndExpectMove(page: Page, key: string, by: 1 | -1): Promise<
     await page.keyboard.press(key);
     after = await currentIndex(page);
   }
-  expect(after - before, `${key} from section ${before}`).toBe(by);
+  expect(after - before, `${key} from slide ${before}`).toBe(by);
   const s = await sectionState(page);
-  expect(s.shown, `${key}: only the current section is shown`).toEqual(s.current);
-  expect(s.hash, `${key}: the hash names the current section`).toBe(`#${s.current[0]!}`);
+  expect(s.shownSlides, `${key}: only the current slide is shown`).toEqual(s.currentSlides);
+  expect(s.shown, `${key}: only its section is shown`).toEqual(s.current);
+  expect(s.hash, `${key}: the hash names the current slide`).toBe(`#${s.currentSlides[0]!}`);
+  expect(s.position, `${key}: the corner counts the slides`).toBe(`${after + 1} / ${s.slides.length}`);
 }
 
 describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
   // One load for three facts that read or drive the same page in turn (formerly three tests:
   // "?present shows one section at a time, the first, marked is-current", "→, PageDown and
   // space go forward; ← and PageUp go back", "B blanks the screen").
-  it("?present shows one section at a time, the first, marked is-current; →, PageDown and space go forward, ← and PageUp back; B blanks the screen", async () => {
+  it("?present shows one slide at a time, the first, marked is-current; →, PageDown and space go forward, ← and PageUp back; B blanks the screen", async () => {
     const page = await present();
     const s = await sectionState(page);
     expect(s.presenting).toBe(true);
-    expect(s.ids.length, "a lesson with several sections").toBeGreaterThan(3);
+    expect(s.slides.length, "a lesson with several slides").toBeGreaterThan(3);
+    expect(s.currentSlides).toEqual([s.slides[0]]);
+    expect(s.shownSlides).toEqual([s.slides[0]]);
     expect(s.current).toEqual([s.ids[0]]);
-    expect(s.shown).toEqual([s.ids[0]]);
     expect(open?.errors()).toEqual([]);
 
     await pressAndExpectMove(page, "ArrowRight", 1);
@@ -81,7 +86,7 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
     const page = await present();
     await pressAndExpectMove(page, "ArrowRight", 1);
     const injected = await page.evaluate(() => {
-      const section = document.querySelector("section.lesson-section.is-current")!;
+      const section = document.querySelector(".slide.is-current")!;
       if (section.querySelector("input[type=range]")) return false;
       // No widget of this section has a slider (yet): a plain one stands in for it, since
       // the rule is about what has focus, not about which widget owns it.
@@ -94,7 +99,7 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
       section.append(slider);
       return true;
     });
-    const slider = page.locator("section.lesson-section.is-current input[type=range]").first();
+    const slider = page.locator(".slide.is-current input[type=range]").first();
     await slider.focus();
     const index = await currentIndex(page);
     const value = await slider.inputValue();
@@ -105,14 +110,59 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
     expect(await currentIndex(page), `PageDown on a slider (injected: ${injected})`).toBe(index + 1);
   });
 
-  it("Esc leaves presentation mode and shows every section again", async () => {
+  it("Esc leaves presentation mode and shows every section and slide again", async () => {
     const page = await present();
     await pressAndExpectMove(page, "ArrowRight", 1);
     await page.keyboard.press("Escape");
     const s = await sectionState(page);
     expect(s.presenting).toBe(false);
     expect(s.current).toEqual([]);
+    expect(s.currentSlides).toEqual([]);
     expect(s.shown).toEqual(s.ids);
+    expect(s.shownSlides).toEqual(s.slides);
+  });
+
+  it("the slide is one 1280×720 stage scaled to the screen: 0.8 and letterboxed at 1024×768, 1.5 at 1920×1080", async () => {
+    const page = await present();
+    const stage = () =>
+      page.evaluate(() => {
+        const r = document.querySelector("main")!.getBoundingClientRect();
+        return [r.left, r.top, r.width, r.height].map((v) => Math.round(v));
+      });
+    expect(await stage()).toEqual([0, 40, 1280, 720]);
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await expect.poll(stage).toEqual([0, 96, 1024, 576]);
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await expect.poll(stage).toEqual([0, 0, 1920, 1080]);
+    // The layout inside is the authored one whatever the screen: the same line breaks.
+    const width = await page.evaluate(() => document.querySelector(".slide.is-current h1")!.clientWidth);
+    await page.setViewportSize({ width: 1024, height: 768 });
+    await expect
+      .poll(() => page.evaluate(() => document.querySelector(".slide.is-current h1")!.clientWidth))
+      .toBe(width);
+  });
+
+  it("O shows every slide in a grid: the current one marked and focused, arrows move, Enter goes there, Esc closes", async () => {
+    const page = await present();
+    await pressAndExpectMove(page, "PageDown", 1);
+    const s = await sectionState(page);
+    await page.keyboard.press("o");
+    const cards = page.locator("#deck-overview[open] .deck-overview-card");
+    await expect.poll(() => cards.count()).toBe(s.slides.length);
+    expect(await page.locator('.deck-overview-card[aria-current="true"]').count()).toBe(1);
+    expect(
+      await page.evaluate(() => document.activeElement?.querySelector(".deck-overview-number")?.textContent),
+    ).toBe("2");
+    await page.keyboard.press("ArrowRight");
+    await page.keyboard.press("ArrowRight");
+    await page.keyboard.press("Enter");
+    expect(await page.locator("#deck-overview").count(), "Enter closed the overview").toBe(0);
+    expect(await currentIndex(page), "Enter went to the focused card's slide").toBe(3);
+    await page.keyboard.press("o");
+    await page.keyboard.press("Escape");
+    expect(await page.locator("#deck-overview").count(), "Esc closed the overview").toBe(0);
+    expect((await sectionState(page)).presenting, "Esc in the overview stays in the deck").toBe(true);
+    expect(open?.errors()).toEqual([]);
   });
 
   it("P on the page enters presentation mode", async () => {
@@ -128,7 +178,7 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
   it("letter keys typed into a text field are text, not commands", async () => {
     const page = await present();
     const injected = await page.evaluate(() => {
-      const section = document.querySelector("section.lesson-section.is-current")!;
+      const section = document.querySelector(".slide.is-current")!;
       if (section.querySelector("input[type=text], input:not([type]), textarea")) return false;
       // The first section has no widget with a text field: a plain field stands in for one.
       const field = document.createElement("input");
@@ -137,9 +187,7 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
       section.append(field);
       return true;
     });
-    const field = page.locator(
-      "section.lesson-section.is-current :is(input[type=text], input:not([type]), textarea)",
-    );
+    const field = page.locator(".slide.is-current :is(input[type=text], input:not([type]), textarea)");
     await field.first().focus();
     await field.first().fill("");
     await page.keyboard.type("bpfs.");
@@ -154,11 +202,13 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
 describe(`the presenter view (?presenter) of ${ALGEBRA_LESSON}`, () => {
   async function presenterFacts(presenter: Page, projector: Page) {
     const s = await sectionState(projector);
-    const id = s.current[0]!;
-    const next = s.ids[s.ids.indexOf(id) + 1];
+    const id = s.currentSlides[0]!;
+    const next = s.slides[s.slides.indexOf(id) + 1];
     const expected = await projector.evaluate(
       ({ id, next }) => {
-        const notes = document.querySelector(`section#${CSS.escape(id)} .notes`);
+        const slide = (slideId: string) =>
+          document.querySelector(`.slide[data-slide="${CSS.escape(slideId)}"]`);
+        const notes = slide(id)?.querySelector(":scope > .notes");
         const texts: string[] = [];
         if (notes) {
           const clone = notes.cloneNode(true) as Element;
@@ -169,8 +219,8 @@ describe(`the presenter view (?presenter) of ${ALGEBRA_LESSON}`, () => {
         }
         // The longest plain run of the notes: a formula would read differently on screen.
         const snippet = texts.sort((a, b) => b.length - a.length)[0]?.slice(0, 50) ?? "";
-        const h = next ? document.querySelector(`section#${CSS.escape(next)} :is(h1, h2)`) : null;
-        return { snippet, nextTitle: h?.textContent.replace(/\s+/g, " ").trim() ?? "" };
+        const section = next ? slide(next)?.closest<HTMLElement>("section.lesson-section") : null;
+        return { snippet, nextTitle: section?.dataset.title ?? "" };
       },
       { id, next },
     );
@@ -193,26 +243,91 @@ describe(`the presenter view (?presenter) of ${ALGEBRA_LESSON}`, () => {
     // Along the lesson from the projector, checking the presenter after each move.
     for (let i = 0; i < 3; i++) {
       await pressAndExpectMove(projector, "ArrowRight", 1);
-      const want = (await sectionState(projector)).current[0]!;
+      const want = (await sectionState(projector)).currentSlides[0]!;
       await presenter
         .waitForFunction((id) => location.hash === `#${id}`, want, { timeout: 5000 })
         .catch(() => undefined);
       const f = await presenterFacts(presenter, projector);
-      expect(f.presenterState.hash, "presenter's section").toBe(`#${f.id}`);
+      expect(f.presenterState.hash, "presenter's slide").toBe(`#${f.id}`);
       if (f.snippet) expect(f.presenterText, "presenter shows the notes").toContain(f.snippet);
       if (f.nextTitle) expect(f.presenterText, "presenter shows the next title").toContain(f.nextTitle);
     }
 
     // And back: a move made in the presenter view moves the projector.
-    const before = (await sectionState(projector)).current[0]!;
+    const before = (await sectionState(projector)).currentSlides[0]!;
     await presenter.bringToFront();
     await presenter.keyboard.press("PageDown");
     await projector
       .waitForFunction((id) => location.hash !== `#${id}`, before, { timeout: 5000 })
       .catch(() => undefined);
     const s = await sectionState(projector);
-    expect(s.ids.indexOf(s.current[0]!) - s.ids.indexOf(before), "projector followed the presenter").toBe(1);
+    expect(
+      s.slides.indexOf(s.currentSlides[0]!) - s.slides.indexOf(before),
+      "projector followed the presenter",
+    ).toBe(1);
     expect((await sectionState(presenter)).hash).toBe(s.hash);
+    expect(open.errors()).toEqual([]);
+  });
+});
+
+describe("the presenter view's Next on a slide with steps", () => {
+  it("takes exactly the steps PageDown takes, and both windows show the same step counter", async () => {
+    open = await openContext({ reducedMotion: "reduce" });
+    const projector = open.page;
+    const path = requirePage("lessons/07-interpolation.html");
+    const slideOf = (id: string) =>
+      projector.evaluate(
+        (id) => document.getElementById(id)?.closest<HTMLElement>(".slide")?.dataset.slide ?? "",
+        id,
+      );
+    await gotoReady(projector, withQuery(path, "present"));
+    const slide = await slideOf("slerp-quarter");
+    expect(slide, "the slerp widget is on a slide").not.toBe("");
+    await gotoReady(projector, `${withQuery(path, "present")}#${slide}`);
+    const presenter = await open.context.newPage();
+    await gotoReady(presenter, `${withQuery(path, "presenter")}#${slide}`);
+    const counter = (page: Page, selector: string) =>
+      page.evaluate((sel) => {
+        const e = document.querySelector<HTMLElement>(sel);
+        return e && !e.hidden ? e.textContent : "";
+      }, selector);
+    await expect.poll(() => counter(projector, ".deck-steps")).toMatch(/^Step \d+ \/ \d+$/u);
+    // The widget starts where the lesson put it (t = ¼ is a step already taken).
+    const [start, total] = /(\d+) \/ (\d+)/u
+      .exec(await counter(projector, ".deck-steps"))!
+      .slice(1)
+      .map(Number) as [number, number];
+    expect(total - start, "the slide has steps left to take").toBeGreaterThan(1);
+    await expect.poll(() => counter(presenter, ".presenter-steps")).toBe(`Step ${start} / ${total}`);
+    await presenter.bringToFront();
+    for (let at = start + 1; at <= total; at++) {
+      await presenter.keyboard.press("PageDown");
+      await expect
+        .poll(() => counter(projector, ".deck-steps"), { timeout: 5000 })
+        .toBe(`Step ${at} / ${total}`);
+      await expect
+        .poll(() => counter(presenter, ".presenter-steps"), { timeout: 5000 })
+        .toBe(`Step ${at} / ${total}`);
+      expect((await sectionState(projector)).currentSlides, "the steps stay on the slide").toEqual([slide]);
+    }
+    // All steps taken: the next press is the next slide, in both windows.
+    await presenter.click(".presenter-next-button");
+    await expect
+      .poll(async () => (await sectionState(projector)).currentSlides[0], { timeout: 5000 })
+      .not.toBe(slide);
+    await expect
+      .poll(async () => (await sectionState(presenter)).hash)
+      .toBe((await sectionState(projector)).hash);
+    // The presenter's window is laid out to fit: nothing of the slide under the panel, nothing scrolls.
+    const fits = await presenter.evaluate(() => {
+      const main = document.querySelector("main")!.getBoundingClientRect();
+      const panel = document.querySelector(".presenter-panel")!.getBoundingClientRect();
+      const doc = document.documentElement;
+      return (
+        main.right <= panel.left + 1 && main.bottom <= innerHeight && doc.scrollHeight <= innerHeight + 1
+      );
+    });
+    expect(fits, "the presenter view fits its window").toBe(true);
     expect(open.errors()).toEqual([]);
   });
 });

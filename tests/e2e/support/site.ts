@@ -40,6 +40,13 @@ export function withQuery(path: string, query: string): string {
 
 export interface SectionState {
   presenting: boolean;
+  /** The deck's slides, by id (`why`, `why.2`), and those shown and current. */
+  slides: string[];
+  shownSlides: string[];
+  currentSlides: string[];
+  /** The deck's corner: "5 / 23", and "Step 2 / 5" or "" when the slide has no steps. */
+  position: string;
+  steps: string;
   blanked: boolean;
   ids: string[];
   /** Sections not hidden, by id. */
@@ -52,9 +59,18 @@ export interface SectionState {
 export function sectionState(page: Page): Promise<SectionState> {
   return page.evaluate(() => {
     const sections = [...document.querySelectorAll<HTMLElement>("section.lesson-section")];
+    const slides = [...document.querySelectorAll<HTMLElement>("section.lesson-section > .slide")];
     const html = document.documentElement;
+    const steps = document.querySelector<HTMLElement>(".deck-steps");
     return {
       presenting: html.classList.contains("presenting"),
+      slides: slides.map((s) => s.dataset.slide ?? ""),
+      shownSlides: slides.filter((s) => s.checkVisibility()).map((s) => s.dataset.slide ?? ""),
+      currentSlides: slides
+        .filter((s) => s.classList.contains("is-current"))
+        .map((s) => s.dataset.slide ?? ""),
+      position: document.querySelector(".deck-position")?.textContent ?? "",
+      steps: steps && !steps.hidden ? steps.textContent : "",
       blanked: html.classList.contains("blanked"),
       ids: sections.map((s) => s.id),
       shown: sections.filter((s) => !s.hidden && s.checkVisibility()).map((s) => s.id),
@@ -64,13 +80,19 @@ export function sectionState(page: Page): Promise<SectionState> {
   });
 }
 
-/** Whether a widget in the current section overrides step(), and may take a key before the slide does. */
+/** Whether the current slide has steps (a :::steps block, a widget's), which take a key before the slide does. */
 export function currentSectionHasSteps(page: Page): Promise<boolean> {
-  return page.evaluate(() =>
-    [...document.querySelectorAll("section.lesson-section.is-current *")].some((el) =>
-      Object.hasOwn(Object.getPrototypeOf(el) as object, "step"),
-    ),
-  );
+  return page.evaluate(() => {
+    const slide =
+      document.querySelector(".slide.is-current") ??
+      document.querySelector("section.lesson-section.is-current");
+    return (
+      slide?.querySelector(".steps") != null ||
+      [...(slide?.querySelectorAll("*") ?? [])].some((el) =>
+        Object.hasOwn(Object.getPrototypeOf(el) as object, "step"),
+      )
+    );
+  });
 }
 
 /** The text a reader sees, whitespace folded. */
