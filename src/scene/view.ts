@@ -152,6 +152,7 @@ export class SceneView {
   private startedAt = 0;
   private width = 0;
   private height = 0;
+  private pixelRatio = 0;
   /** "frame:<name>", made once: a frame allocates no string. */
   private readonly logName: string;
 
@@ -192,6 +193,8 @@ export class SceneView {
       });
       this.observer.observe(host);
     }
+    // A scaled ancestor (the deck's stage) changes the size on screen, not the layout size.
+    window.addEventListener("resize", this.onWindowResize);
     this.resize();
     watchNear(this);
   }
@@ -441,15 +444,25 @@ export class SceneView {
     this.renderer = undefined;
   }
 
+  private readonly onWindowResize = (): void => {
+    this.resize();
+  };
+
   private resize(): void {
     if (!this.renderer) return;
     const w = Math.round(this.host.clientWidth);
     const h = Math.round(this.host.clientHeight);
-    if (w === this.width && h === this.height) return;
+    // Drawn at the size on screen: the deck scales its 1280×720 stage by 1.5 at 1920×1080,
+    // and a canvas drawn at its layout size would be blown up, blurred, by the scale.
+    const onScreen = this.host.getBoundingClientRect().width;
+    const scale = w > 0 && onScreen > 0 ? onScreen / w : 1;
+    const ratio = Math.min((window.devicePixelRatio || 1) * scale, MAX_PIXEL_RATIO);
+    if (w === this.width && h === this.height && ratio === this.pixelRatio) return;
     this.width = w;
     this.height = h;
+    this.pixelRatio = ratio;
     if (w === 0 || h === 0) return;
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, MAX_PIXEL_RATIO));
+    this.renderer.setPixelRatio(ratio);
     this.renderer.setSize(w, h, false);
     const half = this.options.halfHeight;
     const aspect = w / h;
@@ -483,6 +496,7 @@ export class SceneView {
     this.releaseTimer = undefined;
     this.released = undefined;
     this.observer?.disconnect();
+    window.removeEventListener("resize", this.onWindowResize);
     if (this.renderer) this.dropRenderer();
     else freeGpuCopies(this.scene);
     this.current.remove();

@@ -5,7 +5,7 @@
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";
-import { openContext, type Watched } from "./support/browser";
+import { openContext, site, type Watched } from "./support/browser";
 import {
   ALGEBRA_LESSON,
   currentSectionHasSteps,
@@ -328,6 +328,30 @@ describe("the presenter view's Next on a slide with steps", () => {
       );
     });
     expect(fits, "the presenter view fits its window").toBe(true);
+    expect(open.errors()).toEqual([]);
+  });
+});
+
+describe("a 3D view on a slide scaled up", () => {
+  it("is drawn at its size on screen, not blown up from its layout size, and again when the window changes", async () => {
+    open = await openContext({ viewport: { width: 1920, height: 1080 }, reducedMotion: "reduce" });
+    const { page } = open;
+    const path = requirePage("lessons/07-interpolation.html");
+    await page.goto(site(withQuery(path, "present")), { waitUntil: "load" });
+    const slide = await page.evaluate(
+      () => document.getElementById("slerp-quarter")?.closest<HTMLElement>(".slide")?.dataset.slide ?? "",
+    );
+    await gotoReady(page, `${withQuery(path, "present")}#${slide}`);
+    const ratio = () =>
+      page.evaluate(() => {
+        const c = [
+          ...document.querySelectorAll<HTMLCanvasElement>(".slide.is-current canvas.scene-canvas"),
+        ].find((x) => x.clientWidth > 0);
+        return c ? Math.round((c.width / c.clientWidth) * 100) / 100 : 0;
+      });
+    await expect.poll(ratio).toBe(1.5);
+    await page.setViewportSize({ width: 1280, height: 720 });
+    await expect.poll(ratio).toBe(1);
     expect(open.errors()).toEqual([]);
   });
 });
