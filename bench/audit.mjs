@@ -41,6 +41,8 @@ const CHROME_FLAGS = [
 
 // Lighthouse's simulated throttling scales the main-thread time it observes, so on a shared
 // machine TBT swings from run to run; AUDIT_RUNS=3 reports each page's median run instead.
+/** Deck pages (issue 14): a lesson with 3D widgets, opened in presentation mode. */
+const DECK_PAGES = ["lessons/06-gimbal-lock.html?present", "lessons/07-interpolation.html?present"];
 const RUNS = Math.max(1, Number.parseInt(process.env.AUDIT_RUNS ?? "1", 10) || 1);
 
 const TARGETS = {
@@ -67,7 +69,7 @@ const WIDGETS_3D = [
  * a page only if the page has that widget, although every page's loader can import it.
  */
 async function widgetNames() {
-  const source = await readFile(path.join(ROOT, "src", "widgets", "schema.ts"), "utf8");
+  const source = await readFile(path.join(ROOT, "src", "core", "schema.ts"), "utf8");
   return [...source.matchAll(/^ {2}"([a-z][a-z0-9]*(?:-[a-z0-9]+)+)": \{/gmu)].map((m) => m[1]);
 }
 
@@ -563,7 +565,11 @@ async function main() {
   const files = await walk(DIST);
   // Page paths given on the command line audit just those, for checking one fix.
   const only = process.argv.slice(2);
-  const pages = files.filter((f) => f.endsWith(".html") && (only.length === 0 || only.includes(f))).sort();
+  const pages = [
+    ...files.filter((f) => f.endsWith(".html") && (only.length === 0 || only.includes(f))).sort(),
+    // A lesson's deck is the same file in another mode: audited as a lecturer opens it.
+    ...(only.length === 0 ? DECK_PAGES : only.filter((p) => p.includes("?"))),
+  ];
   if (pages.length === 0)
     throw new Error(`no pages to audit in ${DIST} (asked for: ${only.join(", ") || "all"})`);
   const graph = await moduleGraph(files);
@@ -580,9 +586,10 @@ async function main() {
   let unmeasured = 0;
   try {
     for (const page of pages) {
-      const html = await readFile(path.join(DIST, page), "utf8");
+      const file = page.split("?")[0];
+      const html = await readFile(path.join(DIST, file), "utf8");
       const threeD = is3d(html);
-      const bytes = await pageBytes(page, html, graph, names);
+      const bytes = await pageBytes(file, html, graph, names);
       const row = { page, threeD: threeD.value, threeDFrom: threeD.from, bytes, failures: [] };
       process.stderr.write(`audit: ${page} … `);
       try {
@@ -590,7 +597,7 @@ async function main() {
         for (let i = 0; i < RUNS; i++) runs.push(await runLighthouse(`${origin}/${page}`, chrome.port));
         runs.sort((a, b) => (a.categories.performance?.score ?? 0) - (b.categories.performance?.score ?? 0));
         const lhr = runs[Math.floor(runs.length / 2)];
-        await writeFile(path.join(RAW_DIR, page.replaceAll("/", "__") + ".json"), JSON.stringify(lhr));
+        await writeFile(path.join(RAW_DIR, page.replaceAll(/[/?]/gu, "__") + ".json"), JSON.stringify(lhr));
         lhVersion = lhr.lighthouseVersion;
         chromeVersion =
           lhr.environment?.hostUserAgent?.match(/(?:Headless)?Chrome\/[\d.]+/u)?.[0] ?? chromeVersion;

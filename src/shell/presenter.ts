@@ -9,6 +9,7 @@
 import { targetKind } from "./present";
 import { DECK_HEIGHT, DECK_WIDTH } from "./present";
 import { deckSlides, indexOfSlide, showSlide, slideTitle } from "./deck";
+import { slideExcerpt } from "./overview";
 import { openChannel, pageSlug, parseGoto } from "./sections";
 import { currentSectionId, replaceHash } from "../core/url-state";
 import { deckPositionText, deckStepText } from "../widgets/kit/strings";
@@ -79,13 +80,14 @@ export function setupPresenterView(): void {
   const notes = el("div", "presenter-notes");
   const nextHeading = el("h2", "presenter-heading", "Next");
   const next = el("p", "presenter-next");
+  const nextExcerpt = el("p", "presenter-next-excerpt");
   const buttons = el("div", "presenter-buttons");
   const prevButton = el("button", "presenter-prev", "← Previous");
   const nextButton = el("button", "presenter-next-button", "Next →");
   prevButton.type = "button";
   nextButton.type = "button";
   buttons.append(prevButton, nextButton);
-  panel.append(clock, position, stepCounter, buttons, notesHeading, notes, nextHeading, next);
+  panel.append(clock, position, stepCounter, buttons, notesHeading, notes, nextHeading, next, nextExcerpt);
   document.body.append(panel);
 
   const fit = (): void => {
@@ -120,7 +122,9 @@ export function setupPresenterView(): void {
     if (copy.length > 0) notes.replaceChildren(...copy);
     else notes.replaceChildren(el("p", "presenter-empty", "No notes for this slide."));
     const following = slides[index + 1];
+    // The next slide may be the same section's: its first words tell it from this one.
     next.textContent = following ? slideTitle(following) : "End of the lesson.";
+    nextExcerpt.textContent = following ? slideExcerpt(following.el) : "";
     prevButton.disabled = index === 0 && (steps === "" || steps.startsWith("0/"));
     nextButton.disabled =
       index === slides.length - 1 && (steps === "" || steps.split("/")[0] === steps.split("/")[1]);
