@@ -17,8 +17,6 @@ import {
   slideStepPosition,
   stepSlide,
 } from "./deck";
-import { openOverview } from "./overview";
-import { prepareHandout, setupDeckPrint } from "./handout";
 import { isMoveMessage, isWhereMessage, openChannel, pageSlug, parseGoto } from "./sections";
 import { showQr } from "./share";
 import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "../core/url-state";
@@ -109,11 +107,23 @@ export function setupPresentation(startPresenting: boolean, printPdf = false): P
     if (send) broadcast();
   };
 
+  // The handout's code comes with the deck, not with every reading page: Ctrl+P in the
+  // deck (beforeprint, which cannot wait for an import) finds it already there.
+  let handout: Promise<typeof import("./handout")> | undefined;
+  const loadHandout = (): Promise<typeof import("./handout")> => {
+    handout ??= import("./handout").then((m) => {
+      m.setupDeckPrint(presenting, slides);
+      return m;
+    });
+    return handout;
+  };
   const enter = (fromUserGesture: boolean): void => {
     if (presenting()) return;
     index = indexOfSlide(slides, currentSectionId());
     fit();
     root.classList.add("presenting", "deck");
+    loadHandout().catch(() => undefined);
+    import("./overview").catch(() => undefined);
     show(index, true);
     // Browsers refuse full screen without a key press or click (so not for ?present on
     // load), and say so in the console: there the page simply fills the window.
@@ -180,8 +190,11 @@ export function setupPresentation(startPresenting: boolean, printPdf = false): P
         void showQr();
         break;
       case "overview":
-        openOverview(slides, index, (i) => {
-          show(i, true);
+        // Loaded on first use: most lectures never open it, and the page's first script stays small.
+        void import("./overview").then((m) => {
+          m.openOverview(slides, index, (i) => {
+            show(i, true);
+          });
         });
         break;
       case "none":
@@ -239,9 +252,9 @@ export function setupPresentation(startPresenting: boolean, printPdf = false): P
     if (i !== index) show(i, true);
   });
 
-  setupDeckPrint(presenting, slides);
   const printHandout = async (openDialog: boolean): Promise<void> => {
-    await prepareHandout(slides, index);
+    const m = await loadHandout();
+    await m.prepareHandout(slides, index);
     if (openDialog) window.print();
   };
   chrome.print.addEventListener("click", () => {

@@ -159,6 +159,7 @@ describe(`presentation mode on ${ALGEBRA_LESSON}`, () => {
     expect(await page.locator("#deck-overview").count(), "Enter closed the overview").toBe(0);
     expect(await currentIndex(page), "Enter went to the focused card's slide").toBe(3);
     await page.keyboard.press("o");
+    await page.waitForSelector("#deck-overview[open]");
     await page.keyboard.press("Escape");
     expect(await page.locator("#deck-overview").count(), "Esc closed the overview").toBe(0);
     expect((await sectionState(page)).presenting, "Esc in the overview stays in the deck").toBe(true);
