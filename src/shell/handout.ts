@@ -21,7 +21,10 @@ function frames(n: number): Promise<void> {
   return new Promise((resolve) => {
     const step = (left: number): void => {
       if (left === 0) resolve();
-      else requestAnimationFrame(() => { step(left - 1); });
+      else
+        requestAnimationFrame(() => {
+          step(left - 1);
+        });
     };
     step(n);
   });
