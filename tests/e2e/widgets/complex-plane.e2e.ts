@@ -244,8 +244,9 @@ describe(`<complex-plane> on ${LESSON}`, () => {
   it("in presentation, → steps θ by 30° through one turn before the slide moves on, and ← steps back", async () => {
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     const { page } = open;
-    await gotoSettled(page, `${withQuery(requirePage(LESSON), "present")}#euler-formula`);
-    expect((await sectionState(page)).current).toEqual(["euler-formula"]);
+    // The plane is on the section's fourth slide (the series, the expansion and the polar form come first).
+    await gotoSettled(page, `${withQuery(requirePage(LESSON), "present")}#euler-formula.4`);
+    expect((await sectionState(page)).currentSlides).toEqual(["euler-formula.4"]);
     const theta = page.locator(`[id="${EULER}"] .cp-theta-out`);
     expect(await theta.textContent()).toBe("0°");
     await page.keyboard.press("ArrowRight");
@@ -255,9 +256,9 @@ describe(`<complex-plane> on ${LESSON}`, () => {
     expect(await theta.textContent()).toBe("0°");
     for (let n = 0; n < 12; n++) await page.keyboard.press("PageDown");
     expect(await theta.textContent()).toBe("360°");
-    expect((await sectionState(page)).current).toEqual(["euler-formula"]);
+    expect((await sectionState(page)).currentSlides).toEqual(["euler-formula.4"]);
     await page.keyboard.press("PageDown");
-    expect((await sectionState(page)).current).not.toEqual(["euler-formula"]);
+    expect((await sectionState(page)).currentSlides).toEqual(["euler-formula.5"]);
     expect(open.errors()).toEqual([]);
   });
 });

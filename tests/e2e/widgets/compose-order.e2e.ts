@@ -230,21 +230,24 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
   it("lets the clicker step 0 → 1 → 2 and then move to the next slide", async () => {
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     const { page } = open;
-    await gotoReady(page, withQuery(requirePage(LESSON_4), "present") + "#composition");
+    // The two orders are the section's third slide (after the derivation and the worked example).
+    await gotoReady(page, withQuery(requirePage(LESSON_4), "present") + "#composition.3");
     await loaded(page);
-    expect((await sectionState(page)).current).toEqual(["composition"]);
+    expect((await sectionState(page)).currentSlides).toEqual(["composition.3"]);
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => line(page, "s"), { timeout: 5000 }).toMatch(/^s = 1\.00/u);
     expectQ(await quatLine(page, "left-now"), Q1, "after one step");
     await page.keyboard.press("ArrowRight");
     await expect.poll(() => line(page, "s"), { timeout: 5000 }).toMatch(/^s = 2\.00/u);
     expectQ(await quatLine(page, "left-now"), mul(Q2, Q1), "after two steps");
-    expect((await sectionState(page)).current, "the steps stay on the slide").toEqual(["composition"]);
+    expect((await sectionState(page)).currentSlides, "the steps stay on the slide").toEqual([
+      "composition.3",
+    ]);
     await page.keyboard.press("ArrowRight");
-    await expect.poll(async () => (await sectionState(page)).current).toEqual(["half-angle"]);
+    await expect.poll(async () => (await sectionState(page)).currentSlides).toEqual(["composition.4"]);
     // Back on the slide, ← steps back through the stages before the slide changes.
     await page.keyboard.press("ArrowLeft");
-    await expect.poll(async () => (await sectionState(page)).current).toEqual(["composition"]);
+    await expect.poll(async () => (await sectionState(page)).currentSlides).toEqual(["composition.3"]);
     await page.keyboard.press("ArrowLeft");
     await expect.poll(() => line(page, "s")).toMatch(/^s = 1\.00/u);
     expect(open.errors()).toEqual([]);

@@ -180,9 +180,11 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
   it("takes the presentation's forward steps, p → q p → q p q⁻¹, before the next slide", async () => {
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     const { page } = open;
-    await gotoReady(page, `${withQuery(requirePage(LESSON), "present")}#pure`);
+    // The widget is the section's third slide (after the formula and its worked example).
+    await gotoReady(page, `${withQuery(requirePage(LESSON), "present")}#pure.3`);
     await ready(page, UNIT);
-    await page.locator("body").click({ position: { x: 5, y: 5 } });
+    // A click in the corner of the screen, off the widget: the stage fills the window, so the body has no box of its own to click.
+    await page.mouse.click(5, 5);
     const pressedStep = (): Promise<string | undefined> =>
       page
         .locator(`[id="${UNIT}"] .rv-steps button[aria-pressed=true]`)
@@ -191,10 +193,10 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
     expect(await pressedStep()).toBe("0");
     await page.keyboard.press("ArrowRight");
     expect(await pressedStep()).toBe("1");
-    expect((await sectionState(page)).current).toEqual(["pure"]);
+    expect((await sectionState(page)).currentSlides).toEqual(["pure.3"]);
     await page.keyboard.press("ArrowRight");
     expect(await pressedStep()).toBe("2");
-    expect((await sectionState(page)).current).toEqual(["pure"]);
+    expect((await sectionState(page)).currentSlides).toEqual(["pure.3"]);
     await page.keyboard.press("ArrowLeft");
     expect(await pressedStep()).toBe("1");
     await page.keyboard.press("ArrowRight");
