@@ -520,7 +520,7 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
           { name: "locked-projector", lesson: LESSON, id: LOCKED, query: "theme=projector" },
         ].map((s) => ({ ...s, prepare: prepare(s.id) })),
       );
-      await shootPresenting(SHOTS, "present", LESSON, "lock", LOCKED, prepare(LOCKED));
+      await shootPresenting(SHOTS, "present", LESSON, "lock.3", LOCKED, prepare(LOCKED));
     },
   );
 });

@@ -379,7 +379,7 @@ describe(`<shortest-arc> on ${LESSON}`, () => {
           { name: "dark-antiparallel", lesson: LESSON, id: ANTI_ID, query: "theme=dark" },
         ].map((s) => ({ ...s, prepare: (page: Page) => ready(page, s.id) })),
       );
-      await shootPresenting("/tmp/shortest-arc", "present", LESSON, "melax", ID, (page) => ready(page));
+      await shootPresenting("/tmp/shortest-arc", "present", LESSON, "melax.4", ID, (page) => ready(page));
     },
   );
 });

@@ -595,7 +595,7 @@ describe(`<slerp-sphere> on ${LESSON}`, () => {
           prepare: prepare(s.id),
         })),
       );
-      await shootPresenting(SHOTS, "present", LESSON, "short-way", LONG, prepare(LONG));
+      await shootPresenting(SHOTS, "present", LESSON, "short-way.3", LONG, prepare(LONG));
     },
   );
 });
