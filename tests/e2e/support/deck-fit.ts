@@ -1,5 +1,5 @@
 /**
- * Does every step of every slide fit the projector? Each lesson in `?present`, stepped with
+ * Does every step of every slide fit the projector? (tests/e2e/deck-fit-1.e2e.ts and -2 run it.) Each lesson in `?present`, stepped with
  * PageDown (what a clicker sends) at 1024×768, 1280×720 and 1920×1080; at each step the test
  * asks what a lecturer with a clicker in hand cannot fix:
  *
@@ -9,14 +9,14 @@
  * - a widget on the slide is not wholly visible.
  *
  * At 1280×720 it also saves a picture of each slide with all its steps taken
- * (test-results/screenshots/deck/), the artefacts to look at.
+ * (test-results/screenshots/deck-NN-slug-SS.png), the artefacts to look at.
  */
 import type { Page } from "playwright-core";
 import { afterAll, describe, expect, it } from "vitest";
-import { openContext, type Watched } from "./support/browser";
-import { lessonPages, withQuery } from "./support/site";
-import { gotoReady } from "./support/settle";
-import { saveScreenshot } from "./support/screenshots";
+import { openContext, type Watched } from "./browser";
+import { lessonPages, withQuery } from "./site";
+import { gotoReady } from "./settle";
+import { saveScreenshot } from "./screenshots";
 
 const SIZES = [
   { width: 1024, height: 768 },
@@ -151,34 +151,51 @@ function complete(steps: string): boolean {
 
 interface Run {
   readonly steps: number;
-  readonly failures: string[];
+  /** What did not fit, by screen ("1024×768"). */
+  readonly failures: Map<string, string[]>;
   readonly last: string;
 }
 
-async function stepThrough(page: Page, lesson: string, shoot: boolean): Promise<Run> {
+const label = (size: (typeof SIZES)[number]): string => `${size.width}×${size.height}`;
+
+/** Two frames: the stage's scale and a step are drawn by then (motion is reduced). */
+async function frames(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+}
+
+/**
+ * Presses PageDown until the end of the lesson. Each step is looked at on every screen in
+ * turn, the window resized between: the lecture's state is the same, only the screen differs,
+ * as when a laptop is plugged into another projector.
+ */
+async function stepThrough(page: Page, lesson: string): Promise<Run> {
   let steps = 0;
   let still = 0;
-  let slideShots = 0;
-  const failures: string[] = [];
+  const failures = new Map<string, string[]>(SIZES.map((size) => [label(size), []]));
   let where = await page.evaluate(whereNow);
   for (let press = 0; press < MAX_PRESSES && still < STILL; press++) {
     if (still === 0) {
       steps++;
-      const problems = await page.evaluate(problemsNow);
-      if (problems.length > 0)
-        failures.push(`step ${steps} (${where.key.split("|")[0]}, ${where.steps}): ${problems.join("; ")}`);
-      if (shoot && complete(where.steps)) {
-        slideShots++;
-        const slide = where.position.split("/")[0]?.trim().padStart(2, "0") ?? String(slideShots);
-        saveScreenshot(
-          await page.screenshot(),
-          `deck-${lesson.replace(/^lessons\/|\.html$/gu, "")}-${slide}.png`,
-        );
+      for (const size of SIZES) {
+        await page.setViewportSize(size);
+        await frames(page);
+        const problems = await page.evaluate(problemsNow);
+        if (problems.length > 0)
+          failures
+            .get(label(size))
+            ?.push(`step ${steps} (${where.key.split("|")[0]}, ${where.steps}): ${problems.join("; ")}`);
+        if (size.width === 1280 && complete(where.steps)) {
+          const slide = where.position.split("/")[0]?.trim().padStart(2, "0") ?? String(steps);
+          saveScreenshot(
+            await page.screenshot(),
+            `deck-${lesson.replace(/^lessons\/|\.html$/gu, "")}-${slide}.png`,
+          );
+        }
       }
+      await page.setViewportSize(SIZES[1]);
     }
     await page.keyboard.press("PageDown");
-    // Reduced motion: a step is drawn in the frame after the press.
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    await frames(page);
     const next = await page.evaluate(whereNow);
     still = next.key === where.key ? still + 1 : 0;
     where = next;
@@ -192,24 +209,31 @@ afterAll(() => {
   for (const [size, t] of totals) console.log(`deck-fit: ${size}: ${t.failing} of ${t.steps} steps overflow`);
 });
 
-describe.each(SIZES)("every slide step fits at $width×$height", (size) => {
-  let open: Watched | undefined;
-  afterAll(async () => {
-    await open?.close();
+/** The fit test of the lessons `which` keeps (two files share the lessons, one per worker). */
+export function fitLessons(which: (path: string) => boolean): void {
+  describe(`every slide step fits at ${SIZES.map(label).join(", ")}`, () => {
+    let open: Watched | undefined;
+    afterAll(async () => {
+      await open?.close();
+    });
+    it.each(lessonPages().filter(which))("%s", async (lesson) => {
+      open ??= await openContext({ viewport: SIZES[1], reducedMotion: "reduce" });
+      const page = open.page;
+      await page.setViewportSize(SIZES[1]);
+      await gotoReady(page, withQuery(lesson, "present"));
+      const run = await stepThrough(page, lesson);
+      for (const [size, failing] of run.failures) {
+        const t = totals.get(size) ?? { steps: 0, failing: 0 };
+        totals.set(size, { steps: t.steps + run.steps, failing: t.failing + failing.length });
+      }
+      const [n, total] = run.last.split("/").map((x) => x.trim());
+      expect(n, `the presses reached the last slide (${run.last})`).toBe(total);
+      const report = [...run.failures].flatMap(([size, failing]) =>
+        failing.length > 0 ? [`${size}: ${failing.length} of ${run.steps} steps do not fit`, ...failing] : [],
+      );
+      expect(report, `${lesson}: every step fits on every screen`).toEqual([]);
+      expect(open.errors()).toEqual([]);
+      open.clear();
+    });
   });
-  it.each(lessonPages())("%s", async (lesson) => {
-    open ??= await openContext({ viewport: size, reducedMotion: "reduce" });
-    const page = open.page;
-    await gotoReady(page, withQuery(lesson, "present"));
-    const run = await stepThrough(page, lesson, size.width === 1280);
-    const label = `${size.width}×${size.height}`;
-    const t = totals.get(label) ?? { steps: 0, failing: 0 };
-    totals.set(label, { steps: t.steps + run.steps, failing: t.failing + run.failures.length });
-    const [n, total] = run.last.split("/").map((x) => x.trim());
-    expect(n, `the presses reached the last slide (${run.last})`).toBe(total);
-    expect(
-      run.failures,
-      `${run.failures.length} of ${run.steps} steps of ${lesson} at ${label} do not fit`,
-    ).toEqual([]);
-  });
-});
+}
