@@ -370,7 +370,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     },
   );
 
-  it("reads on a phone (390 px) and in presentation mode (1280 × 720)", async () => {
+  it("reads on a phone (390 px), and on its slide (1280 × 720) shows the views, not the plots", async () => {
     mkdirSync(SHOTS, { recursive: true });
     open = await openContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
     let page = open.page;
@@ -392,15 +392,31 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     expect(open.errors()).toEqual([]);
     await open.close();
 
+    // On the deck the widget has a slide of its own, in its slide layout: the views and the
+    // circle; the plots are the reading view's (the same element, so they are there, hidden).
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     page = open.page;
-    await gotoSettled(page, withQuery(requirePage(LESSON), "present") + "#slerp");
-    const shown = widget(page, IDS[0]).locator(".ssa-plots");
-    await shown.waitFor({ state: "visible" });
-    await shown.locator('.ssa-maxima li[data-max="nlerp"]').waitFor();
+    await gotoSettled(page, withQuery(requirePage(LESSON), "present"));
+    const slide = await page.evaluate(
+      (id) => document.getElementById(id)?.closest<HTMLElement>(".slide")?.dataset.slide ?? "",
+      IDS[0],
+    );
+    expect(slide).toMatch(/^slerp\.\d+$/u);
+    await gotoSettled(page, `${withQuery(requirePage(LESSON), "present")}#${slide}`);
+    const views = widget(page, IDS[0]).locator(".ss-views");
+    await views.waitFor({ state: "visible" });
+    const stage = await page.locator("main").boundingBox();
+    const box = await views.boundingBox();
+    expect(stage).not.toBeNull();
+    expect(box).not.toBeNull();
+    if (stage && box) {
+      expect(box.y + box.height, "the views end on the slide").toBeLessThanOrEqual(stage.y + stage.height);
+      expect(box.height, "the views fill most of the slide's height").toBeGreaterThan(0.6 * stage.height);
+    }
+    const hidden = widget(page, IDS[0]).locator(".ssa-plots");
+    expect(await hidden.count()).toBe(1);
+    expect(await hidden.isVisible()).toBe(false);
     await page.screenshot({ path: `${SHOTS}/present.png` });
-    await shown.scrollIntoViewIfNeeded();
-    await page.screenshot({ path: `${SHOTS}/present-plots.png` });
     expect(open.errors()).toEqual([]);
   });
 });
