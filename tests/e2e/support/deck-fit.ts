@@ -128,6 +128,30 @@ function problemsNow(): string[] {
   return out;
 }
 
+/** The smallest text inside a widget on the slide now, in CSS px on the stage, or 0 without a widget. */
+function smallestWidgetText(): { px: number; where: string } {
+  const slide = document.querySelector(".slide.is-current");
+  let px = 0;
+  let where = "";
+  for (const w of slide?.querySelectorAll(".widget") ?? []) {
+    for (const e of w.querySelectorAll("*")) {
+      if (e instanceof SVGElement || !e.checkVisibility({ visibilityProperty: true, opacityProperty: true }))
+        continue;
+      if (e.closest(".visually-hidden, .katex-mathml, svg")) continue;
+      if (
+        ![...e.childNodes].some((n) => n.nodeType === Node.TEXT_NODE && (n.textContent ?? "").trim() !== "")
+      )
+        continue;
+      const size = parseFloat(getComputedStyle(e).fontSize);
+      if (px === 0 || size < px) {
+        px = size;
+        where = `${w.id} ${e.localName}.${e.classList.item(0) ?? ""}`;
+      }
+    }
+  }
+  return { px, where };
+}
+
 interface Where {
   readonly key: string;
   readonly position: string;
@@ -184,6 +208,10 @@ async function stepThrough(page: Page, lesson: string): Promise<Run> {
           failures
             .get(label(size))
             ?.push(`step ${steps} (${where.key.split("|")[0]}, ${where.steps}): ${problems.join("; ")}`);
+        if (size.width === 1280) {
+          const small = await page.evaluate(smallestWidgetText);
+          if (small.px > 0 && (smallest.px === 0 || small.px < smallest.px)) smallest = small;
+        }
         if (size.width === 1280 && complete(where.steps)) {
           const slide = where.position.split("/")[0]?.trim().padStart(2, "0") ?? String(steps);
           saveScreenshot(
@@ -204,9 +232,14 @@ async function stepThrough(page: Page, lesson: string): Promise<Run> {
 }
 
 const totals = new Map<string, { steps: number; failing: number }>();
+/** For the record (issue 14 asks for it): the smallest widget text on any slide at 1280×720. */
+let smallest = { px: 0, where: "" };
 
 afterAll(() => {
   for (const [size, t] of totals) console.log(`deck-fit: ${size}: ${t.failing} of ${t.steps} steps overflow`);
+  console.log(
+    `deck-fit: smallest text in a widget on a slide at 1280×720: ${smallest.px} px (${smallest.where})`,
+  );
 });
 
 /** The fit test of the lessons `which` keeps (two files share the lessons, one per worker). */
@@ -227,6 +260,7 @@ export function fitLessons(which: (path: string) => boolean): void {
         totals.set(size, { steps: t.steps + run.steps, failing: t.failing + failing.length });
       }
       const [n, total] = run.last.split("/").map((x) => x.trim());
+      console.log(`deck-fit: ${lesson}: ${total ?? "?"} slides, ${run.steps} steps`);
       expect(n, `the presses reached the last slide (${run.last})`).toBe(total);
       const report = [...run.failures].flatMap(([size, failing]) =>
         failing.length > 0 ? [`${size}: ${failing.length} of ${run.steps} steps do not fit`, ...failing] : [],
