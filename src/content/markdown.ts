@@ -306,12 +306,16 @@ function container(state: StateBlock, startLine: number, endLine: number, silent
   const env = envOf(state);
   const kind = m[1]!;
   const arg = m[2]!.trim();
+  // Blocks nest (an erratum inside :::reading): the closing line is the one that ends this block.
   let close = startLine + 1;
-  while (
-    close < endLine &&
-    state.src.slice(state.bMarks[close]! + state.tShift[close]!, state.eMarks[close]).trim() !== ":::"
-  ) {
-    close++;
+  for (let depth = 0; close < endLine; close++) {
+    const line = state.src.slice(state.bMarks[close]! + state.tShift[close]!, state.eMarks[close]).trim();
+    if (line === ":::") {
+      if (depth === 0) break;
+      depth--;
+    } else if (/^:::\s*[a-z]+/u.test(line)) {
+      depth++;
+    }
   }
   if (close >= endLine)
     throw new ContentError(env.file, lineOf(state, startLine), `:::${kind} is never closed by a ::: line`);

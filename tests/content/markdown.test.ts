@@ -242,3 +242,24 @@ describe("slides", () => {
     expect(errorOf("\n## S\n\n:::slides\nA.\n:::\n").message).toMatch(/:::slide, :::reading, :::steps/u);
   });
 });
+
+describe("blocks inside blocks", () => {
+  it("an erratum inside :::reading ends at its own ::: line, and the reading block at the next", () => {
+    const doc = renderDoc(
+      FM + "\n## S\n\n:::reading\nBefore.\n\n:::erratum e1\n:::\n\nAfter.\n:::\n\nOn both.\n",
+      "x.md",
+      {
+        erratum: (id) => `<aside class="erratum" data-id="${id}"></aside>`,
+      },
+    );
+    const html = doc.sections[1]!.html;
+    expect(html).toMatch(
+      /<div class="reading-only">\s*<p>Before\.<\/p>\s*<aside class="erratum" data-id="e1"><\/aside>\s*<p>After\.<\/p>\s*<\/div>\s*<p>On both\./u,
+    );
+    expect(doc.errata).toEqual(["e1"]);
+  });
+
+  it("an unclosed outer block is still refused", () => {
+    expect(errorOf("\n## S\n\n:::reading\nA.\n\n:::notes\nN.\n:::\n").message).toMatch(/never closed/u);
+  });
+});
