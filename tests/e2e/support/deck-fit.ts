@@ -50,8 +50,9 @@ function problemsNow(): string[] {
         )
           continue;
         if (e.closest(".visually-hidden, .katex-mathml, svg")) continue;
+        // KaTeX's struts and spacers hold a zero-width space: no text anyone reads.
         const own = [...e.childNodes].some(
-          (n) => n.nodeType === Node.TEXT_NODE && (n.textContent ?? "").trim() !== "",
+          (n) => n.nodeType === Node.TEXT_NODE && /[^\s\u200b]/u.test(n.textContent ?? ""),
         );
         if (!own) continue;
         const r = e.getBoundingClientRect();
@@ -94,6 +95,11 @@ function problemsNow(): string[] {
   const scrolling: string[] = [];
   for (const e of slide.querySelectorAll("*")) {
     if (!seen(e)) continue;
+    // Screen-reader text is a 1 px box whose content may lie anywhere; KaTeX draws a root
+    // sign as an SVG 400em wide that its own box cuts to the formula: neither is seen.
+    if (e.closest(".katex-mathml, .visually-hidden")) continue;
+    const inFormula = e.closest(".katex") !== null;
+    if (inFormula && (e instanceof SVGElement || e.closest(".hide-tail"))) continue;
     const r = e.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
     if (r.bottom > box.bottom + 1 || r.right > box.right + 1 || r.top < box.top - 1 || r.left < box.left - 1)
@@ -102,6 +108,9 @@ function problemsNow(): string[] {
     if (e instanceof SVGElement && !(e instanceof SVGSVGElement)) continue;
     // Text for screen readers only (KaTeX's MathML, .visually-hidden) is a 1 px box on purpose.
     if (e.clientWidth <= 1 && e.clientHeight <= 1) continue;
+    // Inside a formula KaTeX clips on purpose (struts, root signs); a formula too wide for
+    // the slide shows on its .katex-display box, or off the slide, both checked.
+    if (inFormula) continue;
     const boxed = (v: string): boolean => /auto|scroll|hidden|clip/u.test(v);
     // A KaTeX strut is taller than its line on purpose; what is cut is what matters.
     const overX = boxed(s.overflowX) && e.scrollWidth > e.clientWidth + 1;
@@ -188,6 +197,38 @@ async function frames(page: Page): Promise<void> {
 }
 
 /**
+ * Waits (up to 10 s) until the current slide's widgets are defined and ready and each 3D view
+ * on it has drawn once (its frame record): a step taken before that is not the slide the room sees.
+ */
+async function widgetsDrawn(page: Page): Promise<void> {
+  await page
+    .waitForFunction(
+      () => {
+        const slide = document.querySelector(".slide.is-current");
+        if (!slide) return true;
+        const ready = [...slide.querySelectorAll("*")].every(
+          (e) =>
+            !e.localName.includes("-") ||
+            e.getClientRects().length === 0 ||
+            (customElements.get(e.localName) && e.classList.contains("widget-ready")),
+        );
+        if (!ready) return false;
+        const drawn = (window.rotationsFrames?.entries() ?? []).map((e) => e.name);
+        return [...slide.querySelectorAll<HTMLCanvasElement>(".scene-canvas:not([hidden])")].every((c) => {
+          if (c.getBoundingClientRect().width === 0) return true;
+          let host: Element | null = c.parentElement;
+          while (host && !host.localName.includes("-")) host = host.parentElement;
+          const name = host?.localName ?? "";
+          return drawn.some((n) => n === `frame:${name}` || n.startsWith(`frame:${name}-`));
+        });
+      },
+      undefined,
+      { timeout: 10_000, polling: 50 },
+    )
+    .catch(() => undefined);
+}
+
+/**
  * Presses PageDown until the end of the lesson. Each step is looked at on every screen in
  * turn, the window resized between: the lecture's state is the same, only the screen differs,
  * as when a laptop is plugged into another projector.
@@ -224,6 +265,7 @@ async function stepThrough(page: Page, lesson: string): Promise<Run> {
     }
     await page.keyboard.press("PageDown");
     await frames(page);
+    await widgetsDrawn(page);
     const next = await page.evaluate(whereNow);
     still = next.key === where.key ? still + 1 : 0;
     where = next;
