@@ -356,3 +356,46 @@ describe("a 3D view on a slide scaled up", () => {
     expect(open.errors()).toEqual([]);
   });
 });
+
+describe("a widget's state between the deck and the reading view", () => {
+  it("is the URL's: stepped on its slide, it is the same after Esc, after another slide, and in a deck opened from the URL", async () => {
+    open = await openContext({ reducedMotion: "reduce" });
+    const { page } = open;
+    const path = requirePage("lessons/07-interpolation.html");
+    await gotoReady(page, withQuery(path, "present"));
+    const slide = await page.evaluate(
+      () => document.getElementById("slerp-quarter")?.closest<HTMLElement>(".slide")?.dataset.slide ?? "",
+    );
+    await gotoReady(page, `${withQuery(path, "present")}#${slide}`);
+    const t = () => page.evaluate(() => new URLSearchParams(location.search).get("slerp-quarter.t"));
+    // The widget's readout of its state: what slerp gives at its t (the rest of its text,
+    // a measurement that runs when its panel is scrolled to, may change on its own).
+    const text = (w: Element) => /slerp\(t\) = \([^)]*\)/u.exec(w.textContent)?.[0] ?? "";
+    const readout = () => page.locator("#slerp-quarter").evaluate(text);
+    await page.keyboard.press("PageDown");
+    await expect.poll(t, { message: "the step is in the URL" }).not.toBeNull();
+    const stepped = await t();
+    const shown = await readout();
+    // To another slide and back (by link: the clicker's PageUp would step the widget back first).
+    await page.evaluate(() => (location.hash = "#intro"));
+    await expect.poll(async () => (await sectionState(page)).currentSlides).toEqual(["intro"]);
+    await page.evaluate((id) => (location.hash = `#${id}`), slide);
+    await expect.poll(async () => (await sectionState(page)).currentSlides).toEqual([slide]);
+    expect(await t()).toBe(stepped);
+    expect(await readout()).toBe(shown);
+    await page.keyboard.press("Escape");
+    expect((await sectionState(page)).presenting).toBe(false);
+    expect(await t(), "the reading view keeps the state").toBe(stepped);
+    expect(await readout(), "and shows it").toBe(shown);
+    // A deck opened from that URL (the lecturer's link, a reload) starts there.
+    const url = page.url().replace(/#.*$/u, "");
+    const again = await open.context.newPage();
+    await again.goto(`${url}${url.includes("present") ? "" : "&present"}#${slide}`, { waitUntil: "load" });
+    await again.waitForSelector("#slerp-quarter.widget-ready");
+    expect(await again.evaluate(() => new URLSearchParams(location.search).get("slerp-quarter.t"))).toBe(
+      stepped,
+    );
+    expect(await again.locator("#slerp-quarter").evaluate(text)).toBe(shown);
+    expect(open.errors()).toEqual([]);
+  });
+});
