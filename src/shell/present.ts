@@ -19,6 +19,7 @@ import {
 } from "./deck";
 import { isMoveMessage, isWhereMessage, openChannel, pageSlug, parseGoto } from "./sections";
 import { showQr } from "./share";
+import { preloadWidgets } from "../widgets/load";
 import { currentSectionId, replaceHash, splitQuery, stringifyQuery } from "../core/url-state";
 import {
   DECK_PRINT,
@@ -51,6 +52,21 @@ export function targetKind(target: EventTarget | null): TargetKind {
 /** The uniform scale that fits the authored slide in a window, letterboxed on the long side. */
 export function deckScale(width: number, height: number): number {
   return Math.max(0.1, Math.min(width / DECK_WIDTH, height / DECK_HEIGHT));
+}
+
+/** How long a press waits for the slide's widgets to be ready before it moves on without them. */
+const LOADING_HOLD_MS = 4000;
+
+function whenIdle(job: () => void): void {
+  if (typeof requestIdleCallback === "function") requestIdleCallback(job, { timeout: 3000 });
+  else setTimeout(job, 1000);
+}
+
+/** Every widget on the slide has its module and has built itself. */
+function widgetsReady(slide: HTMLElement): boolean {
+  return [...slide.querySelectorAll("*")].every(
+    (e) => !e.localName.includes("-") || e.classList.contains("widget-ready"),
+  );
 }
 
 export interface Presentation {
@@ -93,6 +109,8 @@ export function setupPresentation(startPresenting: boolean, printPdf = false): P
     chrome.steps.hidden = !p;
   };
 
+  let shownAt = 0;
+
   const show = (i: number, send: boolean, arriving: 1 | -1 = 1): void => {
     index = Math.min(slides.length - 1, Math.max(0, i));
     const slide = current();
@@ -101,6 +119,11 @@ export function setupPresentation(startPresenting: boolean, printPdf = false): P
       resetReveals(slide.el, arriving === -1);
       showSlide(slides, index);
       window.scrollTo(0, 0);
+      shownAt = performance.now();
+      // The next slide's demo loads while this one is talked about: once the page is idle,
+      // so that it never competes with the slide being shown (or the deck's first paint).
+      const following = slides[index + 1];
+      if (following) whenIdle(() => void preloadWidgets(following.el));
     }
     replaceHash(slide.id);
     refreshChrome();
@@ -142,6 +165,9 @@ export function setupPresentation(startPresenting: boolean, printPdf = false): P
 
   const move = (direction: 1 | -1): void => {
     const slide = current();
+    // A press while the slide's demo is still loading would skip its steps unseen: it waits
+    // for the demo, for a few seconds at most (a demo that never loads must not trap the deck).
+    if (slide && !widgetsReady(slide.el) && performance.now() - shownAt < LOADING_HOLD_MS) return;
     // A list revealed item by item, or a widget with steps, takes the press before the slide changes.
     if (slide && stepSlide(slide.el, direction)) {
       refreshChrome();

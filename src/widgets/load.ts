@@ -105,3 +105,12 @@ function whenNear(root: ParentNode, names: WidgetName[]): Promise<void> {
     for (const name of names) for (const el of root.querySelectorAll(name)) observer.observe(el);
   });
 }
+
+/**
+ * Loads the modules of the widgets under `root` now, near the viewport or not: the deck calls
+ * it for the next slide, so that its demo is ready when the clicker gets there. A 3D view
+ * made this way takes no WebGL context until it is on screen (src/scene/view.ts).
+ */
+export function preloadWidgets(root: ParentNode): Promise<void> {
+  return Promise.all(widgetNamesIn(root).map((name) => load(name))).then(() => undefined);
+}

@@ -399,3 +399,34 @@ describe("a widget's state between the deck and the reading view", () => {
     expect(open.errors()).toEqual([]);
   });
 });
+
+describe("a press while the slide's demo is loading", () => {
+  it("waits for the demo instead of skipping its steps unseen", async () => {
+    open = await openContext({ reducedMotion: "reduce" });
+    const { page } = open;
+    // A slow network (a lecture hall's Wi-Fi): the slerp widget's module takes 2 s to arrive.
+    await page.route("**/assets/slerp-sphere-*.js", async (route) => {
+      await new Promise((r) => setTimeout(r, 2000));
+      await route.continue();
+    });
+    const path = requirePage("lessons/07-interpolation.html");
+    await page.goto(site(withQuery(path, "present")), { waitUntil: "load" });
+    const slide = await page.evaluate(
+      () => document.getElementById("slerp-quarter")?.closest<HTMLElement>(".slide")?.dataset.slide ?? "",
+    );
+    await page.evaluate((id) => (location.hash = `#${id}`), slide);
+    await expect.poll(async () => (await sectionState(page)).currentSlides).toEqual([slide]);
+    expect(await page.locator("#slerp-quarter.widget-ready").count(), "the module is still on its way").toBe(
+      0,
+    );
+    await page.keyboard.press("PageDown");
+    expect((await sectionState(page)).currentSlides, "the press did not leave the slide").toEqual([slide]);
+    await page.waitForSelector("#slerp-quarter.widget-ready");
+    const before = (await sectionState(page)).steps;
+    expect(before).toMatch(/^Step \d+ \/ \d+$/u);
+    await page.keyboard.press("PageDown");
+    await expect.poll(async () => (await sectionState(page)).steps).not.toBe(before);
+    expect((await sectionState(page)).currentSlides, "the next press is the widget's step").toEqual([slide]);
+    expect(open.errors()).toEqual([]);
+  });
+});
