@@ -11,7 +11,14 @@ export const MAX_VALUE_LENGTH = 500;
 /** A query string longer than this is cut before parsing, so a 10 MB link costs nothing. */
 export const MAX_QUERY_LENGTH = 20_000;
 /** Keys the shell itself reads; they never belong to a widget. */
-export const SHELL_KEYS: readonly string[] = ["theme", "present", "presenter", "embed", "widget", "print-pdf"];
+export const SHELL_KEYS: readonly string[] = [
+  "theme",
+  "present",
+  "presenter",
+  "embed",
+  "widget",
+  "print-pdf",
+];
 
 export type QueryEntry = readonly [key: string, value: string];
 
