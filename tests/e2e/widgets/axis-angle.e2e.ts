@@ -3,7 +3,7 @@
  * fromAxisAngle says (read from the widget's text readout), the URL round trips. Also measures
  * the JS time per frame while dragging, and saves screenshots under /tmp/axis-angle/. What
  * every 3D widget must do (idle frames, lost context, freeing it, no WebGL, bad URL values)
- * is in kit/scene-widget.e2e.ts.
+ * is in kit/scene-widget-suite.ts.
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";

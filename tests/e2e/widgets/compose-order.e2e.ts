@@ -5,7 +5,7 @@
  * state and says why; the URL round trips; Play and the clicker's steps end in silence
  * (no frame drawn once stopped). Also measures the JS time per frame of the two views
  * together while dragging, and saves screenshots under /tmp/compose-order/. What every 3D
- * widget must do (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
+ * widget must do (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget-suite.ts.
  */
 import type { Locator, Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";

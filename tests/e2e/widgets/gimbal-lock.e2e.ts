@@ -6,7 +6,7 @@
  * the state round trips through the URL; the comparison panel agrees with slerp; nothing is
  * drawn once Play has stopped. Measures the JS time per frame while dragging, and saves
  * screenshots, one of them of the gimbal at the lock. What every 3D widget must do (idle
- * frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
+ * frames, lost context, freeing it, no WebGL) is in kit/scene-widget-suite.ts.
  */
 import { AxeBuilder } from "@axe-core/playwright";
 import type { Page } from "playwright-core";

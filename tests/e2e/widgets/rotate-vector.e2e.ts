@@ -6,7 +6,7 @@
  * shows q p q* scaled by |q|²; bad typed input is explained and loses nothing; the URL round
  * trips; its labels follow a lost context; without WebGL the stepper still works. Measures
  * the JS time per frame while dragging, and saves screenshots under /tmp/rotate-vector/.
- * What every 3D widget must do (idle frames, freeing its context…) is in kit/scene-widget.e2e.ts.
+ * What every 3D widget must do (idle frames, freeing its context…) is in kit/scene-widget-suite.ts.
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";

@@ -4,7 +4,7 @@
  * including the exactly antiparallel preset; a zero vector is refused in words and the state
  * kept; the URL round trips; without WebGL the keys and presets keep working; the float32 plot has both series. Measures the JS time per frame while
  * dragging, and saves screenshots under /tmp/shortest-arc/. What every 3D widget must do
- * (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget.e2e.ts.
+ * (idle frames, lost context, freeing it, no WebGL) is in kit/scene-widget-suite.ts.
  */
 import type { Page } from "playwright-core";
 import { afterEach, describe, expect, it } from "vitest";

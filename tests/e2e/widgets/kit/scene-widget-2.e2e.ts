@@ -1,0 +1,7 @@
+/** What every 3D widget must do (support in scene-widget-suite.ts): the others of the schema's 3D widgets. */
+import { sceneWidgetSuite, THREE_D } from "./scene-widget-suite";
+
+sceneWidgetSuite((name) => {
+  const i = THREE_D.indexOf(name);
+  return i >= 5 && i < 99;
+});
