@@ -255,10 +255,15 @@ async function stepThrough(page: Page, lesson: string): Promise<Run> {
         }
         if (size.width === 1280 && complete(where.steps)) {
           const slide = where.position.split("/")[0]?.trim().padStart(2, "0") ?? String(steps);
-          saveScreenshot(
+          const colours = saveScreenshot(
             await page.screenshot(),
             `deck-${lesson.replace(/^lessons\/|\.html$/gu, "")}-${slide}.png`,
           );
+          // A blank frame is the commonest way a page breaks in a browser and nowhere else.
+          if (colours <= 2)
+            failures
+              .get(label(size))
+              ?.push(`step ${steps}: the slide's picture is blank (${colours} colours)`);
         }
       }
       await page.setViewportSize(SIZES[1]);
