@@ -12,7 +12,7 @@ import { deckSlides, indexOfSlide, showSlide, slideTitle } from "./deck";
 import { slideExcerpt } from "./overview";
 import { openChannel, pageSlug, parseGoto } from "./sections";
 import { currentSectionId, replaceHash } from "../core/url-state";
-import { deckPositionText, deckStepText } from "../widgets/kit/strings";
+import { PRESENTER, deckPositionText, deckStepText } from "../widgets/kit/strings";
 
 function el<K extends keyof HTMLElementTagNameMap>(
   tag: K,
@@ -68,7 +68,7 @@ export function setupPresenterView(): void {
   }
 
   const panel = el("aside", "presenter-panel");
-  panel.setAttribute("aria-label", "Presenter view");
+  panel.setAttribute("aria-label", PRESENTER.label);
   const clock = el("p", "presenter-clock");
   const time = el("time", "presenter-time");
   const elapsed = el("span", "presenter-elapsed");
@@ -76,14 +76,14 @@ export function setupPresenterView(): void {
   const position = el("p", "presenter-position");
   const stepCounter = el("p", "presenter-steps");
   stepCounter.setAttribute("aria-live", "polite");
-  const notesHeading = el("h2", "presenter-heading", "Notes");
+  const notesHeading = el("h2", "presenter-heading", PRESENTER.notes);
   const notes = el("div", "presenter-notes");
-  const nextHeading = el("h2", "presenter-heading", "Next");
+  const nextHeading = el("h2", "presenter-heading", PRESENTER.next);
   const next = el("p", "presenter-next");
   const nextExcerpt = el("p", "presenter-next-excerpt");
   const buttons = el("div", "presenter-buttons");
-  const prevButton = el("button", "presenter-prev", "← Previous");
-  const nextButton = el("button", "presenter-next-button", "Next →");
+  const prevButton = el("button", "presenter-prev", PRESENTER.previousButton);
+  const nextButton = el("button", "presenter-next-button", PRESENTER.nextButton);
   prevButton.type = "button";
   nextButton.type = "button";
   buttons.append(prevButton, nextButton);
@@ -120,10 +120,10 @@ export function setupPresenterView(): void {
     // The notes are the page's own built HTML, not user input: cloning keeps their math.
     const copy = [...(source?.childNodes ?? [])].map((n) => n.cloneNode(true));
     if (copy.length > 0) notes.replaceChildren(...copy);
-    else notes.replaceChildren(el("p", "presenter-empty", "No notes for this slide."));
+    else notes.replaceChildren(el("p", "presenter-empty", PRESENTER.noNotes));
     const following = slides[index + 1];
     // The next slide may be the same section's: its first words tell it from this one.
-    next.textContent = following ? slideTitle(following) : "End of the lesson.";
+    next.textContent = following ? slideTitle(following) : PRESENTER.end;
     nextExcerpt.textContent = following ? slideExcerpt(following.el) : "";
     prevButton.disabled = index === 0 && (steps === "" || steps.startsWith("0/"));
     nextButton.disabled =

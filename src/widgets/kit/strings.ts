@@ -28,6 +28,17 @@ export const DECK_PRINT = "Print";
 export const DECK_PRINT_TITLE = "Print the slides, one per page, or save them as a PDF";
 export const DECK_OVERVIEW_CLOSE = "Close";
 
+/** The presenter view's own words (presenter.ts). */
+export const PRESENTER = {
+  label: "Presenter view",
+  notes: "Notes",
+  next: "Next",
+  previousButton: "← Previous",
+  nextButton: "Next →",
+  noNotes: "No notes for this slide.",
+  end: "End of the lesson.",
+} as const;
+
 /** The slide number in the deck's corner. */
 export function deckPositionText(n: number, total: number): string {
   return `${n} / ${total}`;
