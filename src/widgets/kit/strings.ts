@@ -48,3 +48,28 @@ export function deckPositionText(n: number, total: number): string {
 export function deckStepText(at: number, of: number): string {
   return `Step ${at} / ${of}`;
 }
+
+/** What a Reset says: the word, then the state it went back to. */
+export function resetSaid(summary: string): string {
+  return `Reset. ${summary}`;
+}
+
+/** The keyboard help (`?`): its dialog's words, and the keys every page and widget shares. */
+export const KEY_HELP = {
+  button: "Keys",
+  buttonTitle: "Keyboard help: the keys of this page (?)",
+  title: "Keyboard help",
+  close: "Close",
+  page: "On this page",
+  widget: (title: string) => `In ${title}`,
+  noWidget: "Move the focus into a demo (Tab) to see its keys here too.",
+  arrows: "Arrow keys",
+  numbersKey: "N",
+  numbers: "Say the numbers of what the demo shows now (a screen reader reads them).",
+} as const;
+
+/**
+ * On a touch screen a 3D view rests until tapped, so that a swipe over it scrolls the page
+ * (src/scene/stage.ts): the hint over a resting view.
+ */
+export const STAGE_TAP_HINT = "Tap to turn";
