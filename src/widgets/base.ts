@@ -20,12 +20,17 @@ import {
 } from "../core/url-state";
 import type { AttrSpec, AttrValue, StateName, WidgetName, WidgetSpec, WidgetState } from "../core/schema";
 import { WIDGETS, parseAttr } from "../core/schema";
-import { unknownAttributeText } from "./kit/strings";
+import { LiveStatus } from "./kit/live";
+import { KEY_HELP, RESET, resetSaid, unknownAttributeText } from "./kit/strings";
 
 /** At most one URL write per this many ms: replaceState on every pointer move is slow in Safari. */
 const URL_WRITE_INTERVAL = 250;
-/** At most one announcement per this many ms, the last one always said: a drag is one message, not fifty. */
-const ANNOUNCE_INTERVAL = 500;
+
+/** One line of the keyboard help: the keys, and what they do here. */
+export interface KeyHelp {
+  readonly keys: string;
+  readonly does: string;
+}
 
 interface Entry {
   readonly value: AttrValue;
@@ -85,16 +90,15 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   private started = false;
   private urlTimer: ReturnType<typeof setTimeout> | undefined;
   private lastUrlWrite = 0;
-  private announceTimer: ReturnType<typeof setTimeout> | undefined;
-  private lastAnnounce = 0;
-  private pendingAnnouncement = "";
   /** The step position the page was last told of (undefined: none). */
   private toldStep: StepPosition | undefined;
   /** Where a subclass puts its view. */
   protected readonly body: HTMLDivElement;
   protected readonly bar: HTMLDivElement;
-  private readonly live: HTMLParagraphElement;
+  private readonly live = new LiveStatus(() => this.clauses());
   private readonly hint: HTMLParagraphElement;
+  /** The summary in words: the widget's accessible description, kept current. */
+  private readonly summaryText: HTMLParagraphElement;
 
   protected constructor(name: N) {
     super();
@@ -104,8 +108,8 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     this.body.className = "widget-body";
     this.bar = document.createElement("div");
     this.bar.className = "widget-controls";
-    this.live = document.createElement("p");
     this.hint = document.createElement("p");
+    this.summaryText = document.createElement("p");
   }
 
   /** The id that prefixes this widget's URL keys: its id attribute, or its name. */
@@ -146,8 +150,39 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   protected abstract setup(): void;
   /** Redraws the view from the current state. */
   protected abstract update(): void;
-  /** The state in one sentence, for the live status. */
+  /** The state's numbers in one sentence: said on request (the N key), and the summary's fallback. */
   protected abstract describe(): string;
+
+  /**
+   * The state as a person would say it, in short sentences ("The nose points up and to the
+   * left."): the widget's accessible description, updated with the state. When it changes,
+   * the sentences that changed (and only those) are said once the change settles. A widget
+   * builds it with a pure function of its state (kit/summaries/); the default is describe().
+   */
+  protected summary(): readonly string[] {
+    return [this.describe()];
+  }
+
+  /** Sentences the kit adds after the widget's own summary (SceneWidget: the viewpoint). */
+  protected contextSummary(): readonly string[] {
+    return [];
+  }
+
+  /**
+   * The widget's keys for the keyboard help (`?`), beyond Tab and the page's own. The default
+   * is its arrow-key hint; a widget with more keys lists them.
+   */
+  keyHelp(): readonly KeyHelp[] {
+    const lines: KeyHelp[] = [];
+    if (this.hint.textContent !== "") lines.push({ keys: KEY_HELP.arrows, does: this.hint.textContent });
+    lines.push({ keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers });
+    return lines;
+  }
+
+  /** The summary as it is now, the kit's sentences included. */
+  private clauses(): readonly string[] {
+    return [...this.summary(), ...this.contextSummary()].filter((c) => c !== "");
+  }
 
   /**
    * One presentation step (→ forward, ← back). Returns true when the widget used it, false
@@ -174,6 +209,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     this.update = (): void => {
       draw();
       this.tellStepPosition();
+      this.refreshSummary();
     };
   }
 
@@ -243,10 +279,15 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     const desc = document.createElement("p");
     desc.className = "widget-description";
     desc.textContent = description;
-    this.live.className = "widget-live";
-    this.live.setAttribute("aria-live", "polite");
-    this.live.setAttribute("aria-atomic", "true");
-    status.append(desc, this.live);
+    this.summaryText.className = "widget-summary";
+    this.summaryText.id = `${this.widgetId}-summary`;
+    status.append(desc, this.summaryText, this.live.element);
+    // The widget is one named group, described by its summary: a screen reader entering it
+    // hears what the picture shows now, not only what the widget is for.
+    if (!this.hasAttribute("role")) this.setAttribute("role", "group");
+    if (!this.hasAttribute("aria-label")) this.setAttribute("aria-label", this.spec.title);
+    this.setAttribute("aria-describedby", this.summaryText.id);
+    this.listenForSettle();
 
     this.hint.className = "widget-hint";
     this.hint.hidden = true;
@@ -254,7 +295,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     const reset = document.createElement("button");
     reset.type = "button";
     reset.className = "widget-reset";
-    reset.textContent = "Reset";
+    reset.textContent = RESET;
     reset.addEventListener("click", () => {
       this.reset();
     });
@@ -271,7 +312,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     pendingUrlWrites.delete(this);
     replaceSearch(withoutPrefix(location.search, this.urlPrefix));
     this.update();
-    this.announce(`Reset. ${this.describe()}`);
+    this.announce(resetSaid(this.clauses().join(" ")));
   }
 
   /* ---------------------------------------------------------- state access */
@@ -309,7 +350,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     }
     this.setEntries(entries);
     this.update();
-    this.announce(this.describe());
+    this.changed();
     if (!draft) this.scheduleUrlWrite();
   }
 
@@ -351,18 +392,41 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
 
   /* ------------------------------------------------------------ speaking */
 
-  /** Says `message` through the live status, at most once per ANNOUNCE_INTERVAL, the latest last. */
+  /** Says `message` at once (throttled): an answer to what the reader did, a refused value. */
   protected announce(message: string): void {
-    this.pendingAnnouncement = message;
-    if (this.announceTimer !== undefined) return;
-    const wait = Math.max(0, this.lastAnnounce + ANNOUNCE_INTERVAL - Date.now());
-    const say = (): void => {
-      this.announceTimer = undefined;
-      this.lastAnnounce = Date.now();
-      this.live.textContent = this.pendingAnnouncement;
+    this.live.announce(message);
+  }
+
+  /** Puts the summary, as it is now, in the accessible description. */
+  private refreshSummary(): void {
+    const text = this.clauses().join(" ");
+    if (this.summaryText.textContent !== text) this.summaryText.textContent = text;
+  }
+
+  /**
+   * The state changed (setValues calls this; so does anything else that changes what the
+   * summary says, such as a turn of the view): the sentences that changed are said once the
+   * change settles (kit/live.ts).
+   */
+  protected changed(): void {
+    this.refreshSummary();
+    this.live.changed();
+  }
+
+  /** A released pointer or key ends an interaction: what it changed is said shortly after. N says the numbers. */
+  private listenForSettle(): void {
+    const release = (): void => {
+      this.live.released();
     };
-    if (wait === 0) say();
-    else this.announceTimer = setTimeout(say, wait);
+    this.addEventListener("pointerup", release);
+    this.addEventListener("keyup", release);
+    this.addEventListener("change", release);
+    this.addEventListener("keydown", (e) => {
+      if (e.key.toLowerCase() !== "n" || e.altKey || e.ctrlKey || e.metaKey || e.repeat) return;
+      if (typingInto(e.target)) return;
+      e.preventDefault();
+      this.live.speak(this.describe());
+    });
   }
 
   /**
@@ -384,6 +448,21 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       if (!(e.relatedTarget instanceof Node && el.contains(e.relatedTarget))) this.hint.hidden = true;
     });
   }
+}
+
+/** True when a key pressed on `target` types into it: N is then a letter, not a request. */
+function typingInto(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (
+    target.isContentEditable ||
+    target instanceof HTMLTextAreaElement ||
+    target instanceof HTMLSelectElement
+  )
+    return true;
+  if (!(target instanceof HTMLInputElement)) return false;
+  return !["button", "checkbox", "radio", "range", "reset", "submit", "color", "file", "image"].includes(
+    target.type,
+  );
 }
 
 /** The fallback's description paragraph(s), without the "loads with the page's script" line. */

@@ -49,7 +49,7 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
   /** Whose numbers these are: the lesson's, a link's or a variant's. */
   protected readonly variantLabel: HTMLParagraphElement;
   /** The score of the last Check, read out as it changes. */
-  protected readonly summary: HTMLParagraphElement;
+  protected readonly scoreText: HTMLParagraphElement;
 
   /** `partPrefix` is the widget's own class prefix (ep-, er-, ei-). */
   protected constructor(
@@ -59,7 +59,7 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
     super(name);
     this.given = el("p", { className: partClass(partPrefix, "given") });
     this.variantLabel = el("p", { className: partClass(partPrefix, "variant") });
-    this.summary = el("p", { className: partClass(partPrefix, "summary"), attrs: { role: "status" } });
+    this.scoreText = el("p", { className: partClass(partPrefix, "summary"), attrs: { role: "status" } });
   }
 
   /** Checks the answers; `record` (a press of Check) stores the score, a restore from a link does not. */
@@ -87,7 +87,13 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
       this.check(true);
     });
     form.append(...o.fields, exerciseActions(this.partPrefix, o.hints.button, o.another, o.onAnother));
-    this.body.append(this.given, this.variantLabel, form, ...(o.summary ? [this.summary] : []), o.hints.list);
+    this.body.append(
+      this.given,
+      this.variantLabel,
+      form,
+      ...(o.summary ? [this.scoreText] : []),
+      o.hints.list,
+    );
   }
 
   /** The answer field of attribute `attr`; `onStopTyping` runs when the answer may go in the URL. */
@@ -132,11 +138,11 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
     store: () => void,
   ): void {
     if (!result.readable) {
-      this.summary.textContent = words.unreadable;
+      this.scoreText.textContent = words.unreadable;
     } else if (result.score === result.max) {
-      this.summary.textContent = words.allRight;
+      this.scoreText.textContent = words.allRight;
     } else {
-      this.summary.textContent = `${result.score} of ${result.max} right. The message under each answer says where to look.`;
+      this.scoreText.textContent = `${result.score} of ${result.max} right. The message under each answer says where to look.`;
     }
     if (result.readable && record) {
       this.recordBest(result.score, result.max);

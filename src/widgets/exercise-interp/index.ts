@@ -190,7 +190,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
       c.message.textContent = "";
       c.message.className = messageClass(P, "none");
     }
-    this.summary.textContent = "";
+    this.scoreText.textContent = "";
   }
 
   /** The answers that parse go in the URL (a typo stays on screen, never in a link). */
@@ -273,7 +273,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     if (record && firstBad) firstBad.focus();
     this.announce(
       [
-        this.summary.textContent,
+        this.scoreText.textContent,
         ...this.fields.map((f) => f.message.textContent),
         ...this.choices.map((c) => c.message.textContent),
       ]
@@ -317,7 +317,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   protected describe(): string {
-    return `${this.given.textContent} ${this.summary.textContent}`.trim();
+    return `${this.given.textContent} ${this.scoreText.textContent}`.trim();
   }
 }
 

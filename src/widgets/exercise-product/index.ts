@@ -156,7 +156,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
       if (span) firstBad.input.setSelectionRange(span.start, Math.max(span.end, span.start + 1));
     }
     this.announce(
-      [this.summary.textContent, pqField.message.textContent, qpField.message.textContent].join(" "),
+      [this.scoreText.textContent, pqField.message.textContent, qpField.message.textContent].join(" "),
     );
   }
 
@@ -190,7 +190,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
           ? "The lesson's pair."
           : "The pair from the link.";
     this.hintList.clear();
-    this.summary.textContent = "";
+    this.scoreText.textContent = "";
     for (const f of this.fields) {
       this.clearVerdict(f);
       f.input.value = this.answerText(f.attr, NO_ANSWER);
@@ -208,7 +208,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   }
 
   protected describe(): string {
-    return `${this.given.textContent} ${this.summary.textContent}`.trim();
+    return `${this.given.textContent} ${this.scoreText.textContent}`.trim();
   }
 }
 

@@ -15,6 +15,7 @@ import { disposeWhenGone, wireStage } from "../../scene/stage";
 import type { SceneViewOptions } from "../../scene/view";
 import { SceneView } from "../../scene/view";
 import { WidgetElement } from "../base";
+import { viewpointWords } from "./words";
 
 interface Slot {
   readonly stage: HTMLElement;
@@ -77,7 +78,14 @@ export abstract class SceneWidget<
     if (!e.shiftKey && !viewOnly) return e.key;
     this.viewQuat = dragView(this.viewQuat, keyTurn(e.key, viewStep));
     this.requestRender();
+    // The new viewpoint is said when the keys are released: the turn is a change of what is seen.
+    this.changed();
     return undefined;
+  }
+
+  /** Where the viewer stands, after the widget's own summary: turning the view changes it. */
+  protected override contextSummary(): readonly string[] {
+    return [viewpointWords(this.viewQuat)];
   }
 
   /**
