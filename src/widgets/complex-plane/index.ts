@@ -10,9 +10,10 @@ import "./complex-plane.css";
 import type { Complex } from "../../math/complex";
 import { complex } from "../../math/complex";
 import { vec3 } from "../../math/vec3";
-import type { StepPosition } from "../base";
+import type { KeyHelp, StepPosition } from "../base";
 import { WidgetElement, defineWidget } from "../base";
 import { Motion } from "../kit/motion";
+import { COMPLEX_PLANE_KEYS, summarizeComplexPlane } from "../kit/summaries/complex-plane";
 import { LiveTex } from "../live-tex";
 import type { Handle } from "./figure";
 import { PlaneFigure } from "./figure";
@@ -220,6 +221,14 @@ class ComplexPlane extends WidgetElement<"complex-plane"> {
 
   protected describe(): string {
     return describeState(this.planeState);
+  }
+
+  protected override summary(): readonly string[] {
+    return summarizeComplexPlane(this.planeState);
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return COMPLEX_PLANE_KEYS;
   }
 
   protected override announce(message: string): void {
