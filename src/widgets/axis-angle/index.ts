@@ -11,13 +11,14 @@ import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { parseVec3 } from "../../math/parse";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
-import type { StepPosition } from "../base";
+import type { KeyHelp, StepPosition } from "../base";
 import { defineWidget } from "../base";
 import { field, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
 import { RAD_PER_DEG, showAngle, spacedList } from "../kit/format";
 import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
+import { AXIS_ANGLE_KEYS, summarizeAxisAngle } from "../kit/summaries/axis-angle";
 import { LiveTex } from "../live-tex";
 import { COVER_MAX, coverSentence, coverStep, coverStepPosition } from "./cover";
 import { coverView } from "./cover-view";
@@ -187,6 +188,19 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
     return this.cover ? `${said} ${coverSentence(this.state.angle)}` : said;
   }
 
+  protected override summary(): readonly string[] {
+    return summarizeAxisAngle({
+      axis: this.state.axis,
+      angle: this.state.angle,
+      view: this.viewQuat,
+      cover: this.cover ? coverSentence(Math.round(this.state.angle)) : undefined,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return AXIS_ANGLE_KEYS;
+  }
+
   private setAxis(v: Vec3): void {
     const a = roundAxis(V.normalize(v));
     if (V.lengthSq(a) === 0) return;
@@ -216,6 +230,8 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, SPHERE));
       this.requestRender();
+      // What is seen from here changes the summary: said once the drag ends.
+      this.changed();
     }
   }
 
