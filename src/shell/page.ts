@@ -18,6 +18,7 @@ import { lessonSections, pageSlug } from "./sections";
 import { setupScrollables } from "./scrollables";
 import { setupShare } from "./share";
 import { setupTheme } from "./theme";
+import { setupKeyHelp } from "./key-help";
 import {
   clearHash,
   currentEntries,
@@ -78,6 +79,7 @@ function start(): void {
       if (presentation && !has("embed")) addPresentButton(toolbar, presentation);
       setupShare(toolbar);
     }
+    setupKeyHelp(toolbar);
     followSections(sections);
   }
 

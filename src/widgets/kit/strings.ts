@@ -66,6 +66,24 @@ export const KEY_HELP = {
   arrows: "Arrow keys",
   numbersKey: "N",
   numbers: "Say the numbers of what the demo shows now (a screen reader reads them).",
+  /** The reading view's keys. */
+  reading: [
+    { keys: "?", does: "Open this keyboard help." },
+    { keys: "Tab, Shift+Tab", does: "Move to the next or the previous control, demo or link." },
+    { keys: "P", does: "Present this lesson as slides." },
+  ],
+  /** The deck's keys (present-keys.ts), as reveal.js has them. */
+  deck: [
+    { keys: "?", does: "Open this keyboard help." },
+    { keys: "PageDown, →, Space", does: "The next step or slide (a clicker's forward button)." },
+    { keys: "PageUp, ←", does: "The step or slide before." },
+    { keys: "O", does: "All the slides of the lesson, to pick one." },
+    { keys: "S", does: "The presenter view with the notes, in a window of its own." },
+    { keys: "F", does: "Full screen." },
+    { keys: "B, .", does: "Black out the screen; the same key brings it back." },
+    { keys: "Q", does: "A QR code of this slide for the room." },
+    { keys: "Esc", does: "Leave the slides." },
+  ],
 } as const;
 
 /**
@@ -73,3 +91,9 @@ export const KEY_HELP = {
  * (src/scene/stage.ts): the hint over a resting view.
  */
 export const STAGE_TAP_HINT = "Tap to turn";
+
+/** The demos' sound switch (kit/sound.ts): off unless the reader turns it on. */
+export const SOUND = {
+  label: "Sound",
+  title: "Hear the demo: kept for every lesson (off unless you turn it on)",
+} as const;
