@@ -1,6 +1,6 @@
 /**
  * The one store of the student's progress, `localStorage["rotations.progress.v1"]`:
- * `{ visited: { [slug]: isoDate }, exercises: { [id]: { score, max, at } } }`.
+ * `{ visited: { [slug]: isoDate }, exercises: { [id]: { score, max, at } }, sound?: true }`.
  * Whatever is stored there (another app's data, a hand edit, a half-written value) is read
  * as far as it is valid; the rest is treated as no progress, never as an error.
  */
@@ -28,6 +28,8 @@ export interface ExerciseResult {
 export interface Progress {
   readonly visited: Readonly<Record<string, string>>;
   readonly exercises: Readonly<Record<string, ExerciseResult>>;
+  /** The reader turned the demos' sound on (it is off unless this is true). */
+  readonly sound?: boolean;
 }
 
 export type Listener = (progress: Progress) => void;
@@ -82,7 +84,8 @@ export function parseProgress(text: string | null): Progress {
         }),
       )
     : {};
-  return { visited, exercises } as Progress;
+  // Only a real true turns the sound on: anything else stored there leaves it off.
+  return (data.sound === true ? { visited, exercises, sound: true } : { visited, exercises }) as Progress;
 }
 
 function storage(): Storage | undefined {
@@ -124,6 +127,12 @@ export function recordExercise(id: string, score: number, max: number, now: Date
   if (!validId(id) || !result) return;
   const p = read();
   write({ ...p, exercises: Object.fromEntries([...Object.entries(p.exercises), [id, result]]) });
+}
+
+/** Turns the demos' sound on or off, for every lesson and tab (off is the default). */
+export function setSound(on: boolean): void {
+  const { visited, exercises } = read();
+  write(on ? { visited, exercises, sound: true } : { visited, exercises });
 }
 
 let listeningToOtherTabs = false;

@@ -58,3 +58,13 @@ describe("reading stored progress", () => {
     ).toEqual({});
   });
 });
+
+describe("the sound preference", () => {
+  it("is off unless the store says true, and a stored true is kept", () => {
+    expect(parseProgress(JSON.stringify({ visited: {}, exercises: {} })).sound).toBeUndefined();
+    for (const odd of ["yes", 1, "true", null, {}]) {
+      expect(parseProgress(JSON.stringify({ visited: {}, exercises: {}, sound: odd })).sound).toBeUndefined();
+    }
+    expect(parseProgress(JSON.stringify({ visited: {}, exercises: {}, sound: true })).sound).toBe(true);
+  });
+});
