@@ -6,8 +6,10 @@
  * against it (−). Products come from src/math/quat.ts, not from a table typed here.
  */
 import "./hamilton-table.css";
+import type { KeyHelp } from "../base";
 import { WidgetElement, defineWidget } from "../base";
 import { el } from "../kit/dom";
+import { HAMILTON_TABLE_KEYS, summarizeHamiltonTable } from "../kit/summaries/hamilton-table";
 import { cycleText } from "./cycle";
 import { cycleView } from "./cycle-view";
 import type { CycleView } from "./cycle-view";
@@ -76,6 +78,14 @@ class HamiltonTable extends WidgetElement<"hamilton-table"> {
     this.equation.textContent = `${this.row} × ${this.col} = ${product(this.row, this.col)}`;
     this.rule.textContent = ruleFor(this.row, this.col);
     if (this.cycle) this.dataset.cycle = this.cycle.show(this.row, this.col);
+  }
+
+  protected override summary(): readonly string[] {
+    return summarizeHamiltonTable({ row: this.row, col: this.col, product: product(this.row, this.col) });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return HAMILTON_TABLE_KEYS;
   }
 
   protected describe(): string {
