@@ -20,11 +20,12 @@ import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "..
 import type { SceneView } from "../../scene/view";
 import { notify } from "../../core/notice";
 import { WIDGETS } from "../../core/schema";
-import { defineWidget, type StepPosition } from "../base";
+import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import type { Field } from "../kit/controls";
 import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
+import { ROTATE_VECTOR_KEYS, summarizeRotateVector } from "../kit/summaries/rotate-vector";
 import { LiveTex } from "../live-tex";
 import { Labels } from "./labels";
 import { FIT, HALF_HEIGHT, START_VIEW, cameraOf, sceneScale, sphereRadius } from "./layout";
@@ -35,6 +36,8 @@ import {
   compareText,
   describeState,
   nextStep,
+  isZeroW,
+  rotated,
   stepShownPosition,
   parseUsableQuat,
   parseUsableVec,
@@ -267,6 +270,25 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
     return describeState(this.s, this.stepShown);
   }
 
+  protected override summary(): readonly string[] {
+    const s = this.s;
+    return summarizeRotateVector({
+      p: s.p,
+      rotated: rotated(s),
+      axis: s.axis,
+      angle: s.angle / RAD_PER_DEG,
+      unit: s.unit,
+      scale: showScale(s.normSq),
+      step: this.stepShown,
+      middlePure: isZeroW(s, s.qp.w),
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return ROTATE_VECTOR_KEYS;
+  }
+
   override stepPosition(): StepPosition {
     return stepShownPosition(this.stepShown);
   }
@@ -350,6 +372,8 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, at, FIT));
       this.view.requestRender();
+      // What is seen from here changes the summary: said once the drag ends.
+      this.changed();
     }
   }
 }
