@@ -12,10 +12,12 @@ import "./quat-calculator.css";
 import { eqToText } from "../../math/exact";
 import { errorSpan, parseQuat, parseQuatExact } from "../../math/parse";
 import { renderTex } from "../../core/katex-lazy";
+import type { KeyHelp } from "../base";
 import { WidgetElement, defineWidget } from "../base";
 import { field } from "../kit/controls";
 import type { Field } from "../kit/controls";
 import { el } from "../kit/dom";
+import { QUAT_CALCULATOR_KEYS, summarizeQuatCalculator } from "../kit/summaries/quat-calculator";
 import { productSteps } from "./expand";
 import { showQuatSum } from "../kit/format";
 import { OPS, exactOperands, isOp, readout, results, staleText } from "./readout";
@@ -84,6 +86,8 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
         this.stopTypingTimer();
         this.invalid.add(name);
         this.showStale();
+        // The results on screen are now for the last valid value: the summary says so.
+        this.changed();
       },
       refused: (reason, { text, error }) => [`${name}: ${reason}`, ...markedExcerpt(text, errorSpan(error))],
       fallbackReason: "not a quaternion",
@@ -263,6 +267,31 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
   protected describe(): string {
     const stale = this.stale.hidden ? "" : ` ${this.stale.textContent}`;
     return `${this.describeResults()}${stale}`;
+  }
+
+  protected override summary(): readonly string[] {
+    const all = results(this.state.p, this.state.q, this.exact);
+    const v = (key: string): string => all.find((r) => r.key === key)?.value.text ?? "";
+    return summarizeQuatCalculator({
+      op: this.op,
+      p: this.state.p,
+      q: this.state.q,
+      shown: {
+        sum: v("sum"),
+        pq: v("pq"),
+        qp: v("qp"),
+        conj: v("conj"),
+        norm: v("norm"),
+        inverse: v("inverse"),
+      },
+      stale: (["p", "q"] as const)
+        .filter((n) => this.invalid.has(n))
+        .map((n) => ({ name: n, shown: this.shownValue(n) })),
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return QUAT_CALCULATOR_KEYS;
   }
 
   private describeResults(): string {
