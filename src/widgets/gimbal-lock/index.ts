@@ -10,13 +10,14 @@
  */
 import { WIDGETS, parseAttr } from "../../core/schema";
 import type { Quat } from "../../math/quat";
-import { rotate } from "../../math/quat";
+import { angleBetween, rotate } from "../../math/quat";
 import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
-import { defineWidget, type StepPosition } from "../base";
+import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
+import { gimbalLockKeys, summarizeGimbalLock } from "../kit/summaries/gimbal-lock";
 import type { AnglesPanel } from "./panel";
 import { MODE_NOTE, NOTE, anglesPanel, conventionLine, modeGroup, readoutItem, ringLabels } from "./panel";
 import { Comparison } from "./compare";
@@ -31,6 +32,7 @@ import {
   isLocked,
   isNearLock,
   jumpSentence,
+  lockReading,
   orientation,
   readoutLines,
   ringFrames,
@@ -41,7 +43,7 @@ import {
   turnSeenThrough,
 } from "./gimbal";
 import type { PresetId } from "./interp";
-import { isPresetId } from "./interp";
+import { PRESETS, eulerLerp, isPresetId, slerpAt } from "./interp";
 import { ARCBALL_RADIUS, HALF_HEIGHT, RADIUS, START_VIEW } from "./layout";
 import type { RingAssembly } from "./rings";
 import { BEAD, buildRings, placeRings, showLock } from "./rings";
@@ -312,6 +314,32 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
     return describeState(stateOf(this.angles, this.mode, this.orientationNow));
   }
 
+  protected override summary(): readonly string[] {
+    const angles = this.angles;
+    const preset = PRESETS[this.preset];
+    const t = this.t;
+    return summarizeGimbalLock({
+      q: this.orientationNow,
+      pitch: angles.pitch,
+      locked: isLocked(angles.pitch),
+      near: isNearLock(angles.pitch),
+      mode: this.mode,
+      lock: lockReading(angles),
+      compare: this.state.compare
+        ? {
+            t,
+            apart:
+              angleBetween(orientation(eulerLerp(preset.a, preset.b, t)), slerpAt(preset, t)) / RAD_PER_DEG,
+          }
+        : undefined,
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return gimbalLockKeys(this.mode);
+  }
+
   /* ------------------------------------------------------------ input */
 
   private setMode(m: Mode): void {
@@ -362,6 +390,8 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
     } else {
       this.viewQuat = dragView(d.startView, turn);
       view.requestRender();
+      // What is seen from here changes the summary: said once the drag ends.
+      this.changed();
     }
   }
 
