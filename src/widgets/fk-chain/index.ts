@@ -10,12 +10,15 @@ import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
+import { length } from "../../math/vec3";
+import type { KeyHelp } from "../base";
 import { defineWidget } from "../base";
 import type { Range } from "../kit/controls";
 import { range } from "../kit/controls";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, showAngle } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
+import { FK_CHAIN_KEYS, summarizeFkChain } from "../kit/summaries/fk-chain";
 import { AXIS_NAMES, fkState } from "./joints";
 import { describeFk, readoutLines } from "./readout";
 
@@ -64,6 +67,8 @@ class FkChain extends SceneWidget<"fk-chain", Drag> {
       arcballTurn(d.from, this.view.cameraPoint(e.clientX, e.clientY), HALF_HEIGHT),
     );
     this.requestRender();
+    // Where things point on the screen, and the viewpoint, changed: said once the drag ends.
+    this.changed();
   }
 
   private angles(): number[] {
@@ -119,6 +124,21 @@ class FkChain extends SceneWidget<"fk-chain", Drag> {
 
   protected describe(): string {
     return describeFk(fkState(this.angles()));
+  }
+
+  protected override summary(): readonly string[] {
+    const s = fkState(this.angles());
+    return summarizeFkChain({
+      angles: s.angles,
+      position: s.position,
+      orientation: s.orientation,
+      reach: ARM_OFFSETS.reduce((sum, o) => sum + length(o), 0),
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return FK_CHAIN_KEYS;
   }
 }
 
