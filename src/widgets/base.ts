@@ -131,6 +131,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     this.buildChrome();
     this.setup();
     this.update();
+    this.live.heard();
   }
 
   disconnectedCallback(): void {
@@ -397,6 +398,14 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     this.live.announce(message);
   }
 
+  /**
+   * Has `el` (a 3D stage, a picture) described by the summary too: its name says what it is,
+   * and the description, kept current, what it shows now.
+   */
+  protected describedBySummary(el: HTMLElement): void {
+    describeBy(el, this.summaryText.id);
+  }
+
   /** Puts the summary, as it is now, in the accessible description. */
   private refreshSummary(): void {
     const text = this.clauses().join(" ");
@@ -439,7 +448,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     el.dataset.keepsArrows = "";
     this.hint.textContent = hint;
     this.hint.id = `${this.widgetId}-hint`;
-    el.setAttribute("aria-describedby", this.hint.id);
+    describeBy(el, this.hint.id);
     el.addEventListener("focusin", (e) => {
       const target = e.target instanceof Element ? e.target : el;
       this.hint.hidden = !keyboardFocus(target);
@@ -448,6 +457,12 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       if (!(e.relatedTarget instanceof Node && el.contains(e.relatedTarget))) this.hint.hidden = true;
     });
   }
+}
+
+/** Adds `id` to what describes `el`, keeping what already did. */
+function describeBy(el: HTMLElement, id: string): void {
+  const ids = (el.getAttribute("aria-describedby") ?? "").split(/\s+/u).filter((x) => x !== "");
+  if (!ids.includes(id)) el.setAttribute("aria-describedby", [...ids, id].join(" "));
 }
 
 /** True when a key pressed on `target` types into it: N is then a letter, not a request. */

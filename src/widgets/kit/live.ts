@@ -52,6 +52,11 @@ export class LiveStatus {
     else this.answerTimer = setTimeout(say, wait);
   }
 
+  /** The state as it is now counts as said: the reader found it in the description (at load). */
+  heard(): void {
+    this.said = this.summary();
+  }
+
   /** Says `message` now, outside both throttles: the reader asked for it (the N key). */
   speak(message: string): void {
     this.lastSpoken = Date.now();

@@ -94,6 +94,7 @@ export abstract class SceneWidget<
    * press pass; the drag's moves to stageMove, its end to stageEnd. The widget overrides them.
    */
   protected takeInput(stage: HTMLElement, label: string): StageInput<D> {
+    this.describedBySummary(stage);
     return wireStage<D>(stage, {
       label,
       key: (e) => {
