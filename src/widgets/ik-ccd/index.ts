@@ -13,14 +13,15 @@ import * as V from "../../math/vec3";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
-import { defineWidget, type StepPosition } from "../base";
+import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import type { Field } from "../kit/controls";
 import { field } from "../kit/controls";
 import { button, el } from "../kit/dom";
 import { RAD_PER_DEG, showVec, spacedList } from "../kit/format";
 import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
-import { solve } from "./ccd";
+import { IK_CCD_KEYS, summarizeIkCcd } from "../kit/summaries/ik-ccd";
+import { REACH, solve } from "./ccd";
 import { readoutLines, status } from "./readout";
 import { MAX_STEPS, iterationPosition, iterationsNeeded } from "./stops";
 import { fromCamera, keyMoved, round2, toCamera } from "./target";
@@ -178,6 +179,27 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
     return `${this.steps} iterations, distance ${s.distance.toFixed(4)}. ${status(s, t)}`;
   }
 
+  protected override summary(): readonly string[] {
+    const t = this.target;
+    const s = solve(t, this.steps);
+    return summarizeIkCcd({
+      target: t,
+      view: this.viewQuat,
+      steps: this.steps,
+      needed: this.needed,
+      distance: s.distance,
+      reached: s.reached,
+      outOfReach: s.outOfReach,
+      atBase: s.atBase,
+      nextJoint: s.nextJoint,
+      reach: REACH,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return IK_CCD_KEYS;
+  }
+
   override stepPosition(): StepPosition | undefined {
     return iterationPosition(this.needed, this.steps);
   }
@@ -246,6 +268,8 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, HALF_HEIGHT));
       this.requestRender();
+      // Where the target is on the screen, and the viewpoint, changed: said once the drag ends.
+      this.changed();
     }
   }
 }
