@@ -13,16 +13,17 @@
 import "../kit/kit.css";
 import "./shortest-arc.css";
 import type { Quat } from "../../math/quat";
-import { rotate } from "../../math/quat";
+import { fromTo, mul, rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import { frameLog } from "../../scene/frame-log";
-import { defineWidget } from "../base";
+import { defineWidget, type KeyHelp } from "../base";
 import type { Field } from "../kit/controls";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, spacedList } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
+import { SHORTEST_ARC_KEYS, summarizeShortestArc } from "../kit/summaries/shortest-arc";
 import { LiveTex } from "../live-tex";
 import { Float32Panel } from "./f32-panel";
 import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
@@ -215,6 +216,24 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
     return describeState(this.arcState());
   }
 
+  protected override summary(): readonly string[] {
+    const s = this.arcState();
+    return summarizeShortestArc({
+      a: s.ah,
+      b: s.bh,
+      theta: s.theta / RAD_PER_DEG,
+      axis: s.axis,
+      kind: s.case,
+      // As the scene draws it: the ghost's nose along â, q turning it onto b̂.
+      plane: this.state.plane ? mul(s.q, fromTo(V.Z_AXIS, s.ah)) : undefined,
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return SHORTEST_ARC_KEYS;
+  }
+
   /* ------------------------------------------------------------------ input */
 
   private select(which: Which): void {
@@ -283,6 +302,8 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
     if (d.kind === "view") {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, SPHERE));
       this.view.requestRender();
+      // What is seen from here changes the summary: said once the drag ends.
+      this.changed();
     } else {
       this.setDirection(d.kind, worldDirectionAt(this.viewQuat, p.x, p.y, SPHERE));
     }
