@@ -97,3 +97,10 @@ export const SOUND = {
   label: "Sound",
   title: "Hear the demo: kept for every lesson (off unless you turn it on)",
 } as const;
+
+/** The summaries of the panels a phone folds away (kit/fold.ts) that had no heading of their own. */
+export const FOLD = {
+  circle: "The quaternion circle",
+  plots: "Plots: speed, length and error along t",
+  notes: "What this pair does",
+} as const;
