@@ -47,6 +47,7 @@ export abstract class SceneWidget<
     build: (view: SceneView) => void,
     release?: () => void,
   ): void {
+    this.describedBySummary(stage);
     const slot: Slot = { stage, options, build, release, view: undefined };
     this.slots.push(slot);
     this.open(slot);
