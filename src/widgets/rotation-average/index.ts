@@ -9,12 +9,14 @@ import "./rotation-average.css";
 import type { Quat } from "../../math/quat";
 import { conj, mul, neg, normalize, quat } from "../../math/quat";
 import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
+import type { KeyHelp } from "../base";
 import { defineWidget } from "../base";
 import type { RadioGroup } from "../kit/controls";
 import { radioGroup } from "../kit/controls";
 import { button, el } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
+import { ROTATION_AVERAGE_KEYS, summarizeRotationAverage } from "../kit/summaries/rotation-average";
 import type { Preset } from "./cluster";
 import { MEMBERS, PRESETS, countOtherSide, describe, meansOf, memberOf, readoutLines } from "./cluster";
 import type { Point } from "./layout";
@@ -169,6 +171,25 @@ class RotationAverage extends SceneWidget<"rotation-average", Drag> {
     return describe(m, countOtherSide(members, m.markley));
   }
 
+  protected override summary(): readonly string[] {
+    const members = this.members();
+    const m = meansOf(members);
+    return summarizeRotationAverage({
+      markley: m.markley,
+      between: m.between,
+      spread: m.spread,
+      otherSide: countOtherSide(members, m.markley),
+      members: members.length,
+      selected: this.selected,
+      selectedQuat: members[this.selected] ?? m.markley,
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return ROTATION_AVERAGE_KEYS;
+  }
+
   private choosePreset(p: Preset): void {
     const zeros = Object.fromEntries(MEMBER_NAMES.map((name) => [name, ZERO]));
     const texts = Object.fromEntries(MEMBER_NAMES.map((name) => [name, "0"]));
@@ -179,6 +200,8 @@ class RotationAverage extends SceneWidget<"rotation-average", Drag> {
     this.selected = i;
     this.pick?.set(String(i));
     this.labels.forEach((l, k) => l.classList.toggle("is-selected", k === i));
+    // The summary says which member the arrows turn.
+    this.changed();
   }
 
   /** Turns member i by a camera-space turn: seen through the view, conj(view) · turn · view. */
@@ -214,6 +237,8 @@ class RotationAverage extends SceneWidget<"rotation-average", Drag> {
     } else {
       this.viewQuat = dragView(d.start, arcballTurn(d.from, p, HALF_HEIGHT));
       this.requestRender();
+      // Where the planes point on the screen, and the viewpoint, changed: said once the drag ends.
+      this.changed();
     }
   }
 }
