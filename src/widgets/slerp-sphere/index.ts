@@ -16,11 +16,12 @@ import { Z_AXIS } from "../../math/vec3";
 import { parseQuat } from "../../math/parse";
 import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
-import { defineWidget, type StepPosition } from "../base";
+import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
 import { Motion } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
+import { SLERP_SPHERE_KEYS, summarizeSlerpSphere } from "../kit/summaries/slerp-sphere";
 import { circleFigure } from "./circle";
 import type { Cell, ViewMode } from "./layout";
 import {
@@ -278,6 +279,25 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
     return describeState(this.shown ?? this.current());
   }
 
+  protected override summary(): readonly string[] {
+    const s = this.shown ?? this.current();
+    return summarizeSlerpSphere({
+      p: s.p,
+      t: s.t,
+      negated: s.negated,
+      dot: s.dot,
+      alpha: s.alpha,
+      values: s.values,
+      slerpTip: s.tips.slerp,
+      rotation: s.rotation,
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return SLERP_SPHERE_KEYS;
+  }
+
   /* ------------------------------------------------------------------ input */
 
   private clearMessages(): void {
@@ -308,6 +328,8 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
     if (target === "view") {
       this.viewQuat = dragView(startView, turn);
       this.requestRender();
+      // What is seen from here changes the summary: said once the keys or the drag are released.
+      this.changed();
       return;
     }
     // The turn as seen on the screen, in world space: view⁻¹ · turn · view, applied after the orientation.
