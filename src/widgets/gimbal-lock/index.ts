@@ -22,6 +22,7 @@ import type { AnglesPanel } from "./panel";
 import { MODE_NOTE, NOTE, anglesPanel, conventionLine, modeGroup, readoutItem, ringLabels } from "./panel";
 import { Comparison } from "./compare";
 import "./gimbal-lock.css";
+import { cue, soundSwitch } from "../kit/sound";
 import type { AngleName, Angles, Jump, Mode } from "./gimbal";
 import {
   ANGLE_NAMES,
@@ -62,6 +63,9 @@ interface Drag {
   readonly startView: Quat;
   readonly startQ: Quat;
 }
+
+/** Three falling notes: the gimbal losing a degree of freedom. */
+const LOCK_CUE = [880, 660, 440];
 
 class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
   private rings: RingAssembly | undefined;
@@ -150,6 +154,7 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
 
   protected setup(): void {
     const id = this.widgetId;
+    this.bar.prepend(soundSwitch(`${id}-sound`, () => undefined));
     this.modes = modeGroup(id, (m) => {
       this.setMode(m);
     });
@@ -266,6 +271,8 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
     }
     const locked = isLocked(angles.pitch);
     const near = isNearLock(angles.pitch);
+    // A cue as the rings lock (with the sound on): heard the moment two axes line up.
+    if (locked && this.dataset.locked === "false") cue(LOCK_CUE);
     this.dataset.locked = String(locked);
     this.dataset.nearLock = String(near);
     this.dataset.mode = mode;

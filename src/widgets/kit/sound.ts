@@ -7,6 +7,7 @@
  * The audio context is made on the first sound, which always follows a press (the Sound
  * switch, Play, a drag): browsers let a page start audio only then.
  */
+import "./sound.css";
 import { read, setSound, subscribe } from "../../core/progress";
 import { el } from "./dom";
 import { SOUND } from "./strings";

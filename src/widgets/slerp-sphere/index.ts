@@ -20,6 +20,8 @@ import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
 import { Motion } from "../kit/motion";
+import { Voice, soundSwitch } from "../kit/sound";
+import { speedRatio } from "../../math/interp-speed";
 import { SceneWidget } from "../kit/scene-widget";
 import { SLERP_SPHERE_KEYS, summarizeSlerpSphere } from "../kit/summaries/slerp-sphere";
 import { circleFigure } from "./circle";
@@ -49,6 +51,17 @@ import {
   unitOrUndefined,
 } from "./readout";
 import { buildSlerpScene, drawCells, orientTicks, placeScene, type SlerpScene } from "./scene";
+
+/** slerp's note while playing: nlerp's moves about it as its speed does. */
+const BASE_HZ = 330;
+/**
+ * The note for a speed ratio: the cube of it, because nlerp's speed strays from slerp's by
+ * only 4 to 8% on the lesson's quarter turn, under a semitone and a half; cubed, it is a
+ * clear rise in the middle. Monotonic, so faster is always higher.
+ */
+function pitchOf(ratio: number): number {
+  return BASE_HZ * ratio ** 3;
+}
 
 /** t from 0 to 1 when played: slow enough to watch the ticks go by. */
 const PLAY_MS = 4000;
@@ -92,8 +105,11 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
       // Hundredths once it stops, as the slider has them.
       if (!playing) this.setValues({ t: Math.round(this.state.t * 100) / 100 });
       this.panel?.play.refresh();
+      this.sound();
     },
   });
+  /** slerp's steady note on the left, nlerp's (lerp's: the same orientations) on the right. */
+  private readonly voices = { slerp: new Voice(-0.7), nlerp: new Voice(0.7) };
   private dragTarget: DragTarget = "view";
   protected override viewQuat: Quat = START_VIEW;
   private sceneDirty = true;
@@ -166,6 +182,11 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
       "The path of the aeroplane's nose for lerp, nlerp, slerp and fast slerp, on the unit sphere",
     );
     this.body.append(...panel.nodes);
+    this.bar.prepend(
+      soundSwitch(`${this.widgetId}-sound`, () => {
+        this.sound();
+      }),
+    );
     this.keepsArrowKeys(
       panel.stage,
       "Arrow keys turn the view (or p, or q, as chosen under “Dragging turns”) by 5°, with Shift by 15°; so does dragging in any of the views.",
@@ -243,6 +264,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
     panel.t.input.setAttribute("aria-valuetext", `t = ${showNumber(s.t, 2)}`);
     panel.play.refresh();
     panel.views.set(this.mode);
+    this.sound();
     panel.rotations.set(this.rotation);
     panel.drags.set(this.dragTarget);
     panel.shortBox.checked = s.shortest;
@@ -404,6 +426,24 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
 
   protected override leave(): void {
     this.motion.pause();
+    this.sound();
+  }
+
+  /**
+   * While Play runs with the sound on, each voice's pitch follows its method's angular speed
+   * against slerp's (src/math/interp-speed): slerp holds one note, nlerp rises in the middle
+   * of the path and falls at the ends. Silent otherwise.
+   */
+  private sound(): void {
+    const s = this.shown;
+    if (!this.motion.playing || !s || !this.isConnected) {
+      this.voices.slerp.stop();
+      this.voices.nlerp.stop();
+      return;
+    }
+    const opts = { shortest: s.shortest };
+    this.voices.slerp.play(pitchOf(speedRatio("slerp", s.p, s.q, s.t, opts)));
+    this.voices.nlerp.play(pitchOf(speedRatio("nlerp", s.p, s.q, s.t, opts)));
   }
 
   override reset(): void {
