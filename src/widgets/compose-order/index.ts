@@ -12,13 +12,14 @@ import "./compose-order.css";
 import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { parseAttr, WIDGETS } from "../../core/schema";
-import { defineWidget, type StepPosition } from "../base";
+import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import type { StageInput } from "../../scene/stage";
 import type { SceneView } from "../../scene/view";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
 import { Motion, reducedMotion } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
+import { COMPOSE_ORDER_KEYS, summarizeComposeOrder } from "../kit/summaries/compose-order";
 import { LiveTex } from "../live-tex";
 import type { Frame } from "./compose";
 import { S_MAX, clampS, isFrame, nextStop, previousStop, sStepPosition } from "./compose";
@@ -250,6 +251,23 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     return describeState(this.current());
   }
 
+  protected override summary(): readonly string[] {
+    const st = this.current();
+    return summarizeComposeOrder({
+      frame: st.frame,
+      s: st.s,
+      leftNow: st.left.now,
+      rightNow: st.right.now,
+      left: st.left.result.q,
+      right: st.right.result.q,
+      view: this.viewQuat,
+    });
+  }
+
+  override keyHelp(): readonly KeyHelp[] {
+    return COMPOSE_ORDER_KEYS;
+  }
+
   /* ---------------------------------------------------------- input */
 
   private swap(): void {
@@ -325,10 +343,11 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     }
     this.liveS = s;
     this.cached = undefined;
-    // Said once, as the rest between the two turns begins: not a message per frame.
-    if (this.hold && s === 1 && was < 1) this.announce(`The first turn is done. ${this.describe()}`);
     if (s >= this.target) return false;
     this.refresh(true);
+    // Play's progress is a change like any other: the live status says what changed in the
+    // summary at most once per 2 s (the numbers of describe() stay on N).
+    this.changed();
     return true;
   }
 
@@ -385,6 +404,8 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     const p = view.cameraPoint(e.clientX, e.clientY);
     this.viewQuat = dragView(d.start, arcballTurn(d.from, p, ARCBALL_RADIUS));
     this.requestRender();
+    // What is seen from here changes the summary: said once the drag ends.
+    this.changed();
   }
 }
 
