@@ -218,10 +218,13 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     await slider.focus();
     await slider.press("ArrowRight");
     expectQ(await quatLine(page, "left-now"), expected("world", 1.01).left, "world left at s = 1.01");
-    // A screen reader hears the state, once the announcements' throttle lets it through.
+    // A screen reader hears what changed in the summary, once the change settles: the reading
+    // and the stage come first (the planes' sentences may follow, if their words changed).
     await expect
       .poll(() => widget(page).locator(".widget-live").textContent())
-      .toMatch(/^s = 1\.01, the first turn done, the second 1% done/u);
+      .toMatch(
+        /^Read as turns about the world axes: the first turn is done and the second has just begun\./u,
+      );
     // The typeset readout follows too: its partial product is now q2 to the power 0.01.
     await expect.poll(() => widget(page).locator(".co-tex").textContent()).toContain("0.01");
     expect(open.errors()).toEqual([]);
