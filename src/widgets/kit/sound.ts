@@ -106,6 +106,8 @@ export function soundSwitch(id: string, onChange: (on: boolean) => void): HTMLLa
   box.checked = soundOn();
   box.addEventListener("change", () => {
     setSound(box.checked);
+    // Made inside the press: Safari starts audio only from a handler of one.
+    if (box.checked) audio();
     onChange(box.checked);
   });
   subscribe((p) => {
