@@ -1,0 +1,46 @@
+/**
+ * What the checked exercises' summaries share: where the student is (not checked yet,
+ * 2 of 3 right at the last check, an answer unreadable) and how many hints are open. The
+ * check is said as the last one: an answer typed since may differ, as on screen. Each exercise's own
+ * file (exercise-rotation.ts, exercise-product.ts, exercise-interp.ts) says what its kind asks.
+ */
+
+/** The last Check, as the score line shows it. */
+export type ExerciseProgress =
+  | { readonly kind: "unchecked" }
+  | { readonly kind: "unreadable" }
+  | { readonly kind: "scored"; readonly score: number; readonly max: number };
+
+/** Hints open of the list's steps, the last step being the solution. */
+export interface HintProgress {
+  readonly shown: number;
+  readonly total: number;
+}
+
+export const UNCHECKED: ExerciseProgress = { kind: "unchecked" };
+
+/** Where the student is, in one or two sentences: the check, then the hints. */
+export function progressWords(progress: ExerciseProgress, hints: HintProgress): string[] {
+  const said: string[] = [];
+  switch (progress.kind) {
+    case "unchecked":
+      said.push("Not checked yet.");
+      break;
+    case "unreadable":
+      said.push("Last check: an answer could not be read.");
+      break;
+    case "scored":
+      said.push(
+        progress.score >= progress.max
+          ? progress.max === 1
+            ? "Last check: right."
+            : `Last check: all ${progress.max} right.`
+          : `Last check: ${progress.score} of ${progress.max} right.`,
+      );
+      break;
+  }
+  if (hints.total > 0 && hints.shown >= hints.total) said.push("The worked solution is shown.");
+  else if (hints.shown > 0)
+    said.push(`${hints.shown} of ${hints.total - 1} ${hints.total - 1 === 1 ? "hint" : "hints"} shown.`);
+  return said;
+}
