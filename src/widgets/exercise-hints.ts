@@ -52,6 +52,11 @@ export class HintList<S extends HintStep> {
     if (step) this.o.announce(`${step.title}: ${step.text}`);
   }
 
+  /** How many steps are open, of how many (the last is the solution): the summary says it. */
+  progress(): { shown: number; total: number } {
+    return { shown: this.shown, total: this.o.steps().length };
+  }
+
   /** Back to no hints, for a new problem. */
   clear(): void {
     this.shown = 0;

@@ -15,6 +15,8 @@ import { WidgetElement } from "./base";
 import type { HintOptions, HintStep } from "./exercise-hints";
 import { HintList, partClass } from "./exercise-hints";
 import { button, el } from "./kit/dom";
+import type { ExerciseProgress, HintProgress } from "./kit/summaries/exercise";
+import { UNCHECKED } from "./kit/summaries/exercise";
 
 /** The widgets that are checked exercises. */
 export type ExerciseName = "exercise-product" | "exercise-rotation" | "exercise-interp";
@@ -50,6 +52,10 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
   protected readonly variantLabel: HTMLParagraphElement;
   /** The score of the last Check, read out as it changes. */
   protected readonly scoreText: HTMLParagraphElement;
+  /** The last Check, for the summary: unchecked again with each new problem. */
+  protected progress: ExerciseProgress = UNCHECKED;
+  /** The hint list (hintsFor), whose open steps the summary counts. */
+  private hints: { progress(): HintProgress } | undefined;
 
   /** `partPrefix` is the widget's own class prefix (ep-, er-, ei-). */
   protected constructor(
@@ -64,6 +70,29 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
 
   /** Checks the answers; `record` (a press of Check) stores the score, a restore from a link does not. */
   protected abstract check(record: boolean): void;
+
+  /**
+   * A new problem is on screen (a variant, Reset, a link): nothing is checked yet, and the
+   * widget's description says what this kind asks (`purpose`), not what every kind of the
+   * widget could ask. Without `purpose` (a widget of one kind) the description stays.
+   */
+  protected newProblem(purpose?: string): void {
+    this.progress = UNCHECKED;
+    if (purpose === undefined) return;
+    const description = this.querySelector(":scope > .widget-status > .widget-description");
+    if (description && description.textContent !== purpose) description.textContent = purpose;
+  }
+
+  /** Records what a Check found, for the summary. */
+  protected noteProgress(progress: ExerciseProgress): void {
+    this.progress = progress;
+    this.changed();
+  }
+
+  /** The hints open now, of how many. */
+  protected hintProgress(): HintProgress {
+    return this.hints?.progress() ?? { shown: 0, total: 0 };
+  }
 
   override reset(): void {
     this.resetting = true;
@@ -137,6 +166,9 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
     words: { unreadable: string; allRight: string },
     store: () => void,
   ): void {
+    this.noteProgress(
+      result.readable ? { kind: "scored", score: result.score, max: result.max } : { kind: "unreadable" },
+    );
     if (!result.readable) {
       this.scoreText.textContent = words.unreadable;
     } else if (result.score === result.max) {
@@ -163,7 +195,7 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
 
   /** A hint list whose steps are read out through this widget's throttled announcements. */
   protected hintsFor<S extends HintStep>(o: Omit<HintOptions<S>, "announce" | "prefix">): HintList<S> {
-    return new HintList({
+    const list = new HintList({
       ...o,
       prefix: this.partPrefix,
       item: (step, li) => {
@@ -175,8 +207,12 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
       },
       announce: (text) => {
         this.announce(text);
+        // One more step is open: the summary counts it (the step itself was just said).
+        this.changed();
       },
     });
+    this.hints = list;
+    return list;
   }
 
   /**
