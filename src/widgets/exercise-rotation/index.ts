@@ -15,6 +15,7 @@ import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
 import { texStep } from "../exercise-hints";
 import { ExerciseElement } from "../exercise-kit";
+import { exerciseRotationPurpose, summarizeExerciseRotation } from "../kit/summaries/exercise-rotation";
 import type { AttrValue } from "../../core/schema";
 import { WIDGETS } from "../../core/schema";
 import type { Verdict } from "./checker";
@@ -104,6 +105,9 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
     const result = check(this.problem, this.answer.input.value);
     this.showVerdict(result.verdict);
     const readable = result.value !== undefined;
+    this.noteProgress(
+      readable ? { kind: "scored", score: result.score, max: MAX_SCORE } : { kind: "unreadable" },
+    );
     if (readable && record) {
       this.recordBest(result.score, MAX_SCORE);
       this.storeAnswer();
@@ -139,6 +143,7 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
     const fresh = this.shown !== undefined;
     this.shown = { kind, seed };
     this.problem = seed === 0 ? LESSON_PROBLEMS[kind] : variant(kind, seed, distinct);
+    this.newProblem(exerciseRotationPurpose(kind));
     this.dataset.kind = kind;
     this.given.textContent = question(this.problem);
     this.variantLabel.textContent = this.variantWords(seed);
@@ -150,6 +155,15 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
     this.answer.input.value = text === NO_ANSWER || text === NO_VECTOR ? "" : text;
     // An answer restored from a link is checked again, so the page shows what its sender saw.
     if (!fresh && this.answer.input.value !== "") this.check(false);
+  }
+
+  protected override summary(): readonly string[] {
+    return summarizeExerciseRotation({
+      kind: this.kind,
+      variant: this.variantLabel.textContent,
+      progress: this.progress,
+      hints: this.hintProgress(),
+    });
   }
 
   protected describe(): string {
