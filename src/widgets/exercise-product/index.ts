@@ -16,6 +16,7 @@ import { quat } from "../../math/quat";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
 import { ExerciseElement } from "../exercise-kit";
+import { EXERCISE_PRODUCT_PURPOSE, summarizeExerciseProduct } from "../kit/summaries/exercise-product";
 import { el } from "../kit/dom";
 import { WIDGETS } from "../../core/schema";
 import type { Check, Which } from "./checker";
@@ -180,6 +181,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     const fresh = this.shownSeed !== undefined;
     this.shownSeed = seed;
     this.problem = this.problemFor(seed);
+    this.newProblem(EXERCISE_PRODUCT_PURPOSE);
     const q1 = showTuple(this.problem.q1, this.problem.exact?.q1).text;
     const q2 = showTuple(this.problem.q2, this.problem.exact?.q2).text;
     this.given.textContent = `Given q1 = ${q1} and q2 = ${q2}, compute q1q2 and q2q1.`;
@@ -205,6 +207,14 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     return (["q1", "q2"] as const).every(
       (name) => this.text(name) === (this.getAttribute(name) ?? spec[name].default),
     );
+  }
+
+  protected override summary(): readonly string[] {
+    return summarizeExerciseProduct({
+      variant: this.variantLabel.textContent,
+      progress: this.progress,
+      hints: this.hintProgress(),
+    });
   }
 
   protected describe(): string {
