@@ -16,6 +16,7 @@ import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
 import { texStep } from "../exercise-hints";
 import { ExerciseElement, messageClass } from "../exercise-kit";
+import { exerciseInterpPurpose, summarizeExerciseInterp } from "../kit/summaries/exercise-interp";
 import { el } from "../kit/dom";
 import { WIDGETS } from "../../core/schema";
 import type { GimbalAnswers, Result, Verdict } from "./checker";
@@ -296,6 +297,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     const fresh = this.shownKey !== undefined;
     this.shownKey = key;
     this.problem = problemFor(kind, seed);
+    this.newProblem(exerciseInterpPurpose(kind));
     if (kind !== this.builtKind) this.buildForm(kind);
     this.given.textContent = question(this.problem);
     this.variantLabel.textContent = this.variantWords(seed);
@@ -314,6 +316,15 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
         ? this.lockedAnswer() !== ""
         : this.fields.every((f) => f.input.value !== "");
     if (!fresh && answered) this.check(false);
+  }
+
+  protected override summary(): readonly string[] {
+    return summarizeExerciseInterp({
+      kind: this.kind,
+      variant: this.variantLabel.textContent,
+      progress: this.progress,
+      hints: this.hintProgress(),
+    });
   }
 
   protected describe(): string {
