@@ -103,4 +103,6 @@ export const FOLD = {
   circle: "The quaternion circle",
   plots: "Plots: speed, length and error along t",
   notes: "What this pair does",
+  arcSteps: "How q is computed, step by step",
+  products: "The two products, computed",
 } as const;
