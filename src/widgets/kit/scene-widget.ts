@@ -15,6 +15,7 @@ import { disposeWhenGone, wireStage } from "../../scene/stage";
 import type { SceneViewOptions } from "../../scene/view";
 import { SceneView } from "../../scene/view";
 import { WidgetElement } from "../base";
+import { STAGE_TAP_HINT } from "./strings";
 import { viewpointWords } from "./words";
 
 interface Slot {
@@ -98,6 +99,7 @@ export abstract class SceneWidget<
     this.describedBySummary(stage);
     return wireStage<D>(stage, {
       label,
+      hint: STAGE_TAP_HINT,
       key: (e) => {
         this.stageKey?.(e);
       },
