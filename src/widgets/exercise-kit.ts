@@ -11,12 +11,13 @@
  */
 import { recordExercise, read as readProgress } from "../core/progress";
 import type { StateName } from "../core/schema";
+import type { KeyHelp } from "./base";
 import { WidgetElement } from "./base";
 import type { HintOptions, HintStep } from "./exercise-hints";
 import { HintList, partClass } from "./exercise-hints";
 import { button, el } from "./kit/dom";
 import type { ExerciseProgress, HintProgress } from "./kit/summaries/exercise";
-import { UNCHECKED } from "./kit/summaries/exercise";
+import { EXERCISE_KEYS, UNCHECKED } from "./kit/summaries/exercise";
 
 /** The widgets that are checked exercises. */
 export type ExerciseName = "exercise-product" | "exercise-rotation" | "exercise-interp";
@@ -87,6 +88,12 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
   protected noteProgress(progress: ExerciseProgress): void {
     this.progress = progress;
     this.changed();
+  }
+
+  /** Enter checks; N (the base's) says the numbers, outside a field. */
+  override keyHelp(): readonly KeyHelp[] {
+    const choices = this.querySelector('input[type="radio"]') !== null;
+    return [EXERCISE_KEYS.check, ...(choices ? [EXERCISE_KEYS.choices] : []), ...super.keyHelp()];
   }
 
   /** The hints open now, of how many. */

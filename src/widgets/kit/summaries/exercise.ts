@@ -44,3 +44,9 @@ export function progressWords(progress: ExerciseProgress, hints: HintProgress): 
     said.push(`${hints.shown} of ${hints.total - 1} ${hints.total - 1 === 1 ? "hint" : "hints"} shown.`);
   return said;
 }
+
+/** The exercises' keys for the keyboard help, beyond Tab: Enter checks; arrows move within a set of choices. */
+export const EXERCISE_KEYS = {
+  check: { keys: "Enter (in an answer field)", does: "Check the answers." },
+  choices: { keys: "Arrow keys (in a set of choices)", does: "Choose another answer." },
+} as const;
