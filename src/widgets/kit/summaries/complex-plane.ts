@@ -77,16 +77,16 @@ export function summarizeComplexPlane(f: ComplexPlaneFacts): string[] {
     case "rotate":
       said.push(
         f.theta % 360 === 0
-          ? "The F is where it started: θ is a whole number of turns."
-          : `The F is turned by ${turnWords(f.theta)} about the origin, ${f.theta > 0 ? "anticlockwise" : "clockwise"}, and keeps its size: |e^(iθ)| = 1.`,
+          ? "The letter F is where it started: θ is a whole number of turns."
+          : `The letter F is turned by ${turnWords(f.theta)} about the origin, ${f.theta > 0 ? "anticlockwise" : "clockwise"}, and keeps its size: |e^(iθ)| = 1.`,
       );
       break;
     case "scale": {
       said.push(`z is ${whereInPlane(f.z)}.`);
       said.push(
         abs(f.z) < AT_ORIGIN
-          ? "Multiplying by z shrinks the F to the origin."
-          : `Multiplying by z turns the F by ${signed(degrees(f.z))}° and scales it by ${length(abs(f.z))}.`,
+          ? "Multiplying by z shrinks the letter F to the origin."
+          : `Multiplying by z turns the letter F by ${signed(degrees(f.z))}° and scales it by ${length(abs(f.z))}.`,
       );
       break;
     }
@@ -95,15 +95,28 @@ export function summarizeComplexPlane(f: ComplexPlaneFacts): string[] {
   return said;
 }
 
-/** The keys of the keyboard help: the arrows move the focused point (turn it, with snapping). */
-export const COMPLEX_PLANE_KEYS: readonly KeyHelp[] = [
-  {
-    keys: "Arrow keys",
-    does: "Move the focused point (z or w) by 0.1; with snapping, ←/→ turn it by 15° and ↑/↓ change its length by ¼.",
-  },
-  {
-    keys: "Shift+arrow keys",
-    does: "Move it by 0.5; with snapping, turn it by 45° or change its length by 1.",
-  },
-  { keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers },
-];
+const NUMBERS: KeyHelp = { keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers };
+
+/** The keys of the keyboard help: the arrows move the focused point, or θ on its slider. */
+export function complexPlaneKeys(mode: ComplexPlaneFacts["mode"], snap: boolean): readonly KeyHelp[] {
+  if (mode === "euler" || mode === "rotate") {
+    return [
+      { keys: "Arrow keys (on the θ slider)", does: `Change θ by ${snap ? "15°" : "1°"}.` },
+      { keys: "Home, End (on the θ slider)", does: "Set θ to 0° or 360°." },
+      { keys: "Space (on Play)", does: "Run θ round the circle, or pause it." },
+      NUMBERS,
+    ];
+  }
+  const points = mode === "product" ? "the focused point (z or w)" : "z";
+  return [
+    {
+      keys: "Arrow keys",
+      does: `Move ${points} by 0.1; with snapping, ←/→ turn it by 15° and ↑/↓ change its length by ¼.`,
+    },
+    {
+      keys: "Shift+arrow keys",
+      does: "Move it by 0.5; with snapping, turn it by 45° or change its length by 1.",
+    },
+    NUMBERS,
+  ];
+}

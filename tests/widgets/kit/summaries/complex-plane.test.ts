@@ -1,7 +1,11 @@
 import { describe, expect, it } from "vitest";
 import { complex } from "../../../../src/math/complex";
 import type { ComplexPlaneFacts } from "../../../../src/widgets/kit/summaries/complex-plane";
-import { summarizeComplexPlane, whereInPlane } from "../../../../src/widgets/kit/summaries/complex-plane";
+import {
+  complexPlaneKeys,
+  summarizeComplexPlane,
+  whereInPlane,
+} from "../../../../src/widgets/kit/summaries/complex-plane";
 
 const facts = (f: Partial<ComplexPlaneFacts>): ComplexPlaneFacts => ({
   mode: "product",
@@ -51,23 +55,35 @@ describe("summarizeComplexPlane", () => {
     );
   });
 
-  it("turns the F by θ in rotate mode, and leaves it at a whole turn", () => {
+  it("turns the letter F by θ in rotate mode, and leaves it at a whole turn", () => {
     expect(summarizeComplexPlane(facts({ mode: "rotate", theta: 180 }))).toEqual([
-      "The F is turned by 180° (a half turn) about the origin, anticlockwise, and keeps its size: |e^(iθ)| = 1.",
+      "The letter F is turned by 180° (a half turn) about the origin, anticlockwise, and keeps its size: |e^(iθ)| = 1.",
     ]);
     expect(summarizeComplexPlane(facts({ mode: "rotate", theta: 360 }))).toEqual([
-      "The F is where it started: θ is a whole number of turns.",
+      "The letter F is where it started: θ is a whole number of turns.",
     ]);
   });
 
   it("turns and scales the F by z in scale mode, and says snapping", () => {
     expect(summarizeComplexPlane(facts({ mode: "scale", z: complex(0, 2), snap: true }))).toEqual([
       "z is straight up, at 90° and 2 from the origin.",
-      "Multiplying by z turns the F by 90° and scales it by 2.",
+      "Multiplying by z turns the letter F by 90° and scales it by 2.",
       "Snapping is on.",
     ]);
     expect(summarizeComplexPlane(facts({ mode: "scale", z: complex(0, 0) }))[1]).toBe(
-      "Multiplying by z shrinks the F to the origin.",
+      "Multiplying by z shrinks the letter F to the origin.",
     );
+  });
+
+  it("lists the keys of the points, or of θ's slider where there are no points", () => {
+    expect(complexPlaneKeys("product", false).map((k) => k.keys)).toEqual([
+      "Arrow keys",
+      "Shift+arrow keys",
+      "N",
+    ]);
+    expect(complexPlaneKeys("euler", true)[0]).toEqual({
+      keys: "Arrow keys (on the θ slider)",
+      does: "Change θ by 15°.",
+    });
   });
 });
