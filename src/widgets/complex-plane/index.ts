@@ -13,7 +13,7 @@ import { vec3 } from "../../math/vec3";
 import type { KeyHelp, StepPosition } from "../base";
 import { WidgetElement, defineWidget } from "../base";
 import { Motion } from "../kit/motion";
-import { COMPLEX_PLANE_KEYS, summarizeComplexPlane } from "../kit/summaries/complex-plane";
+import { complexPlaneKeys, summarizeComplexPlane } from "../kit/summaries/complex-plane";
 import { LiveTex } from "../live-tex";
 import type { Handle } from "./figure";
 import { PlaneFigure } from "./figure";
@@ -228,7 +228,7 @@ class ComplexPlane extends WidgetElement<"complex-plane"> {
   }
 
   override keyHelp(): readonly KeyHelp[] {
-    return COMPLEX_PLANE_KEYS;
+    return complexPlaneKeys(this.mode, this.state.snap);
   }
 
   protected override announce(message: string): void {
