@@ -43,10 +43,14 @@ function stageWords(s: number): string {
 export function summarizeComposeOrder(f: ComposeOrderFacts): string[] {
   const reading = f.frame === "world" ? "about the world axes" : "about the plane's own axes";
   const apart = Math.round((angleBetween(f.left, f.right) * 180) / Math.PI);
+  const left = planeShort(f.leftNow, f.view);
+  const right = planeShort(f.rightNow, f.view);
+  // Until the orders part (at the start, or for turns that commute), one sentence says both.
+  const planes =
+    left === right ? [`Both planes: ${left}.`] : [`Left (q₂ q₁): ${left}.`, `Right (q₁ q₂): ${right}.`];
   return [
     `Read as turns ${reading}: ${stageWords(f.s)}.`,
-    `Left (q₂ q₁): ${planeShort(f.leftNow, f.view)}.`,
-    `Right (q₁ q₂): ${planeShort(f.rightNow, f.view)}.`,
+    ...planes,
     apart === 0
       ? "The two orders end the same: these q₁ and q₂ commute."
       : `The two orders end ${String(apart)}° apart.`,

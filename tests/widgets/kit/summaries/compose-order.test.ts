@@ -30,8 +30,7 @@ describe("summarizeComposeOrder", () => {
   it("at s = 0 nothing has turned: both planes at the start, the orders 120° apart at the end", () => {
     expect(said(0)).toEqual([
       "Read as turns about the world axes: nothing has turned yet.",
-      "Left (q₂ q₁): nose straight toward you, top straight up.",
-      "Right (q₁ q₂): nose straight toward you, top straight up.",
+      "Both planes: nose straight toward you, top straight up.",
       "The two orders end 120° apart.",
     ]);
   });
