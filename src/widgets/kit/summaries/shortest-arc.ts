@@ -35,7 +35,7 @@ export function summarizeShortestArc(f: ShortestArcFacts): string[] {
   } else if (f.kind === "antiparallel") {
     const about = f.axis ? axisWords(f.axis, f.view) : "an axis perpendicular to a";
     lines.push(
-      `a and b point opposite ways: every half turn about an axis perpendicular to a is a shortest arc, and the collinearity check picks the one about ${about}.`,
+      `a and b point opposite ways: any half turn about an axis perpendicular to a will do, and the collinearity check picks ${about}.`,
     );
   } else {
     lines.push(`The shortest arc from a to b is ${turnAboutWords(Math.round(f.theta), f.axis, f.view)}.`);

@@ -37,7 +37,7 @@ describe("summarizeShortestArc", () => {
 
   it("exactly opposite: the collinearity check's half turn, about the perpendicular nearest up", () => {
     expect(said(vec3(1, 0, 0), vec3(-1, 0, 0))[1]).toBe(
-      "a and b point opposite ways: every half turn about an axis perpendicular to a is a shortest arc, and the collinearity check picks the one about the vertical axis, pointing up.",
+      "a and b point opposite ways: any half turn about an axis perpendicular to a will do, and the collinearity check picks the vertical axis, pointing up.",
     );
   });
 
