@@ -3,6 +3,7 @@ import type { Quat } from "../../../../src/math/quat";
 import { IDENTITY, quat } from "../../../../src/math/quat";
 import type { Vec3 } from "../../../../src/math/vec3";
 import { vec3 } from "../../../../src/math/vec3";
+import { START_VIEW } from "../../../../src/widgets/rotate-vector/layout";
 import type { Step } from "../../../../src/widgets/rotate-vector/readout";
 import { isZeroW, rotated, showScale, stateOf } from "../../../../src/widgets/rotate-vector/readout";
 import {
@@ -32,6 +33,13 @@ describe("summarizeRotateVector", () => {
     expect(said(quat(H, 0, 0, H), vec3(1, 0, 0))).toEqual([
       "q is a turn of 90° (a quarter turn) about the axis through the screen, pointing toward you.",
       "p points straight to the right; p′ = q p q⁻¹ points straight up.",
+    ]);
+  });
+
+  it("says the axis and the vectors as the lesson's turned view shows them", () => {
+    expect(said(quat(H, 0, 0, H), vec3(1, 0, 0), 0, START_VIEW)).toEqual([
+      "q is a turn of 90° (a quarter turn) about an axis pointing toward you and to the left.",
+      "p points to the right and slightly toward you; p′ = q p q⁻¹ points straight up.",
     ]);
   });
 
