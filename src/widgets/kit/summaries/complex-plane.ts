@@ -70,7 +70,7 @@ export function summarizeComplexPlane(f: ComplexPlaneFacts): string[] {
       const e = expi((f.theta * Math.PI) / 180);
       said.push(
         `e^(iθ) is on the unit circle, ${whereInPlane(e, false)}: θ is ${Math.round(f.theta) === 0 ? "0°" : turnWords(f.theta)}.`,
-        `Its shadows are cos θ = ${signed(Math.round(e.re * 100) / 100)} on the real axis and sin θ = ${signed(Math.round(e.im * 100) / 100)} on the imaginary axis.`,
+        `The shadows of e^(iθ) are cos θ = ${signed(Math.round(e.re * 100) / 100)} on the real axis and sin θ = ${signed(Math.round(e.im * 100) / 100)} on the imaginary axis.`,
       );
       break;
     }

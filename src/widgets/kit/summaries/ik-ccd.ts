@@ -45,7 +45,7 @@ export function summarizeIkCcd(f: IkCcdFacts): string[] {
   ];
   if (f.outOfReach)
     said.push(
-      `It is out of reach: the arm is only ${twoDecimals(f.reach)} long, so CCD stretches it straight toward the target.`,
+      `The target is out of reach: the arm is only ${twoDecimals(f.reach)} long, so CCD stretches it straight toward the target.`,
     );
   if (f.reached) {
     said.push(

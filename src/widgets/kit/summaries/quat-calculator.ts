@@ -49,8 +49,8 @@ export function summarizeQuatCalculator(f: QuatCalculatorFacts): string[] {
       said.push(
         `pq = ${shown.pq} and qp = ${shown.qp}.`,
         commute
-          ? "They are equal: these two commute, as their vector parts are parallel (or one is zero)."
-          : "They differ: the order matters, because the cross product of the vector parts changes sign.",
+          ? "pq and qp are equal: p and q commute, as their vector parts are parallel (or one is zero)."
+          : "pq and qp differ: the order matters, because the cross product of the vector parts changes sign.",
       );
       break;
     }

@@ -38,28 +38,28 @@ function nose(q: Quat, view: Quat): string {
 
 export function summarizeRotationAverage(f: RotationAverageFacts): string[] {
   const said = [
-    `Markley's mean, in teal, points its nose ${nose(f.markley, f.view)}, its fin ${directionWords(rotate(f.markley, Y_AXIS), f.view)}.`,
+    `Markley's mean (teal) points its nose ${nose(f.markley, f.view)}, its fin ${directionWords(rotate(f.markley, Y_AXIS), f.view)}.`,
   ];
   if (f.between === undefined) {
-    said.push("The naive mean, in magenta, does not exist: the members' components cancel out.");
+    said.push("The naive mean (magenta) does not exist: the members' components cancel out.");
   } else if (f.between < AGREES) {
-    said.push("The naive mean, in magenta, agrees with it.");
+    said.push("The naive mean (magenta) agrees with Markley's.");
   } else {
     const off = `${Math.round(f.between)}°`;
     said.push(
       f.otherSide > 0 && f.between >= BROKEN
-        ? `The naive mean, in magenta, is ${off} off: adding q and −q cancels, so it is wrong.`
-        : `The naive mean, in magenta, is ${off} from it.`,
+        ? `The naive mean (magenta) is ${off} off Markley's: adding q and −q cancels, so it is wrong.`
+        : `The naive mean (magenta) is ${off} from Markley's.`,
     );
   }
   said.push(
     f.otherSide === 0
-      ? `All ${f.members} members are stored on the mean's side.`
+      ? `All ${f.members} members are on the mean's side.`
       : `${f.otherSide} of ${f.members} members ${f.otherSide === 1 ? "is" : "are"} stored as −q.`,
     Math.round(f.spread) === 0
       ? "Every member has the mean's orientation."
       : `Every member is within ${Math.round(f.spread)}° of Markley's mean.`,
-    `Member ${f.selected + 1}, the one the arrow keys turn, points its nose ${nose(f.selectedQuat, f.view)}.`,
+    `Member ${f.selected + 1}, which the arrow keys turn, points its nose ${nose(f.selectedQuat, f.view)}.`,
   );
   return said;
 }

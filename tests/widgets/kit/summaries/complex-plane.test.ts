@@ -45,13 +45,13 @@ describe("summarizeComplexPlane", () => {
   it("runs e^(iθ) round the circle with its shadows cos θ and sin θ", () => {
     expect(summarizeComplexPlane(facts({ mode: "euler", theta: 90 }))).toEqual([
       "e^(iθ) is on the unit circle, straight up, at 90°: θ is 90° (a quarter turn).",
-      "Its shadows are cos θ = 0 on the real axis and sin θ = 1 on the imaginary axis.",
+      "The shadows of e^(iθ) are cos θ = 0 on the real axis and sin θ = 1 on the imaginary axis.",
     ]);
     expect(summarizeComplexPlane(facts({ mode: "euler", theta: 0 }))[0]).toBe(
       "e^(iθ) is on the unit circle, straight to the right, at 0°: θ is 0°.",
     );
     expect(summarizeComplexPlane(facts({ mode: "euler", theta: 135 }))[1]).toBe(
-      "Its shadows are cos θ = −0.71 on the real axis and sin θ = 0.71 on the imaginary axis.",
+      "The shadows of e^(iθ) are cos θ = −0.71 on the real axis and sin θ = 0.71 on the imaginary axis.",
     );
   });
 

@@ -60,7 +60,7 @@ describe("summarizeIkCcd", () => {
     const n = iterationsNeeded(far);
     expect(said(far, n)).toEqual([
       "From the base, the red target is straight up, 4 away.",
-      "It is out of reach: the arm is only 3 long, so CCD stretches it straight toward the target.",
+      "The target is out of reach: the arm is only 3 long, so CCD stretches it straight toward the target.",
       `After ${n} iterations CCD has stopped gaining: the tip stays 1 from the target.`,
     ]);
   });

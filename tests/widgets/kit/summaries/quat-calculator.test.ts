@@ -30,13 +30,13 @@ describe("summarizeQuatCalculator", () => {
   it("says ij = k and ji = −k differ: the order matters", () => {
     expect(said("i", "j", "mul")).toEqual([
       "pq = k and qp = −k.",
-      "They differ: the order matters, because the cross product of the vector parts changes sign.",
+      "pq and qp differ: the order matters, because the cross product of the vector parts changes sign.",
     ]);
   });
 
   it("says two quaternions with parallel vector parts commute", () => {
     expect(said("1 + 2i", "3 - i", "mul")[1]).toBe(
-      "They are equal: these two commute, as their vector parts are parallel (or one is zero).",
+      "pq and qp are equal: p and q commute, as their vector parts are parallel (or one is zero).",
     );
   });
 
