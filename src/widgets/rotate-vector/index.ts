@@ -303,7 +303,8 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
   private showStep(step: Step): void {
     this.stepShown = step;
     this.update();
-    this.announce(this.describe());
+    // The step's sentence of the summary is what changed: said once it settles (N gives the numbers).
+    this.changed();
   }
 
   override reset(): void {
