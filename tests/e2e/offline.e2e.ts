@@ -403,9 +403,22 @@ describe("a new version, while the reader types", () => {
           continue;
         }
         await page.waitForLoadState("load");
-        const shown = await page.evaluate(
-          () => document.querySelector<HTMLMetaElement>('meta[name="course-version"]')?.content,
-        );
+        // Read once the document has its head: on a loaded machine the read could land on the
+        // new document before it is parsed, and say "undefined" of a page that is the new one.
+        // An old page never gets the meta, so it still fails here (after the wait).
+        const shown = await page
+          .waitForFunction(
+            () => document.querySelector<HTMLMetaElement>('meta[name="course-version"]')?.content,
+            undefined,
+            { timeout: 10_000, polling: 100 },
+          )
+          .then(
+            (h) => h.jsonValue(),
+            () =>
+              page.evaluate(
+                () => document.querySelector<HTMLMetaElement>('meta[name="course-version"]')?.content,
+              ),
+          );
         if (shown !== `v${attempt}`) failed.push(`attempt ${attempt}: the page shown is ${String(shown)}`);
         // What was typed survived the reload, in the address and in the field.
         const key = "exercise-1-check.a1";
