@@ -19,6 +19,13 @@ export interface HintProgress {
 
 export const UNCHECKED: ExerciseProgress = { kind: "unchecked" };
 
+/** "right", "not right", "both right", "2 of 3 right". */
+function scoreWords(score: number, max: number): string {
+  if (max === 1) return score >= 1 ? "right" : "not right";
+  if (score >= max) return max === 2 ? "both right" : `all ${max} right`;
+  return `${score} of ${max} right`;
+}
+
 /** Where the student is, in one or two sentences: the check, then the hints. */
 export function progressWords(progress: ExerciseProgress, hints: HintProgress): string[] {
   const said: string[] = [];
@@ -30,16 +37,10 @@ export function progressWords(progress: ExerciseProgress, hints: HintProgress): 
       said.push("Last check: an answer could not be read.");
       break;
     case "scored":
-      said.push(
-        progress.score >= progress.max
-          ? progress.max === 1
-            ? "Last check: right."
-            : `Last check: all ${progress.max} right.`
-          : `Last check: ${progress.score} of ${progress.max} right.`,
-      );
+      said.push(`Last check: ${scoreWords(progress.score, progress.max)}.`);
       break;
   }
-  if (hints.total > 0 && hints.shown >= hints.total) said.push("The worked solution is shown.");
+  if (hints.total > 0 && hints.shown >= hints.total) said.push("The solution is shown.");
   else if (hints.shown > 0)
     said.push(`${hints.shown} of ${hints.total - 1} ${hints.total - 1 === 1 ? "hint" : "hints"} shown.`);
   return said;

@@ -22,7 +22,7 @@ describe("summarizeExerciseInterp", () => {
     expect(said.join(" ")).not.toMatch(/slerp|shortest|mean/u);
   });
 
-  it("says a checked average: 0 of 1 right, then right", () => {
+  it("says a checked average: not right, then right", () => {
     const facts = {
       kind: "average",
       variant: "Variant 5: new numbers.",
@@ -31,7 +31,7 @@ describe("summarizeExerciseInterp", () => {
     expect(summarizeExerciseInterp({ ...facts, progress: { kind: "scored", score: 0, max: 1 } })).toEqual([
       "The exercise asks for the mean rotation of three measurements given with mixed signs, as a unit quaternion.",
       "Variant 5: new numbers.",
-      "Last check: 0 of 1 right.",
+      "Last check: not right.",
     ]);
     expect(summarizeExerciseInterp({ ...facts, progress: { kind: "scored", score: 1, max: 1 } })[2]).toBe(
       "Last check: right.",

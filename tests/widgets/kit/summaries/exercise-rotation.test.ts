@@ -34,7 +34,7 @@ describe("summarizeExerciseRotation", () => {
       "The exercise asks where the composite q2q1, q1 first, sends the point p.",
       "Variant 17: new numbers.",
       "Last check: right.",
-      "The worked solution is shown.",
+      "The solution is shown.",
     ]);
   });
 

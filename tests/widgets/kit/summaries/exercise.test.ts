@@ -16,9 +16,13 @@ describe("progressWords", () => {
       "Last check: 0 of 2 right.",
     ]);
     expect(progressWords({ kind: "scored", score: 2, max: 2 }, NO_HINTS)).toEqual([
-      "Last check: all 2 right.",
+      "Last check: both right.",
     ]);
     expect(progressWords({ kind: "scored", score: 1, max: 1 }, NO_HINTS)).toEqual(["Last check: right."]);
+    expect(progressWords({ kind: "scored", score: 3, max: 3 }, NO_HINTS)).toEqual([
+      "Last check: all 3 right.",
+    ]);
+    expect(progressWords({ kind: "scored", score: 0, max: 1 }, NO_HINTS)).toEqual(["Last check: not right."]);
   });
 
   it("says an unreadable answer", () => {
@@ -38,7 +42,7 @@ describe("progressWords", () => {
     ]);
     expect(progressWords(UNCHECKED, { shown: 4, total: 4 })).toEqual([
       "Not checked yet.",
-      "The worked solution is shown.",
+      "The solution is shown.",
     ]);
   });
 });
