@@ -8,8 +8,10 @@ import type { Quat } from "../../math/quat";
 import type { Field, RadioGroup, Range } from "../kit/controls";
 import { field, radioGroup, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
+import { fold } from "../kit/fold";
 import type { Motion, PlayButton } from "../kit/motion";
 import { playButton } from "../kit/motion";
+import { FOLD } from "../kit/strings";
 import type { Frame } from "./compose";
 import { FRAMES, S_MAX } from "./compose";
 import type { Side } from "./readout";
@@ -202,8 +204,9 @@ export function buildPanel(host: PanelHost): Panel {
       explain,
       legendLine,
       viewsBox,
-      tex,
-      powerNote,
+      // Folded on a phone (kit/fold.ts), where the widget was over 1,700 px tall; the values
+      // stay in words for a screen reader in textReadout.
+      fold(FOLD.products, "co-fold-tex", tex, powerNote),
       textReadout,
     ],
   };

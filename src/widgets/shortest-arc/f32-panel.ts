@@ -5,6 +5,7 @@
  * geometry and the words are plot.ts's; this file only builds and updates the markup.
  */
 import { el, setSvg, svg } from "../kit/dom";
+import { fold } from "../kit/fold";
 import type { End, Method, SweepPoint } from "./float32";
 import { sweep } from "./float32";
 import {
@@ -61,7 +62,7 @@ export function legend(
 }
 
 export class Float32Panel {
-  readonly section: HTMLDivElement;
+  readonly section: HTMLDetailsElement;
   private readonly cells = new Map<string, HTMLTableCellElement>();
   private readonly panels = new Map<End, PanelParts>();
   private readonly pairNote = el("p", { className: "sa-pair-note" });
@@ -139,10 +140,11 @@ export class Float32Panel {
       caption,
       seriesTable(parallel, antiparallel),
     );
-    this.section = el(
-      "div",
-      { className: "sa-f32" },
-      el("p", { className: "sa-f32-title", text: "Float32: the arccos way against Melax's trick" }),
+    // Its title is the summary of the disclosure a phone folds it into (kit/fold.ts): there
+    // the study alone was 2,200 px, more than two screens.
+    this.section = fold(
+      "Float32: the arccos way against Melax's trick",
+      "sa-f32",
       el("p", {
         className: "sa-f32-intro",
         text: "Both formulas as a float32 program runs them, rounded to float32 after every operation (Math.fround after each product, sum, quotient, square root, acos, sin and cos). The error is how far the practical formula q â q* then puts â from b̂, |q₃₂ â q₃₂* − b̂|, computed exactly: it counts a wrong direction (in radians) and a wrong length (a non-unit q stretches).",

@@ -21,8 +21,10 @@ import { frameLog } from "../../scene/frame-log";
 import { defineWidget, type KeyHelp } from "../base";
 import type { Field } from "../kit/controls";
 import { el } from "../kit/dom";
+import { fold } from "../kit/fold";
 import { RAD_PER_DEG, spacedList } from "../kit/format";
 import { SceneWidget } from "../kit/scene-widget";
+import { FOLD } from "../kit/strings";
 import { SHORTEST_ARC_KEYS, summarizeShortestArc } from "../kit/summaries/shortest-arc";
 import { LiveTex } from "../live-tex";
 import { Float32Panel } from "./f32-panel";
@@ -141,7 +143,14 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
       this.setB(target(this.a));
     });
 
-    const readouts = el("div", { className: "sa-readouts" }, this.tex, this.caseText, this.textReadout);
+    // The steps in TeX fold on a phone (kit/fold.ts): the case in words stays in sight.
+    const readouts = el(
+      "div",
+      { className: "sa-readouts" },
+      fold(FOLD.arcSteps, "sa-fold-tex", this.tex),
+      this.caseText,
+      this.textReadout,
+    );
     const figure3d = el("div", { className: "sa-view" }, this.stage, viewLegend());
     const layout = el("div", { className: "sa-layout" }, figure3d, readouts);
     this.f32 = new Float32Panel(this.widgetId);

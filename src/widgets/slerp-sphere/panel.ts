@@ -10,7 +10,9 @@ import type { Quat } from "../../math/quat";
 import type { Field, RadioGroup, Range } from "../kit/controls";
 import { field, radioGroup, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
+import { fold } from "../kit/fold";
 import { showNumber } from "../kit/format";
+import { FOLD } from "../kit/strings";
 import type { Motion, PlayButton } from "../kit/motion";
 import { playButton } from "../kit/motion";
 import { benchPanel } from "./bench-panel";
@@ -162,6 +164,9 @@ function legend(): HTMLUListElement {
   );
 }
 
+/** The values list's name, and the summary of the disclosure it folds into on a phone. */
+const VALUES_AT_T = "Values at t";
+
 export function buildPanel(host: PanelHost): Panel {
   const { box, ...radios } = toggles(host);
 
@@ -225,7 +230,7 @@ export function buildPanel(host: PanelHost): Panel {
   const rotationNote = el("p", { className: "ss-note" });
   const choiceNote = el("p", { className: "ss-note ss-choice" });
   const plots = new SeriesPlots();
-  const textReadout = el("ul", { className: "kit-values ss-values", attrs: { "aria-label": "Values at t" } });
+  const textReadout = el("ul", { className: "kit-values ss-values", attrs: { "aria-label": VALUES_AT_T } });
 
   // The float32 measurement and the benchmark are about the formulas, not this pair: folded
   // away, so that three of these widgets on a page cost nothing until a reader asks.
@@ -253,14 +258,15 @@ export function buildPanel(host: PanelHost): Panel {
       box,
       // t just above the views: on a slide, both fit on the screen together.
       t.row,
-      el("div", { className: "ss-views" }, stage, circleBox),
+      // On a phone the widget was ~3,500 px tall: what is beside the 2 × 2 views (the circle,
+      // the notes, the plots, the values in words) starts folded there (kit/fold.ts).
+      el("div", { className: "ss-views" }, stage, fold(FOLD.circle, "ss-fold-circle", circleBox)),
       legend(),
       inputs,
       presets,
-      rotationNote,
-      choiceNote,
-      plots.element,
-      textReadout,
+      fold(FOLD.notes, "ss-fold-notes", rotationNote, choiceNote),
+      fold(FOLD.plots, "ss-fold-plots", plots.element),
+      fold(VALUES_AT_T, "ss-fold-values", textReadout),
       more,
     ],
   };
