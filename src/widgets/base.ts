@@ -9,7 +9,6 @@
  */
 import { notify } from "../core/notice";
 import {
-  FLUSH_URL_EVENT,
   currentEntries,
   formatValue,
   quoteForNotice,
@@ -21,10 +20,9 @@ import {
 import type { AttrSpec, AttrValue, StateName, WidgetName, WidgetSpec, WidgetState } from "../core/schema";
 import { WIDGETS, parseAttr } from "../core/schema";
 import { LiveStatus } from "./kit/live";
+import { UrlWriter } from "./url-writer";
+import { describeBy, describedBy, isGlobalAttribute, keyboardFocus, typingInto } from "./element-facts";
 import { KEY_HELP, RESET, resetSaid, unknownAttributeText } from "./kit/strings";
-
-/** At most one URL write per this many ms: replaceState on every pointer move is slow in Safari. */
-const URL_WRITE_INTERVAL = 250;
 
 /** One line of the keyboard help: the keys, and what they do here. */
 export interface KeyHelp {
@@ -36,30 +34,6 @@ interface Entry {
   readonly value: AttrValue;
   /** The text the value came from (or will be written as): kept so "√2/2" stays "√2/2". */
   readonly text: string;
-}
-
-/** Widgets with a URL write waiting on its throttle: one window listener serves them all. */
-const pendingUrlWrites = new Set<{ flushUrl(): void }>();
-
-/**
- * Attributes any element may carry, which are not the widget's settings: `id` names its URL
- * keys, the rest are the page's (styling, ARIA, data for scripts).
- */
-function isGlobalAttribute(name: string): boolean {
-  return (
-    ["id", "class", "style", "hidden", "lang", "dir", "title", "tabindex", "role", "slot"].includes(name) ||
-    name.startsWith("data-") ||
-    name.startsWith("aria-")
-  );
-}
-let flushListening = false;
-
-function listenForFlush(): void {
-  if (flushListening) return;
-  flushListening = true;
-  window.addEventListener(FLUSH_URL_EVENT, () => {
-    for (const widget of [...pendingUrlWrites]) widget.flushUrl();
-  });
 }
 
 /**
@@ -88,8 +62,9 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   /** The text of each value as the URL should have it: the state, minus what is still being typed. */
   private committed = new Map<string, string>();
   private started = false;
-  private urlTimer: ReturnType<typeof setTimeout> | undefined;
-  private lastUrlWrite = 0;
+  private readonly url = new UrlWriter(() => {
+    this.writeUrl();
+  });
   /** The step position the page was last told of (undefined: none). */
   private toldStep: StepPosition | undefined;
   /** Where a subclass puts its view. */
@@ -140,11 +115,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
 
   /** Writes a URL update still waiting on its throttle now. */
   flushUrl(): void {
-    if (this.urlTimer === undefined) return;
-    clearTimeout(this.urlTimer);
-    this.urlTimer = undefined;
-    pendingUrlWrites.delete(this);
-    this.writeUrl();
+    this.url.flush();
   }
 
   /** Builds the view into `this.body` (and controls into `this.bar`), once. */
@@ -308,9 +279,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   reset(): void {
     this.setEntries(new Map(this.initial));
     this.committed = new Map([...this.initial].map(([name, entry]) => [name, entry.text]));
-    if (this.urlTimer !== undefined) clearTimeout(this.urlTimer);
-    this.urlTimer = undefined;
-    pendingUrlWrites.delete(this);
+    this.url.cancel();
     replaceSearch(withoutPrefix(location.search, this.urlPrefix));
     this.update();
     this.announce(resetSaid(this.clauses().join(" ")));
@@ -368,19 +337,10 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   }
 
   private scheduleUrlWrite(): void {
-    if (this.urlTimer !== undefined) return;
-    const wait = Math.max(0, this.lastUrlWrite + URL_WRITE_INTERVAL - Date.now());
-    listenForFlush();
-    pendingUrlWrites.add(this);
-    this.urlTimer = setTimeout(() => {
-      this.urlTimer = undefined;
-      pendingUrlWrites.delete(this);
-      this.writeUrl();
-    }, wait);
+    this.url.schedule();
   }
 
   private writeUrl(): void {
-    this.lastUrlWrite = Date.now();
     // Only what differs from the lesson's own state goes in the URL: links stay short.
     const updates = new Map<string, string | null>();
     for (const [name, entry] of this.entries) {
@@ -457,60 +417,6 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       if (!(e.relatedTarget instanceof Node && el.contains(e.relatedTarget))) this.hint.hidden = true;
     });
   }
-}
-
-/** Adds `id` to what describes `el`, keeping what already did. */
-function describeBy(el: HTMLElement, id: string): void {
-  const ids = (el.getAttribute("aria-describedby") ?? "").split(/\s+/u).filter((x) => x !== "");
-  if (!ids.includes(id)) el.setAttribute("aria-describedby", [...ids, id].join(" "));
-}
-
-/** True when a key pressed on `target` types into it: N is then a letter, not a request. */
-function typingInto(target: EventTarget | null): boolean {
-  if (!(target instanceof HTMLElement)) return false;
-  if (
-    target.isContentEditable ||
-    target instanceof HTMLTextAreaElement ||
-    target instanceof HTMLSelectElement
-  )
-    return true;
-  if (!(target instanceof HTMLInputElement)) return false;
-  return !["button", "checkbox", "radio", "range", "reset", "submit", "color", "file", "image"].includes(
-    target.type,
-  );
-}
-
-/** The fallback's description paragraph(s), without the "loads with the page's script" line. */
-function describedBy(fallback: Element): string {
-  const copy = fallback.cloneNode(true) as Element;
-  for (const el of copy.querySelectorAll(".widget-loading")) el.remove();
-  const paragraphs = [...copy.querySelectorAll("p")];
-  const parts = paragraphs.length > 0 ? paragraphs.map((p) => p.textContent) : [copy.textContent];
-  return parts
-    .map((t) => t.replace(/\s+/gu, " ").trim())
-    .filter((t) => t !== "")
-    .join(" ");
-}
-
-const TOUCH_ONLY = "(hover: none) and (pointer: coarse)";
-
-function keyboardFocus(el: Element): boolean {
-  let visible = true;
-  try {
-    visible = el.matches(":focus-visible");
-  } catch {
-    // An engine without :focus-visible: fall back on the kind of device.
-  }
-  const touchOnly = typeof matchMedia === "function" && matchMedia(TOUCH_ONLY).matches;
-  // A phone's focus can still be "visible" after script moves it; a coarse, hoverless
-  // pointer and no keyboard event since say otherwise.
-  return visible && !(touchOnly && !lastInputWasKey);
-}
-
-let lastInputWasKey = false;
-if (typeof window !== "undefined") {
-  window.addEventListener("keydown", () => (lastInputWasKey = true), { capture: true, passive: true });
-  window.addEventListener("pointerdown", () => (lastInputWasKey = false), { capture: true, passive: true });
 }
 
 /** Registers a widget class under its name, once (hot reload and double imports are harmless). */
