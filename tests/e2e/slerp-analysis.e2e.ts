@@ -375,6 +375,10 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     open = await openContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
     let page = open.page;
     await gotoSettled(page, requirePage(LESSON));
+    // On a phone the plots start folded (kit/fold.ts): the reader opens them.
+    const fold = widget(page, IDS[0]).locator("details.ss-fold-plots");
+    expect(await fold.evaluate((d) => (d as HTMLDetailsElement).open), "folded on a phone").toBe(false);
+    await fold.locator("summary").click();
     const plots = widget(page, IDS[0]).locator(".ssa-plots");
     await plots.scrollIntoViewIfNeeded();
     await plots.locator('.ssa-maxima li[data-max="nlerp"]').waitFor();

@@ -279,6 +279,11 @@ describe(`<rotate-vector> on ${LESSON}`, () => {
       at: { x: number; y: number }[],
     ): Promise<unknown> =>
       cdp.send("Input.dispatchTouchEvent", { type, touchPoints: at.map((p) => ({ x: p.x, y: p.y })) });
+    // On a touch screen the view rests until tapped (src/scene/stage.ts): a swipe over a
+    // resting view scrolls the page. The tap first, as a reader does, then the drag.
+    await touch("touchStart", [from]);
+    await touch("touchEnd", []);
+    expect(await page.locator(`[id="${UNIT}"] [data-touch]`).getAttribute("data-touch")).toBe("active");
     await touch("touchStart", [from]);
     for (let i = 1; i <= 20; i++) {
       await touch("touchMove", [
