@@ -101,9 +101,9 @@ const NUMBERS: KeyHelp = { keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers };
 export function complexPlaneKeys(mode: ComplexPlaneFacts["mode"], snap: boolean): readonly KeyHelp[] {
   if (mode === "euler" || mode === "rotate") {
     return [
-      { keys: "Arrow keys (on the θ slider)", does: `Change θ by ${snap ? "15°" : "1°"}.` },
-      { keys: "Home, End (on the θ slider)", does: "Set θ to 0° or 360°." },
-      { keys: "Space (on Play)", does: "Run θ round the circle, or pause it." },
+      { keys: "Arrow keys", does: `On the θ slider: change θ by ${snap ? "15°" : "1°"}.` },
+      { keys: "Home, End", does: "On the θ slider: set θ to 0° or 360°." },
+      { keys: "Space", does: "On Play: run θ round the circle, or pause it." },
       NUMBERS,
     ];
   }

@@ -48,6 +48,6 @@ export function progressWords(progress: ExerciseProgress, hints: HintProgress): 
 
 /** The exercises' keys for the keyboard help, beyond Tab: Enter checks; arrows move within a set of choices. */
 export const EXERCISE_KEYS = {
-  check: { keys: "Enter (in an answer field)", does: "Check the answers." },
-  choices: { keys: "Arrow keys (in a set of choices)", does: "Choose another answer." },
+  check: { keys: "Enter", does: "In an answer field: check the answers." },
+  choices: { keys: "Arrow keys", does: "In a set of choices: choose another answer." },
 } as const;

@@ -46,8 +46,10 @@ export function summarizeFkChain(f: FkChainFacts): string[] {
 }
 
 export const FK_CHAIN_KEYS: readonly KeyHelp[] = [
-  { keys: "Arrow keys (on the view)", does: "Turn the view by 15°; a drag turns it freely." },
-  { keys: "Arrow keys (on a joint's slider)", does: "Turn that joint by 1°." },
-  { keys: "Home, End (on a slider)", does: "Set the joint to −180° or 180°." },
+  {
+    keys: "Arrow keys",
+    does: "On the view: turn the view by 15° (a drag turns it freely). On a joint's slider: turn that joint by 1°.",
+  },
+  { keys: "Home, End", does: "On a joint's slider: set the joint to −180° or 180°." },
   { keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers },
 ];

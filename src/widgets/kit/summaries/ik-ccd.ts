@@ -70,8 +70,8 @@ export function summarizeIkCcd(f: IkCcdFacts): string[] {
 }
 
 export const IK_CCD_KEYS: readonly KeyHelp[] = [
-  { keys: "Arrow keys (on the view)", does: "Move the target by 0.1 in the plane of the screen." },
+  { keys: "Arrow keys", does: "On the view: move the target by 0.1 in the plane of the screen." },
   { keys: "Shift+arrow keys", does: "Turn the view by 15°." },
-  { keys: "Enter (in the target field)", does: "Move the target to the x, y, z typed." },
+  { keys: "Enter", does: "In the target field: move the target to the x, y, z typed." },
   { keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers },
 ];

@@ -66,10 +66,9 @@ export function summarizeRotationAverage(f: RotationAverageFacts): string[] {
 
 export const ROTATION_AVERAGE_KEYS: readonly KeyHelp[] = [
   {
-    keys: "Arrow keys (on the view)",
-    does: "Turn the chosen member by 5°; a drag on a plane turns it freely.",
+    keys: "Arrow keys",
+    does: "On the view: turn the chosen member by 5° (a drag on a plane turns it freely). In Member to turn: choose another member.",
   },
   { keys: "Shift+arrow keys", does: "Turn the view by 15°; a drag off the planes turns it freely." },
-  { keys: "Arrow keys (in Member to turn)", does: "Choose another member." },
   { keys: KEY_HELP.numbersKey, does: KEY_HELP.numbers },
 ];

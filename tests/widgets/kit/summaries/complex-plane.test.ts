@@ -82,8 +82,8 @@ describe("summarizeComplexPlane", () => {
       "N",
     ]);
     expect(complexPlaneKeys("euler", true)[0]).toEqual({
-      keys: "Arrow keys (on the θ slider)",
-      does: "Change θ by 15°.",
+      keys: "Arrow keys",
+      does: "On the θ slider: change θ by 15°.",
     });
   });
 });
