@@ -16,11 +16,23 @@ export function startsFolded(): boolean {
   return typeof matchMedia === "function" && matchMedia(NARROW).matches;
 }
 
-/** `content` in a <details> of class `kit-fold` and `className`, under `summary`. */
+/**
+ * `content` in a <details> of class `kit-fold` and `className`, under `summary`. On a wider
+ * screen (kit.css) the fold leaves no trace: no summary, no box of its own.
+ */
 export function fold(summary: string, className: string, ...content: Child[]): HTMLDetailsElement {
+  return disclosure(summary, `kit-fold ${className}`, content);
+}
+
+/** A fold whose summary is the panel's own heading: on a wider screen it stays, as the heading. */
+export function titledFold(summary: string, className: string, ...content: Child[]): HTMLDetailsElement {
+  return disclosure(summary, `kit-fold kit-fold-titled ${className}`, content);
+}
+
+function disclosure(summary: string, className: string, content: Child[]): HTMLDetailsElement {
   const details = el(
     "details",
-    { className: `kit-fold ${className}` },
+    { className },
     el("summary", { className: "kit-fold-summary", text: summary }),
     ...content,
   );

@@ -5,7 +5,7 @@
  * geometry and the words are plot.ts's; this file only builds and updates the markup.
  */
 import { el, setSvg, svg } from "../kit/dom";
-import { fold } from "../kit/fold";
+import { titledFold } from "../kit/fold";
 import type { End, Method, SweepPoint } from "./float32";
 import { sweep } from "./float32";
 import {
@@ -142,7 +142,7 @@ export class Float32Panel {
     );
     // Its title is the summary of the disclosure a phone folds it into (kit/fold.ts): there
     // the study alone was 2,200 px, more than two screens.
-    this.section = fold(
+    this.section = titledFold(
       "Float32: the arccos way against Melax's trick",
       "sa-f32",
       el("p", {
