@@ -36,6 +36,9 @@ import { steps as rotationSteps } from "./exercise-rotation/solution";
 import { hints as interpHints } from "./exercise-interp/feedback";
 import type { Kind as InterpKind } from "./exercise-interp/problems";
 import { KINDS as INTERP_KINDS, problemFor as interpProblem } from "./exercise-interp/problems";
+import { exerciseInterpPurpose } from "./kit/summaries/exercise-interp";
+import { EXERCISE_PRODUCT_PURPOSE } from "./kit/summaries/exercise-product";
+import { exerciseRotationPurpose } from "./kit/summaries/exercise-rotation";
 
 type Attrs = ReadonlyMap<string, string>;
 
@@ -123,15 +126,13 @@ function seedOf(name: WidgetName, attrs: Attrs): number {
  */
 export const PRERENDER_HINTS: Partial<Record<WidgetName, (attrs: Attrs) => HintsTex>> = {
   "exercise-rotation": (attrs) => {
-    const k = String(attr("exercise-rotation", attrs, "kind"));
-    const kind = (ROTATION_KINDS as readonly string[]).includes(k) ? (k as RotationKind) : "complex-rotate";
+    const kind = rotationKind(attrs);
     const seed = seedOf("exercise-rotation", attrs);
     const p = seed === 0 ? LESSON_PROBLEMS[kind] : rotationVariant(kind, seed, rotationDistinct);
     return { mode: "prose", steps: rotationSteps(p).map((step) => step.tex) };
   },
   "exercise-interp": (attrs) => {
-    const k = String(attr("exercise-interp", attrs, "kind"));
-    const kind = (INTERP_KINDS as readonly string[]).includes(k) ? (k as InterpKind) : "shortest-arc";
+    const kind = interpKind(attrs);
     return {
       mode: "prose",
       steps: interpHints(interpProblem(kind, seedOf("exercise-interp", attrs))).map((step) => step.tex),
@@ -153,4 +154,27 @@ export const PRERENDER_HINTS: Partial<Record<WidgetName, (attrs: Attrs) => Hints
     }
     return { mode: "display", steps: solve(problem).steps.map((step) => step.tex) };
   },
+};
+
+function rotationKind(attrs: Attrs): RotationKind {
+  const k = String(attr("exercise-rotation", attrs, "kind"));
+  return (ROTATION_KINDS as readonly string[]).includes(k) ? (k as RotationKind) : "complex-rotate";
+}
+
+function interpKind(attrs: Attrs): InterpKind {
+  const k = String(attr("exercise-interp", attrs, "kind"));
+  return (INTERP_KINDS as readonly string[]).includes(k) ? (k as InterpKind) : "shortest-arc";
+}
+
+/**
+ * A widget's description for its attributes, where the schema's fits only some: an exercise
+ * of several kinds says what its own kind asks (lesson 6's gimbal exercise spoke of all four),
+ * and Exercise 1 does not name the lesson's pair, which a variant replaces. The build puts it
+ * in the fallback, which the widget then reads as its description (as the widget itself does
+ * for each new problem: kit/summaries/exercise-*.ts).
+ */
+export const PRERENDER_DESCRIPTION: Partial<Record<WidgetName, (attrs: Attrs) => string>> = {
+  "exercise-rotation": (attrs) => exerciseRotationPurpose(rotationKind(attrs)),
+  "exercise-interp": (attrs) => exerciseInterpPurpose(interpKind(attrs)),
+  "exercise-product": () => EXERCISE_PRODUCT_PURPOSE,
 };
