@@ -12,7 +12,7 @@ import katex from "katex";
 import MarkdownIt from "markdown-it";
 import type { StateBlock, StateInline, Token } from "markdown-it";
 import { parse as parseYaml } from "yaml";
-import { PRERENDER, PRERENDER_HINTS } from "../widgets/prerender";
+import { PRERENDER, PRERENDER_DESCRIPTION, PRERENDER_HINTS } from "../widgets/prerender";
 import type { HintsTex } from "../widgets/prerender";
 import { splitProse } from "../core/katex-lazy";
 import { isWidgetName, parseAttr, WIDGETS } from "../core/schema";
@@ -510,7 +510,8 @@ function checkWidgets(html: string, env: Env, line: number): string {
       }
       const hints = PRERENDER_HINTS[name as keyof typeof WIDGETS];
       if (hints) readout += hintsHtml(hints(attrs), env.file, tagLine);
-      return `<${name}${idAttr}${attrText}>${fallback(spec)}${readout}`;
+      const description = PRERENDER_DESCRIPTION[name as keyof typeof WIDGETS]?.(attrs) ?? spec.description;
+      return `<${name}${idAttr}${attrText}>${fallback(spec, description)}${readout}`;
     },
   );
 }
@@ -531,8 +532,8 @@ function hintsHtml(hints: HintsTex, file: string, line: number): string {
 }
 
 /** What a reader gets before the widget's script runs, or without it. */
-function fallback(spec: WidgetSpec): string {
-  return `<div class="widget-fallback"><p><strong>${escapeHtml(spec.title)}.</strong> ${escapeHtml(spec.description)}</p><p class="widget-loading">The interactive view loads with the page's script.</p></div>`;
+function fallback(spec: WidgetSpec, description: string): string {
+  return `<div class="widget-fallback"><p><strong>${escapeHtml(spec.title)}.</strong> ${escapeHtml(description)}</p><p class="widget-loading">The interactive view loads with the page's script.</p></div>`;
 }
 
 export function escapeHtml(text: string): string {

@@ -70,6 +70,15 @@ describe("widgets", () => {
     expect(doc.widgets).toEqual([{ name: "quat-calculator", id: "quat-calculator", line: 9 }]);
   });
 
+  it("an exercise's fallback says what its own kind asks, not every kind's", () => {
+    const doc = renderDoc(`${FM}\n<exercise-interp id="g" kind="gimbal"></exercise-interp>\n`, "x.md");
+    const html = doc.sections[0]!.html;
+    expect(html).toContain(
+      "A checked exercise (lesson 6): whether a yaw, pitch and roll are in gimbal lock, and what is left.",
+    );
+    expect(html).not.toMatch(/lesson 5|lesson 7|lesson 8|slerp/u);
+  });
+
   it("an unknown widget fails the build with file and line", () => {
     const e = errorOf("\nText.\n\n<complex-plain></complex-plain>\n");
     expect(e.line).toBe(11);
