@@ -220,8 +220,9 @@ describe(`<compose-order> on ${LESSON_4} and ${LESSON_3}`, () => {
     expectQ(await quatLine(page, "left-now"), expected("world", 1.01).left, "world left at s = 1.01");
     // A screen reader hears what changed in the summary, once the change settles: the reading
     // and the stage come first (the planes' sentences may follow, if their words changed).
+    // The reading's own change may have been said just before, and messages are 2 s apart.
     await expect
-      .poll(() => widget(page).locator(".widget-live").textContent())
+      .poll(() => widget(page).locator(".widget-live").textContent(), { timeout: 5000 })
       .toMatch(
         /^Read as turns about the world axes: the first turn is done and the second has just begun\./u,
       );
