@@ -211,6 +211,26 @@ describe("lesson 6: gimbal lock", () => {
     await widget(ID).screenshot({ path: resolve(SHOTS, "exercise-interp-gimbal.png") });
     expect(open.errors()).toEqual([]);
   });
+
+  it("is described by what this exercise asks, gimbal lock alone, and by where the student is", async () => {
+    // The lesson's case, answered right in the link: it is checked again on load.
+    await load("lessons/06-gimbal-lock.html", `${ID}.locked=yes&${ID}.combination=difference&${ID}.deg=20`);
+    const w = widget(ID);
+    await w.scrollIntoViewIfNeeded();
+    expect(await w.locator(".widget-description").textContent()).toBe(
+      "A checked exercise (lesson 6): whether a yaw, pitch and roll are in gimbal lock, and what is left. Answer, check it, and get a hint for each common mistake.",
+    );
+    const summary = (): Promise<string> =>
+      w.evaluate(
+        (el) => document.getElementById(el.getAttribute("aria-describedby") ?? "")?.textContent ?? "",
+      );
+    const asks =
+      "The exercise asks whether the yaw, pitch and roll given are in gimbal lock, then for an angle: the combination of yaw and roll that still matters if locked, or how far pitch is from the lock if not.";
+    expect(await summary()).toBe(`${asks} The lesson's numbers. Last check: both right.`);
+    await w.getByRole("button", { name: "Reset" }).click();
+    expect(await summary()).toBe(`${asks} The lesson's numbers. Not checked yet.`);
+    expect(open.errors()).toEqual([]);
+  });
 });
 
 describe("lesson 7: the short way", () => {
