@@ -208,9 +208,41 @@ async function tapThenSwipe(page: Page, c: CDPSession): Promise<void> {
   ).toBeGreaterThanOrEqual(MIN_SCROLL);
 }
 
+/**
+ * Two fingers on a resting view (the second one): the view is meant at once, as on an
+ * embedded map. The page stays where it was and the picture turns.
+ */
+async function twoFingers(page: Page, c: CDPSession): Promise<void> {
+  const view = await centreView(page, 1);
+  const stage = page.locator("canvas.scene-canvas").nth(1).locator("xpath=..");
+  expect(await stage.getAttribute("data-touch")).toBe("resting");
+  const before = await stage.screenshot();
+  const scrolled = await page.evaluate(() => scrollY);
+  const touch = (type: "touchStart" | "touchMove" | "touchEnd", dy: number): Promise<unknown> =>
+    c.send("Input.dispatchTouchEvent", {
+      type,
+      touchPoints:
+        type === "touchEnd"
+          ? []
+          : [
+              { x: Math.round(view.x - 45), y: Math.round(view.y + dy), id: 0 },
+              { x: Math.round(view.x + 45), y: Math.round(view.y + dy), id: 1 },
+            ],
+    });
+  await touch("touchStart", 0);
+  for (let n = 1; n <= 12; n++) await touch("touchMove", -12 * n);
+  await touch("touchEnd", 0);
+  await scrollSettled(page);
+  const moved = (await page.evaluate(() => scrollY)) - scrolled;
+  figures.push(`two fingers on ${view.name}: scroll px ${moved}`);
+  expect(Math.abs(moved), "two fingers do not scroll the page").toBeLessThan(2);
+  expect(await stage.getAttribute("data-touch")).toBe("active");
+  expect((await stage.screenshot()).equals(before), "two fingers turned the picture").toBe(false);
+}
+
 describe("on a phone, 390 × 844, touch", () => {
   for (const lesson of lessonPages()) {
-    const tapped = lesson === TAP_LESSON ? " (and after a tap, turn the view)" : "";
+    const tapped = lesson === TAP_LESSON ? " (and after a tap or with two fingers, turn the view)" : "";
     it(`${lesson}: swipes over the 3D views scroll${tapped}, targets are 44 px, widgets fit two screens`, async () => {
       const { page, cdp: c, watched } = session();
       watched.clear();
@@ -243,7 +275,10 @@ describe("on a phone, 390 × 844, touch", () => {
       }
       figures.push(`${lesson} swipe scroll px per view: ${scrolls.join(", ") || "no 3D view"}`);
       // On one widget, on the page already loaded: a tapped view takes the finger.
-      if (lesson === TAP_LESSON) await tapThenSwipe(page, c);
+      if (lesson === TAP_LESSON) {
+        await tapThenSwipe(page, c);
+        await twoFingers(page, c);
+      }
 
       expect(tall, `widgets taller than ${MAX_HEIGHT} px`).toEqual([]);
       expect(targets.small, `targets under ${TARGET}×${TARGET} px`).toEqual([]);
