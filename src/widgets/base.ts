@@ -72,6 +72,8 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   protected readonly bar: HTMLDivElement;
   private readonly live = new LiveStatus(() => this.clauses());
   private readonly hint: HTMLParagraphElement;
+  /** True while an input event of a text field is being handled (see changed()). */
+  private typing = false;
   /** The summary in words: the widget's accessible description, kept current. */
   private readonly summaryText: HTMLParagraphElement;
 
@@ -320,7 +322,10 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     }
     this.setEntries(entries);
     this.update();
-    this.changed();
+    // A draft is said when it is committed (Enter, leaving the field): a screen reader
+    // must not talk over the student's typing with each keystroke's result.
+    if (draft) this.refreshSummary();
+    else this.changed();
     if (!draft) this.scheduleUrlWrite();
   }
 
@@ -333,7 +338,9 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       this.committed.set(name, text);
       changed = true;
     }
-    if (changed) this.scheduleUrlWrite();
+    if (!changed) return;
+    this.scheduleUrlWrite();
+    this.changed();
   }
 
   private scheduleUrlWrite(): void {
@@ -379,7 +386,9 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
    */
   protected changed(): void {
     this.refreshSummary();
-    this.live.changed();
+    // A keystroke in a text field (a draft, a half-typed value refused) is not said: a screen
+    // reader must not talk over the typing. Enter or leaving the field commits, and is said.
+    if (!this.typing) this.live.changed();
   }
 
   /** A released pointer or key ends an interaction: what it changed is said shortly after. N says the numbers. */
@@ -388,7 +397,22 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       this.live.released();
     };
     this.addEventListener("pointerup", release);
-    this.addEventListener("keyup", release);
+    this.addEventListener(
+      "input",
+      (e) => {
+        if (!typingInto(e.target)) return;
+        // Until the task ends: the field's own input listeners run after this one.
+        this.typing = true;
+        setTimeout(() => {
+          this.typing = false;
+        }, 0);
+      },
+      { capture: true },
+    );
+    this.addEventListener("keyup", (e) => {
+      // A key let go in a text field is typing, not the end of an interaction.
+      if (!typingInto(e.target)) release();
+    });
     this.addEventListener("change", release);
     this.addEventListener("keydown", (e) => {
       if (e.key.toLowerCase() !== "n" || e.altKey || e.ctrlKey || e.metaKey || e.repeat) return;

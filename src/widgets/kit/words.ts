@@ -31,12 +31,6 @@ const POINTING: readonly AxisWords[] = [
   { plus: "toward you", minus: "away from you" },
 ];
 
-const SEEN_FROM: readonly AxisWords[] = [
-  { plus: "the right", minus: "the left" },
-  { plus: "above", minus: "below" },
-  { plus: "the front", minus: "behind" },
-];
-
 const STRAIGHT_POINTING: readonly AxisWords[] = [
   { plus: "straight to the right", minus: "straight to the left" },
   { plus: "straight up", minus: "straight down" },
@@ -74,12 +68,32 @@ export function directionWords(v: Vec3, view?: Quat): string {
   return parts(seen, POINTING, STRAIGHT_POINTING, (w) => `slightly ${w}`);
 }
 
-/** Where the viewer stands, in words: "Seen from the front", "Seen from the front and slightly from above". */
+/**
+ * Where the viewer stands, in words, as one would say of a camera: "Seen from the front.",
+ * "Seen from the front left, slightly from above.", "Seen from above." The side (front or
+ * back, left or right) comes first, the height after it.
+ */
 export function viewpointWords(view: Quat): string {
   // The camera sits on the screen's +z; in the world that is the view's inverse applied to z.
-  const eye = rotate(conj(view), Z_AXIS);
-  const u = normalize(eye);
-  return `Seen from ${parts(u, SEEN_FROM, SEEN_FROM, (w) => `slightly from ${w}`)}.`;
+  const eye = normalize(rotate(conj(view), Z_AXIS));
+  if (Math.abs(eye.y) >= STRAIGHT) return `Seen from ${eye.y > 0 ? "above" : "below"}.`;
+  const depth = Math.abs(eye.z) >= NAMED ? (eye.z > 0 ? "front" : "back") : "";
+  const side = Math.abs(eye.x) >= NAMED ? (eye.x > 0 ? "right" : "left") : "";
+  // Mostly to one side, the other only a little: "the left", not "the front left".
+  const horizontal =
+    depth && side
+      ? Math.abs(eye.z) >= STRAIGHT * Math.hypot(eye.x, eye.z)
+        ? depth
+        : Math.abs(eye.x) >= STRAIGHT * Math.hypot(eye.x, eye.z)
+          ? side
+          : `${depth} ${side}`
+      : depth || side;
+  const height =
+    Math.abs(eye.y) < NAMED
+      ? ""
+      : `${Math.abs(eye.y) < SLIGHT ? "slightly " : ""}from ${eye.y > 0 ? "above" : "below"}`;
+  if (!horizontal) return `Seen ${height || "from the front"}.`;
+  return `Seen from the ${horizontal}${height ? `, ${height}` : ""}.`;
 }
 
 /** A turn's size in words a person would use beside the number: "90° (a quarter turn)". */

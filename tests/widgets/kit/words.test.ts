@@ -30,8 +30,12 @@ describe("kit/words: directions, viewpoints and turns in plain words", () => {
     // The world turned down by 90° about x: the camera now looks down from above.
     expect(viewpointWords(fromAxisAngle(vec3(1, 0, 0), 90 * DEG))).toBe("Seen from above.");
     expect(viewpointWords(fromAxisAngle(vec3(1, 0, 0), 25 * DEG))).toBe(
-      "Seen from the front and slightly from above.",
+      "Seen from the front, slightly from above.",
     );
+    // Turned about the vertical: the camera's side, and its corner.
+    expect(viewpointWords(fromAxisAngle(vec3(0, 1, 0), 45 * DEG))).toBe("Seen from the front left.");
+    expect(viewpointWords(fromAxisAngle(vec3(0, 1, 0), 180 * DEG))).toBe("Seen from the back.");
+    expect(viewpointWords(fromAxisAngle(vec3(1, 0, 0), 50 * DEG))).toBe("Seen from the front, from above.");
   });
 
   it("names the turns a person names", () => {
