@@ -163,6 +163,10 @@ describe("every widget is described in words, and the description follows its st
     for (const [i, w] of after.entries()) {
       expect(squeeze(w.description), `${w.id}'s description after ${query}`).toBe(squeeze(w.summary));
       expect(w.description, `${w.id}'s description changes with its state`).not.toBe(before[i]!.description);
+      // The closing note quotes these: each widget's description in two states.
+      console.log(
+        `described: ${w.id} (${w.name})\n  lesson's state: ${before[i]!.description}\n  another state: ${w.description}`,
+      );
     }
     await cdp.detach();
     expect(open.errors()).toEqual([]);
