@@ -192,6 +192,12 @@ describe("every widget is described in words, and the description follows its st
     const log = await page.evaluate(
       () => (window as unknown as { liveLog: { at: number; text: string }[] }).liveLog,
     );
+    console.log(
+      `described: Play on slerp-sphere for 6 s gave ${log.length} messages, ${log
+        .slice(1)
+        .map((m, i) => `${m.at - log[i]!.at} ms`)
+        .join(", ")} apart: ${log.map((m) => JSON.stringify(m.text)).join(" / ")}`,
+    );
     expect(log.length, "something was said while playing").toBeGreaterThan(0);
     // Date.now() is read in the observer's microtask, right after the timer that set the text:
     // a loaded machine can only make the gaps longer, never shorter.
