@@ -20,7 +20,8 @@ import { solve, TOLERANCE } from "../../src/widgets/ik-ccd/ccd";
 import { presetMembers } from "../../src/widgets/rotation-average/cluster";
 import { HALF_HEIGHT as KIN_HALF_HEIGHT, LIFT, START_VIEW as KIN_VIEW } from "../../src/scene/arm-layout";
 import { HALF_HEIGHT, MEMBER_AT } from "../../src/widgets/rotation-average/layout";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
+import { gotoReady } from "./support/settle";
+import { nextFrames, openContext, type Watched } from "./support/browser";
 import { requirePage, withQuery } from "./support/site";
 import { takingScreenshots } from "./support/screenshots";
 
@@ -80,7 +81,7 @@ describe(`the closing lesson's widgets on ${LESSON}`, () => {
   beforeAll(async () => {
     open = await openContext();
     page = open.page;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
   });
 
   afterAll(async () => {
@@ -209,7 +210,7 @@ describe(`the closing lesson's widgets on ${LESSON}`, () => {
 
   it("inverse kinematics: reaches a reachable target within tolerance in 45 iterations, and round trips the URL", async () => {
     open.clear();
-    await gotoSettled(
+    await gotoReady(
       page,
       withQuery(requirePage(LESSON), `${IK}.target=-1,1.5,0.8&${IK}.steps=44`) + "#next-weeks",
     );
@@ -218,7 +219,7 @@ describe(`the closing lesson's widgets on ${LESSON}`, () => {
     await w.locator(".ik-step").click();
     await expect.poll(() => page.evaluate(() => location.search)).toContain(`${IK}.steps=45`);
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf("lessons/")));
+    await gotoReady(page, page.url().slice(page.url().indexOf("lessons/")));
     await w.scrollIntoViewIfNeeded();
     expect(numbers(await line(page, IK, "iterations"))[0]).toBe(45);
     const target = V.vec3(-1, 1.5, 0.8);
@@ -281,7 +282,7 @@ describe(`${LESSON} without WebGL`, () => {
   it("says in words that WebGL is missing, and keeps every readout", async () => {
     const open = await openContext({ flavour: "no-webgl" });
     try {
-      await gotoSettled(open.page, requirePage(LESSON));
+      await gotoReady(open.page, requirePage(LESSON));
       for (const id of [AVG, FK, IK]) {
         const w = open.page.locator(`[id="${id}"]`);
         await w.scrollIntoViewIfNeeded();
@@ -318,7 +319,7 @@ describe.runIf(takingScreenshots)(`${LESSON} looks right`, () => {
     mkdirSync("/tmp/closing", { recursive: true });
     const open = await openContext({ viewport: s.viewport });
     try {
-      await gotoSettled(open.page, withQuery(requirePage(LESSON), s.query));
+      await gotoReady(open.page, withQuery(requirePage(LESSON), s.query));
       for (const id of [AVG, FK, IK]) {
         const w = open.page.locator(`[id="${id}"]`);
         await w.scrollIntoViewIfNeeded();
@@ -340,7 +341,7 @@ describe.runIf(takingScreenshots)(`${LESSON} looks right`, () => {
         ["next-weeks", FK],
         ["next-weeks", IK],
       ] as const) {
-        await gotoSettled(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
+        await gotoReady(open.page, `${withQuery(requirePage(LESSON), "present")}#${section}`);
         await open.page.locator(`[id="${id}"]`).scrollIntoViewIfNeeded();
         await open.page.locator(`[id="${id}"] canvas`).waitFor();
         await nextFrames(open.page, 3);

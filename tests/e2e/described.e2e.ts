@@ -8,7 +8,7 @@
  */
 import type { CDPSession, Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
-import { openContext, type Watched } from "./support/browser";
+import { openContext, site, type Watched } from "./support/browser";
 import { gotoReady } from "./support/settle";
 import { requirePage, withQuery } from "./support/site";
 
@@ -127,52 +127,63 @@ describe("every widget is described in words, and the description follows its st
   it.each(LESSONS)("%s", async (path) => {
     const { page } = open;
     requirePage(path);
-    await gotoReady(page, path);
+    // The other state's URL from the lesson's own HTML (its widgets, ids and attributes), so
+    // that one load serves both states: the other state from the URL, then the lesson's own
+    // by each widget's Reset.
+    const html = await (await page.request.get(site(path))).text();
+    const parts: string[] = [];
+    for (const [, name, attrs] of html.matchAll(/<([a-z]+(?:-[a-z]+)+)((?:\s[^>]*)?)>/gu)) {
+      const table = OTHER_STATE[name!];
+      if (!table) continue;
+      const attr = (key: string): string | undefined =>
+        new RegExp(`\\s${key}="([^"]*)"`, "u").exec(attrs!)?.[1];
+      const id = attr("id") ?? name!;
+      for (const [key, value, fallback] of table) {
+        parts.push(
+          `${encodeURIComponent(`${id}.${key}`)}=${encodeURIComponent(attr(key) === value ? fallback : value)}`,
+        );
+      }
+    }
+    const query = parts.join("&");
+    await gotoReady(page, withQuery(path, query));
     const cdp = await page.context().newCDPSession(page);
-    const before = await described(page, cdp);
-    expect(before.length, "widgets on the page").toBeGreaterThan(0);
-    for (const w of before) {
+    const other = await described(page, cdp);
+    expect(other.length, "widgets on the page").toBeGreaterThan(0);
+    for (const w of other) expect(OTHER_STATE[w.name], `a second state for ${w.name}`).toBeDefined();
+    // Back to the lesson's state: each widget's own Reset, as a student would.
+    for (let i = 0; i < other.length; i++) {
+      await page.locator(".widget").nth(i).locator(":scope > .widget-controls .widget-reset").click();
+    }
+    const lesson = await described(page, cdp);
+    expect(lesson.map((w) => w.id)).toEqual(other.map((w) => w.id));
+    for (const [i, w] of lesson.entries()) {
       expect(w.role, `${w.id}'s role`).toBe("group");
       expect(w.label, `${w.id}'s name`).not.toBe("");
       // The description is the summary, and a summary is words, not only numbers.
-      expect(squeeze(w.description), `${w.id}'s description`).toBe(squeeze(w.summary));
-      expect(w.description.match(/\p{L}{3,}/gu)?.length ?? 0, `${w.id}: "${w.description}"`).toBeGreaterThan(
-        4,
-      );
-      for (const s of w.stages)
-        expect(squeeze(s), `${w.id}'s 3D view is described by the summary`).toContain(squeeze(w.description));
-    }
-
-    const query = await page.evaluate((table) => {
-      const parts: string[] = [];
-      for (const w of document.querySelectorAll<HTMLElement>(".widget")) {
-        const id = w.id === "" ? w.localName : w.id;
-        for (const [key, value, fallback] of table[w.localName] ?? []) {
-          const mine = new URLSearchParams(location.search).get(`${id}.${key}`) ?? w.getAttribute(key);
-          parts.push(
-            `${encodeURIComponent(`${id}.${key}`)}=${encodeURIComponent(mine === value ? fallback : value)}`,
+      for (const state of [w, other[i]!]) {
+        expect(squeeze(state.description), `${w.id}'s description`).toBe(squeeze(state.summary));
+        expect(
+          state.description.match(/\p{L}{3,}/gu)?.length ?? 0,
+          `${w.id}: "${state.description}"`,
+        ).toBeGreaterThan(4);
+        for (const s of state.stages)
+          expect(squeeze(s), `${w.id}'s 3D view is described by the summary`).toContain(
+            squeeze(state.description),
           );
-        }
       }
-      return parts.join("&");
-    }, OTHER_STATE);
-    for (const w of before) expect(OTHER_STATE[w.name], `a second state for ${w.name}`).toBeDefined();
-    await gotoReady(page, withQuery(path, query));
-    const after = await described(page, cdp);
-    expect(after.map((w) => w.id)).toEqual(before.map((w) => w.id));
-    for (const [i, w] of after.entries()) {
-      expect(squeeze(w.description), `${w.id}'s description after ${query}`).toBe(squeeze(w.summary));
-      expect(w.description, `${w.id}'s description changes with its state`).not.toBe(before[i]!.description);
+      expect(w.description, `${w.id}'s description changes with its state (${query})`).not.toBe(
+        other[i]!.description,
+      );
       // The closing note quotes these: each widget's description in two states.
       console.log(
-        `described: ${w.id} (${w.name})\n  lesson's state: ${before[i]!.description}\n  another state: ${w.description}`,
+        `described: ${w.id} (${w.name})\n  lesson's state: ${w.description}\n  another state: ${other[i]!.description}`,
       );
     }
     await cdp.detach();
     expect(open.errors()).toEqual([]);
   });
 
-  it("says Play on slerp-sphere in at most one message every 2 s, and a keyboard turn of the view as the new viewpoint", async () => {
+  it("says Play on slerp-sphere in at most one message every 2 s, sounds it when asked, and says a keyboard turn of the view as the new viewpoint", async () => {
     const { page } = open;
     await gotoReady(page, requirePage("lessons/07-interpolation.html"));
     const widget = page.locator("slerp-sphere").first();
@@ -187,25 +198,7 @@ describe("every widget is described in words, and the description follows its st
         subtree: true,
       });
     });
-    await widget.locator("button", { hasText: /^Play/u }).first().click();
-    await page.waitForTimeout(6000);
-    const log = await page.evaluate(
-      () => (window as unknown as { liveLog: { at: number; text: string }[] }).liveLog,
-    );
-    console.log(
-      `described: Play on slerp-sphere for 6 s gave ${log.length} messages, ${log
-        .slice(1)
-        .map((m, i) => `${m.at - log[i]!.at} ms`)
-        .join(", ")} apart: ${log.map((m) => JSON.stringify(m.text)).join(" / ")}`,
-    );
-    expect(log.length, "something was said while playing").toBeGreaterThan(0);
-    // Date.now() is read in the observer's microtask, right after the timer that set the text:
-    // a loaded machine can only make the gaps longer, never shorter.
-    for (let i = 1; i < log.length; i++)
-      expect(log[i]!.at - log[i - 1]!.at, `gap before "${log[i]!.text}"`).toBeGreaterThanOrEqual(1990);
-    expect(log.length, "messages in 6 s of Play (it was 7)").toBeLessThanOrEqual(4);
-
-    // Sound: off by default; once on (and kept in the progress store), Play holds slerp's note
+    // Sound: off by default; once on (and kept in the progress store), the same Play holds slerp's note
     // while nlerp's follows its speed, higher in the middle of the path.
     const sound = widget.locator(".kit-sound input");
     expect(await sound.isChecked(), "sound is off by default").toBe(false);
@@ -227,7 +220,23 @@ describe("every widget is described in words, and the description follows its st
       };
     });
     await widget.locator("button", { hasText: /^Play/u }).first().click();
-    await page.waitForTimeout(4500);
+    await page.waitForTimeout(6000);
+    const log = await page.evaluate(
+      () => (window as unknown as { liveLog: { at: number; text: string }[] }).liveLog,
+    );
+    console.log(
+      `described: Play on slerp-sphere for 6 s gave ${log.length} messages, ${log
+        .slice(1)
+        .map((m, i) => `${m.at - log[i]!.at} ms`)
+        .join(", ")} apart: ${log.map((m) => JSON.stringify(m.text)).join(" / ")}`,
+    );
+    expect(log.length, "something was said while playing").toBeGreaterThan(0);
+    // Date.now() is read in the observer's microtask, right after the timer that set the text:
+    // a loaded machine can only make the gaps longer, never shorter.
+    for (let i = 1; i < log.length; i++)
+      expect(log[i]!.at - log[i - 1]!.at, `gap before "${log[i]!.text}"`).toBeGreaterThanOrEqual(1990);
+    expect(log.length, "messages in 6 s of Play (it was 7)").toBeLessThanOrEqual(4);
+
     const notes = await page.evaluate(() =>
       [...(window as unknown as { notes: Map<AudioParam, number[]> }).notes.values()].map((v) => [
         Math.min(...v),

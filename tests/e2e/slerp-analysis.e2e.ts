@@ -17,7 +17,8 @@ import { sampleSeries } from "../../src/math/interp-series";
 import type { Quat } from "../../src/math/quat";
 import { WIDGETS, parseAttr } from "../../src/core/schema";
 import { maxLabel } from "../../src/widgets/slerp-sphere/plot-geometry";
-import { gotoSettled, nextFrames, openContext, type Watched } from "./support/browser";
+import { gotoReady } from "./support/settle";
+import { nextFrames, openContext, type Watched } from "./support/browser";
 import { requirePage, withQuery } from "./support/site";
 
 const LESSON = "lessons/07-interpolation.html";
@@ -137,7 +138,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     beforeAll(async () => {
       shared = await openContext();
       page = shared.page;
-      await gotoSettled(page, requirePage(LESSON));
+      await gotoReady(page, requirePage(LESSON));
     });
     afterAll(async () => {
       await shared.close();
@@ -204,7 +205,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
   it("the float32 panel shows the textbook formula's cliff (NaN below α ≈ 3.5e-4 rad) and a guard that never fails", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await watchMainThread(page);
     // A slower CPU, so the sweep cannot finish inside one slice even on a fast machine; then
     // count the turns of the event loop that other tasks get while it runs. A sweep written as
@@ -255,7 +256,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
   it("“Measure it yourself” runs the four kernels in a worker over a million pairs and reports figures", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await openMore(page, IDS[0]);
     const panel = widget(page, IDS[0]).locator(".ssa-bench");
     await panel.scrollIntoViewIfNeeded();
@@ -299,7 +300,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     await page.addInitScript(() => {
       Object.defineProperty(window, "Worker", { value: undefined });
     });
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     await openMore(page, IDS[1]);
     const panel = widget(page, IDS[1]).locator(".ssa-bench");
     await panel.scrollIntoViewIfNeeded();
@@ -347,7 +348,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     async ({ theme, colorScheme }) => {
       open = await openContext({ colorScheme });
       const { page } = open;
-      await gotoSettled(page, withQuery(requirePage(LESSON), `theme=${theme}`));
+      await gotoReady(page, withQuery(requirePage(LESSON), `theme=${theme}`));
       await openMore(page, IDS[0]);
       const panel = widget(page, IDS[0]).locator(".ssa-f32");
       await panel.scrollIntoViewIfNeeded();
@@ -374,7 +375,7 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     mkdirSync(SHOTS, { recursive: true });
     open = await openContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
     let page = open.page;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     // On a phone the plots start folded (kit/fold.ts): the reader opens them.
     const fold = widget(page, IDS[0]).locator("details.ss-fold-plots");
     expect(await fold.evaluate((d) => (d as HTMLDetailsElement).open), "folded on a phone").toBe(false);
@@ -400,13 +401,13 @@ describe(`the analysis of <slerp-sphere> on ${LESSON}`, () => {
     // circle; the plots are the reading view's (the same element, so they are there, hidden).
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     page = open.page;
-    await gotoSettled(page, withQuery(requirePage(LESSON), "present"));
+    await gotoReady(page, withQuery(requirePage(LESSON), "present"));
     const slide = await page.evaluate(
       (id) => document.getElementById(id)?.closest<HTMLElement>(".slide")?.dataset.slide ?? "",
       IDS[0],
     );
     expect(slide).toMatch(/^slerp\.\d+$/u);
-    await gotoSettled(page, `${withQuery(requirePage(LESSON), "present")}#${slide}`);
+    await gotoReady(page, `${withQuery(requirePage(LESSON), "present")}#${slide}`);
     const views = widget(page, IDS[0]).locator(".ss-views");
     await views.waitFor({ state: "visible" });
     const stage = await page.locator("main").boundingBox();

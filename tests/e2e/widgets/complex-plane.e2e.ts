@@ -7,7 +7,8 @@ import type { Page } from "playwright-core";
 import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import type { Complex } from "../../../src/math/complex";
 import { complex, mul } from "../../../src/math/complex";
-import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { gotoReady } from "../support/settle";
+import { openContext, type Watched } from "../support/browser";
 import { requirePage, sectionState, withQuery } from "../support/site";
 
 const LESSON = "lessons/01-complex-numbers.html";
@@ -86,7 +87,7 @@ describe(`<complex-plane> on ${LESSON}`, () => {
     beforeAll(async () => {
       shared = await openContext();
       page = shared.page;
-      await gotoSettled(page, requirePage(LESSON));
+      await gotoReady(page, requirePage(LESSON));
     });
     afterAll(async () => {
       await shared.close();
@@ -164,7 +165,7 @@ describe(`<complex-plane> on ${LESSON}`, () => {
   it("on a phone a finger drags z without scrolling the page, and a swipe beside the points scrolls", async () => {
     open = await openContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
     const { page } = open;
-    await gotoSettled(page, requirePage(LESSON));
+    await gotoReady(page, requirePage(LESSON));
     const svg = page.locator(`[id="${PLANE}"] svg`);
     // At once: the page scrolls smoothly, and a touch must land where the handle is now.
     await svg.evaluate((el) => {
@@ -209,7 +210,7 @@ describe(`<complex-plane> on ${LESSON}`, () => {
     open = await openContext();
     const { page } = open;
     const path = requirePage(LESSON);
-    await gotoSettled(page, withQuery(path, `${PLANE}.z=0.5,-1.5,0&${PLANE}.w=2,2,0`));
+    await gotoReady(page, withQuery(path, `${PLANE}.z=0.5,-1.5,0&${PLANE}.w=2,2,0`));
     const restored = await expectProductRight(page, PLANE);
     expectClose(restored.z, complex(0.5, -1.5), "z from the URL");
     expectClose(restored.w, complex(2, 2), "w from the URL");
@@ -222,7 +223,7 @@ describe(`<complex-plane> on ${LESSON}`, () => {
       })
       .toBe("0.5,-1.4,0");
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf(LESSON)));
+    await gotoReady(page, page.url().slice(page.url().indexOf(LESSON)));
     expectClose((await expectProductRight(page, PLANE)).z, complex(0.5, -1.4), "z after the reload");
     expect(open.errors()).toEqual([]);
   });
@@ -230,7 +231,7 @@ describe(`<complex-plane> on ${LESSON}`, () => {
   it("a bad URL value is named in a notice, and the lesson's value is kept", async () => {
     open = await openContext();
     const { page } = open;
-    await gotoSettled(page, withQuery(requirePage(LESSON), `${PLANE}.z=1,<b>oops&${PLANE}.snap=maybe`));
+    await gotoReady(page, withQuery(requirePage(LESSON), `${PLANE}.z=1,<b>oops&${PLANE}.snap=maybe`));
     const notices = await page.locator("#notices").innerText();
     expect(notices).toContain(`${PLANE}.z`);
     expect(notices).toContain(`${PLANE}.snap`);
@@ -245,7 +246,7 @@ describe(`<complex-plane> on ${LESSON}`, () => {
     open = await openContext({ viewport: { width: 1280, height: 720 } });
     const { page } = open;
     // The plane is on the section's fourth slide (the series, the expansion and the polar form come first).
-    await gotoSettled(page, `${withQuery(requirePage(LESSON), "present")}#euler-formula.4`);
+    await gotoReady(page, `${withQuery(requirePage(LESSON), "present")}#euler-formula.4`);
     expect((await sectionState(page)).currentSlides).toEqual(["euler-formula.4"]);
     const theta = page.locator(`[id="${EULER}"] .cp-theta-out`);
     expect(await theta.textContent()).toBe("0°");

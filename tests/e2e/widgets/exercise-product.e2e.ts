@@ -10,7 +10,8 @@ import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from
 import { parseQuat } from "../../../src/math/parse";
 import { mul } from "../../../src/math/quat";
 import { variant } from "../../../src/widgets/exercise-product/variants";
-import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { gotoReady } from "../support/settle";
+import { openContext, type Watched } from "../support/browser";
 import { SCREENSHOTS } from "../support/screenshots";
 import { ALGEBRA_LESSON, requirePage, withQuery } from "../support/site";
 import { readTable, setTable } from "../support/widgets";
@@ -44,7 +45,7 @@ async function progress(page: Page): Promise<unknown> {
 async function openLesson(query = ""): Promise<Page> {
   open = await openContext();
   const path = requirePage(ALGEBRA_LESSON);
-  await gotoSettled(open.page, query === "" ? `${path}#exercise-1` : `${withQuery(path, query)}#exercise-1`);
+  await gotoReady(open.page, query === "" ? `${path}#exercise-1` : `${withQuery(path, query)}#exercise-1`);
   return open.page;
 }
 
@@ -177,7 +178,7 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
       .toEqual([typed, "1, 0, 0, 0"]);
 
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf(ALGEBRA_LESSON)));
+    await gotoReady(page, page.url().slice(page.url().indexOf(ALGEBRA_LESSON)));
     expect(await widget(page).locator(".ep-given").textContent()).toBe(given);
     expect(await answer(page, "q1q2").inputValue()).toBe(typed);
     expect(await answer(page, "q2q1").inputValue()).toBe("1, 0, 0, 0");
@@ -264,7 +265,7 @@ describe(`Hamilton's table's cycle diagram on ${ALGEBRA_LESSON}`, () => {
   beforeAll(async () => {
     shared = await openContext();
     page = shared.page;
-    await gotoSettled(page, `${requirePage(ALGEBRA_LESSON)}#exercise-1`);
+    await gotoReady(page, `${requirePage(ALGEBRA_LESSON)}#exercise-1`);
   });
   afterAll(async () => {
     await shared.close();

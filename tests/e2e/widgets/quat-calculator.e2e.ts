@@ -8,7 +8,8 @@ import type { Page } from "playwright-core";
 import { afterAll, afterEach, beforeAll, beforeEach, describe, expect, it } from "vitest";
 import { eqMul, eqToText } from "../../../src/math/exact";
 import { parseQuatExact } from "../../../src/math/parse";
-import { gotoSettled, openContext, type Watched } from "../support/browser";
+import { gotoReady } from "../support/settle";
+import { openContext, type Watched } from "../support/browser";
 import { ALGEBRA_LESSON, requirePage, withQuery } from "../support/site";
 import { calculatorField, readCalculator, readCalculatorOp } from "../support/widgets";
 
@@ -65,7 +66,7 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
     beforeAll(async () => {
       shared = await openContext();
       page = shared.page;
-      await gotoSettled(page, requirePage(ALGEBRA_LESSON));
+      await gotoReady(page, requirePage(ALGEBRA_LESSON));
       lesson = {
         ...(await readCalculator(page, ID)),
         op: await readCalculatorOp(page, ID),
@@ -197,7 +198,7 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
     const { page } = open;
     const path = requirePage(ALGEBRA_LESSON);
     const query = `${ID}.p=${encodeURIComponent("1/2,1/2,1/2,1/2")}&${ID}.q=${encodeURIComponent("√3/2 + k/2")}&${ID}.op=inverse`;
-    await gotoSettled(page, withQuery(path, query));
+    await gotoReady(page, withQuery(path, query));
     expect(await readCalculator(page, ID)).toEqual({
       p: "1/2,1/2,1/2,1/2",
       q: "√3/2 + k/2",
@@ -215,7 +216,7 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
       })
       .toBe("√2/2 + (√2/2)i");
     await page.reload();
-    await gotoSettled(page, page.url().slice(page.url().indexOf(ALGEBRA_LESSON)));
+    await gotoReady(page, page.url().slice(page.url().indexOf(ALGEBRA_LESSON)));
     expect((await readCalculator(page, ID)).q).toBe("√2/2 + (√2/2)i");
     expect((await readResults(page)).pq).toBe(exactProduct("1/2,1/2,1/2,1/2", "√2/2 + (√2/2)i"));
     expect(open.errors()).toEqual([]);
@@ -230,7 +231,7 @@ describe(`the quaternion calculator on ${ALGEBRA_LESSON}`, () => {
         colorScheme: theme === "light" ? "light" : "dark",
       });
       const { page } = open;
-      await gotoSettled(page, withQuery(requirePage(ALGEBRA_LESSON), `theme=${theme}`));
+      await gotoReady(page, withQuery(requirePage(ALGEBRA_LESSON), `theme=${theme}`));
       await page.locator(`[id="${ID}"] summary`).click();
       await readoutTex(page, ".qc-steps-formula");
       await calculatorField(page, ID, "p").fill("(1, 2 +");
