@@ -3,6 +3,7 @@
  * served under a nested sub-path and driven with Chromium through playwright-core.
  */
 import { defineConfig } from "vitest/config";
+import LongestFirst from "./tests/e2e/setup/sequencer";
 
 export default defineConfig({
   test: {
@@ -19,5 +20,7 @@ export default defineConfig({
     hookTimeout: 120_000,
     teardownTimeout: 30_000,
     reporters: ["default"],
+    // Longest files first, so that both workers end together (see the sequencer).
+    sequence: { sequencer: LongestFirst },
   },
 });
