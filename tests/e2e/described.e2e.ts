@@ -189,13 +189,18 @@ describe("every widget is described in words, and the description follows its st
     const widget = page.locator("slerp-sphere").first();
     await widget.scrollIntoViewIfNeeded();
     await page.evaluate(() => {
+      // Each message timed as it is set, by a setter on the live element itself: an observer's
+      // callback waits for the task that set the text to end, and would time it late.
       const live = document.querySelector("slerp-sphere .widget-live")!;
       const log: { at: number; text: string }[] = [];
       (window as unknown as { liveLog: typeof log }).liveLog = log;
-      new MutationObserver(() => log.push({ at: Date.now(), text: live.textContent })).observe(live, {
-        childList: true,
-        characterData: true,
-        subtree: true,
+      const own = Object.getOwnPropertyDescriptor(Node.prototype, "textContent")!;
+      Object.defineProperty(live, "textContent", {
+        get: () => own.get!.call(live) as string,
+        set: (text: string) => {
+          log.push({ at: Date.now(), text });
+          own.set!.call(live, text);
+        },
       });
     });
     // Sound: off by default; once on (and kept in the progress store), the same Play holds slerp's note
@@ -231,8 +236,8 @@ describe("every widget is described in words, and the description follows its st
         .join(", ")} apart: ${log.map((m) => JSON.stringify(m.text)).join(" / ")}`,
     );
     expect(log.length, "something was said while playing").toBeGreaterThan(0);
-    // Date.now() is read in the observer's microtask, right after the timer that set the text:
-    // a loaded machine can only make the gaps longer, never shorter.
+    // The live status waits 2 s from its last message by Date.now(), as this log does: a loaded
+    // machine can only make the gaps longer. (10 ms: a timer may fire a millisecond early.)
     for (let i = 1; i < log.length; i++)
       expect(log[i]!.at - log[i - 1]!.at, `gap before "${log[i]!.text}"`).toBeGreaterThanOrEqual(1990);
     expect(log.length, "messages in 6 s of Play (it was 7)").toBeLessThanOrEqual(4);
