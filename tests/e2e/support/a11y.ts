@@ -5,7 +5,7 @@
  */
 import { AxeBuilder } from "@axe-core/playwright";
 import { afterAll, beforeAll, describe, expect, inject, it } from "vitest";
-import { openContext, type Watched } from "./browser";
+import { nextFrames, openContext, type Watched } from "./browser";
 import { gotoReady } from "./settle";
 import { withQuery } from "./site";
 
@@ -15,7 +15,8 @@ const TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
 // preference, and a dark one is the likelier to leak through if it does not.
 // The dark theme sets colours and nothing else (custom properties in base.css and the widgets'
 // CSS), so there only the rules that read colours can find anything the light theme's full
-// audit did not. The projector theme also changes sizes, and gets the full audit.
+// audit did not, and it is switched to on the light audit's page, as a reader switches. The
+// projector theme also changes sizes, and gets the full audit on a page of its own.
 const COLOUR_RULES = ["color-contrast", "link-in-text-block"];
 const THEMES = [
   { theme: "light", colorScheme: "light", only: undefined },
@@ -41,7 +42,20 @@ export function auditPages(which: (path: string) => boolean): void {
       async ({ theme, colorScheme, only }) => {
         const { page } = open;
         await page.emulateMedia({ colorScheme });
-        await gotoReady(page, withQuery(path, `theme=${theme}`));
+        const switchable =
+          theme === "dark" &&
+          (await page.evaluate(() => document.documentElement.dataset.theme)) === "light" &&
+          (await page.locator('select[name="theme"]').count()) > 0;
+        if (switchable) {
+          // The dark theme changes colours only: on the light audit's page, the reader's own
+          // switch to it (the toolbar's theme control) is what a visit in it shows, without
+          // loading and laying out the whole lesson again.
+          await page.selectOption('select[name="theme"]', "dark");
+          await page.waitForFunction(() => document.documentElement.dataset.theme === "dark");
+          await nextFrames(page);
+        } else {
+          await gotoReady(page, withQuery(path, `theme=${theme}`));
+        }
         // withRules and withTags each set the whole run: one or the other, never both.
         const axe = new AxeBuilder({ page });
         const results = await (only ? axe.withRules([...only]) : axe.withTags(TAGS)).analyze();
