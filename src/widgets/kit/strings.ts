@@ -106,3 +106,41 @@ export const FOLD = {
   arcSteps: "How q is computed, step by step",
   products: "The two products, computed",
 } as const;
+
+/**
+ * The convention switch (src/shell/convention.ts) and the convention every readout states
+ * (kit/convention.ts): the names of the tools and of each choice.
+ */
+export const CONVENTION = {
+  label: "Convention",
+  title: "How quaternions, axes and Euler angles are written: the course's, or a tool's",
+  custom: "Custom",
+  choices: "Choose each part",
+  presets: {
+    course: "This course",
+    three: "three.js",
+    unity: "Unity",
+    blender: "Blender",
+    ros: "ROS",
+  },
+  order: { legend: "Components", wxyz: "w first (w, x, y, z)", xyzw: "w last (x, y, z, w)" },
+  axes: {
+    legend: "Axes",
+    course: "right-handed, y up, z toward you",
+    unity: "left-handed, y up, z forward",
+    zup: "right-handed, z up, y forward",
+  },
+  euler: {
+    legend: "Euler angles",
+    YXZ: "yaw Y, pitch X, roll Z (intrinsic YXZ)",
+    unity: "Unity: z, x, y about the world axes",
+    XYZ: "three.js default: intrinsic XYZ",
+    ZYX: "aerospace: intrinsic Z, Y, X",
+  },
+  /** Said when the switch changes, and shown in the notice. */
+  changed: (name: string) => `Every quaternion, vector and angle is now written in the convention: ${name}.`,
+  problem: (text: string, known: string) =>
+    `Ignored ?convention=${text}: not a convention (${known}, or three choices such as xyzw,zup,YXZ)`,
+  /** What only the component order changes: widgets of pure algebra have no axes. */
+  orderOnly: "The algebra has no axes: only the order of the components follows the convention.",
+} as const;
