@@ -144,3 +144,45 @@ export const CONVENTION = {
   /** What only the component order changes: widgets of pure algebra have no axes. */
   orderOnly: "The algebra has no axes: only the order of the components follows the convention.",
 } as const;
+
+/**
+ * "Copy as code" (kit/copy-code.ts) and the words inside its snippets (kit/code.ts): the
+ * comments are part of what a student pastes, so they are the course's words too.
+ */
+export const CODE = {
+  button: "Copy as code",
+  title: "This rotation as code for three.js, Unity, R, gl-matrix or SciPy",
+  legend: "Code for",
+  targets: {
+    three: "three.js",
+    unity: "Unity C#",
+    r: "R (rotations)",
+    "gl-matrix": "gl-matrix",
+    scipy: "SciPy",
+  },
+  snippet: (target: string) => `The rotation as ${target} code`,
+  copy: "Copy",
+  copied: (target: string) => `Copied the ${target} code.`,
+  /** The clipboard was refused (an LMS frame often refuses it): the snippet is selected instead. */
+  pressCtrlC: "The snippet is selected: press Ctrl+C to copy (⌘C on a Mac).",
+  convention: {
+    three: "three.js: Quaternion(x, y, z, w), w last; right-handed, y up, the same axes as this course",
+    unity:
+      "Unity: Quaternion(x, y, z, w), w last; left-handed, y up, z forward: this course's axes with z flipped",
+    r: "R, package rotations: as.Q4(c(w, x, y, z)), w first; right-handed, the same axes as this course",
+    glMatrix:
+      "gl-matrix: quat.fromValues(x, y, z, w), w last; right-handed, y up, the same axes as this course",
+    scipy: "SciPy: from_quat([x, y, z, w]), scalar last; right-handed, y up, the same axes as this course",
+  },
+  eulerThree:
+    "The same rotation: Euler angles in radians, by axis (x, y, z), turned in the intrinsic order 'YXZ'",
+  eulerUnity:
+    "The same rotation: Quaternion.Euler(x, y, z) in degrees, turning z about z, then x about x, then y about y (world axes)",
+  eulerGlMatrix:
+    "The same rotation: fromEuler in degrees, by axis (x, y, z), turned in the intrinsic order 'yxz'",
+  eulerScipy:
+    "The same rotation: 'YXZ' (uppercase: intrinsic), the angles in that order (y, x, z), in degrees",
+  float32: "gl-matrix stores float32 unless glMatrix.setMatrixArrayType(Array) is called first",
+  productR: (left: string, right: string) => `${right} first, then ${left}: the product ${left} ${right}`,
+  slerpAt: (t: string) => `slerp at t = ${t}, computed: the package has no slerp`,
+} as const;
