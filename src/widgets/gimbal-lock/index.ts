@@ -416,6 +416,11 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
     this.setValues({ pitch: next });
     return true;
   }
+
+  /** Copy as code: the orientation shown (the angles', or the dragged q). */
+  override codeRotations(): readonly { readonly name: string; readonly q: Quat }[] {
+    return [{ name: "q", q: this.orientationNow }];
+  }
 }
 
 defineWidget("gimbal-lock", GimbalLock);
