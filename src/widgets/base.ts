@@ -23,6 +23,8 @@ import { LiveStatus } from "./kit/live";
 import { UrlWriter } from "./url-writer";
 import { describeBy, describedBy, isGlobalAttribute, keyboardFocus, typingInto } from "./element-facts";
 import { KEY_HELP, RESET, resetSaid, unknownAttributeText } from "./kit/strings";
+import type { CodeRotation } from "./kit/code";
+import { CopyCode } from "./kit/copy-code";
 
 /** One line of the keyboard help: the keys, and what they do here. */
 export interface KeyHelp {
@@ -76,6 +78,8 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   private typing = false;
   /** The summary in words: the widget's accessible description, kept current. */
   private readonly summaryText: HTMLParagraphElement;
+  /** "Copy as code", made the first time codeRotations() has one. */
+  private copyCode: CopyCode | undefined;
 
   protected constructor(name: N) {
     super();
@@ -184,7 +188,35 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       draw();
       this.tellStepPosition();
       this.refreshSummary();
+      this.syncCopyCode();
     };
+  }
+
+  /**
+   * The rotations this widget holds now, for "Copy as code" (kit/code.ts), in the course's
+   * convention; read again at each redraw and at the moment of copying. The default, none,
+   * shows no control; an exercise has one only while its solution is shown.
+   */
+  codeRotations(): readonly CodeRotation[] {
+    return [];
+  }
+
+  /** Shows "Copy as code" beside Reset while there is a rotation to copy, and keeps it current. */
+  private syncCopyCode(): void {
+    const available = this.codeRotations().length > 0;
+    if (available && !this.copyCode) {
+      this.copyCode = new CopyCode({
+        id: this.widgetId,
+        rotations: () => this.codeRotations(),
+        announce: (m) => {
+          this.announce(m);
+        },
+      });
+      const reset = this.bar.querySelector(":scope > .widget-reset");
+      this.bar.insertBefore(this.copyCode.toggle, reset);
+      this.bar.append(this.copyCode.panel);
+    }
+    this.copyCode?.sync(available);
   }
 
   private tellStepPosition(): void {
@@ -386,6 +418,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
    */
   protected changed(): void {
     this.refreshSummary();
+    this.syncCopyCode();
     // A keystroke in a text field (a draft, a half-typed value refused) is not said: a screen
     // reader must not talk over the typing. Enter or leaving the field commits, and is said.
     if (!this.typing) this.live.changed();

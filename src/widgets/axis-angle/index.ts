@@ -13,6 +13,7 @@ import { parseVec3 } from "../../math/parse";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import type { KeyHelp, StepPosition } from "../base";
 import { defineWidget } from "../base";
+import type { CodeRotation } from "../kit/code";
 import { field, range } from "../kit/controls";
 import { button, el } from "../kit/dom";
 import { RAD_PER_DEG, showAngle, spacedList } from "../kit/format";
@@ -255,6 +256,11 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
   override reset(): void {
     this.motion.pause();
     super.reset();
+  }
+
+  /** Copy as code: the rotation shown, θ about the axis. */
+  override codeRotations(): readonly CodeRotation[] {
+    return [{ name: "q", q: stateOf(this.state.axis, this.state.angle).q }];
   }
 }
 

@@ -13,6 +13,7 @@ import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { parseAttr, WIDGETS } from "../../core/schema";
 import { defineWidget, type KeyHelp, type StepPosition } from "../base";
+import type { CodeRotation } from "../kit/code";
 import type { StageInput } from "../../scene/stage";
 import type { SceneView } from "../../scene/view";
 import { el } from "../kit/dom";
@@ -406,6 +407,18 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     this.requestRender();
     // What is seen from here changes the summary: said once the drag ends.
     this.changed();
+  }
+
+  /** Copy as code: the two factors and both products, each tool's own product order. */
+  override codeRotations(): readonly CodeRotation[] {
+    const q1 = this.unit("q1");
+    const q2 = this.unit("q2");
+    return [
+      { name: "q1", q: q1 },
+      { name: "q2", q: q2 },
+      { name: "q2q1", q: q2, product: { by: q1 } },
+      { name: "q1q2", q: q1, product: { by: q2 } },
+    ];
   }
 }
 

@@ -13,6 +13,8 @@ import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
 import { length } from "../../math/vec3";
 import type { KeyHelp } from "../base";
 import { defineWidget } from "../base";
+import type { CodeRotation } from "../kit/code";
+import { mul } from "../../math/quat";
 import type { Range } from "../kit/controls";
 import { range } from "../kit/controls";
 import { el } from "../kit/dom";
@@ -139,6 +141,19 @@ class FkChain extends SceneWidget<"fk-chain", Drag> {
 
   override keyHelp(): readonly KeyHelp[] {
     return FK_CHAIN_KEYS;
+  }
+
+  /** Copy as code: each joint's rotation, and the end effector's q1 q2 q3 as products. */
+  override codeRotations(): readonly CodeRotation[] {
+    const [q1, q2, q3] = fkState(this.angles()).locals;
+    if (!q1 || !q2 || !q3) return [];
+    return [
+      { name: "q1", q: q1 },
+      { name: "q2", q: q2 },
+      { name: "q3", q: q3 },
+      { name: "q12", q: q1, product: { by: q2 } },
+      { name: "q123", q: mul(q1, q2), product: { by: q3 } },
+    ];
   }
 }
 

@@ -14,6 +14,8 @@ import { arcballTurn, dragView } from "../../scene/arcball";
 import { ArmMeshes } from "../../scene/arm";
 import { ARM_OFFSETS, HALF_HEIGHT, START_VIEW } from "../../scene/arm-layout";
 import { defineWidget, type KeyHelp, type StepPosition } from "../base";
+import type { CodeRotation } from "../kit/code";
+import { mul } from "../../math/quat";
 import type { Field } from "../kit/controls";
 import { field } from "../kit/controls";
 import { button, el } from "../kit/dom";
@@ -271,6 +273,19 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
       // Where the target is on the screen, and the viewpoint, changed: said once the drag ends.
       this.changed();
     }
+  }
+
+  /** Copy as code: each joint's rotation after the CCD steps taken, and the last link's q1 q2 q3. */
+  override codeRotations(): readonly CodeRotation[] {
+    const [q1, q2, q3] = solve(this.target, this.steps).locals;
+    if (!q1 || !q2 || !q3) return [];
+    return [
+      { name: "q1", q: q1 },
+      { name: "q2", q: q2 },
+      { name: "q3", q: q3 },
+      { name: "q12", q: q1, product: { by: q2 } },
+      { name: "q123", q: mul(q1, q2), product: { by: q3 } },
+    ];
   }
 }
 

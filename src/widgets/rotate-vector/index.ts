@@ -21,6 +21,7 @@ import type { SceneView } from "../../scene/view";
 import { notify } from "../../core/notice";
 import { WIDGETS } from "../../core/schema";
 import { defineWidget, type KeyHelp, type StepPosition } from "../base";
+import type { CodeRotation } from "../kit/code";
 import type { Field } from "../kit/controls";
 import { el, onResize } from "../kit/dom";
 import { RAD_PER_DEG } from "../kit/format";
@@ -376,6 +377,14 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
       // What is seen from here changes the summary: said once the drag ends.
       this.changed();
     }
+  }
+
+  /** Copy as code: the rotation q p q⁻¹ performs, which is that of q/|q| (none for q = 0). */
+  override codeRotations(): readonly CodeRotation[] {
+    const q = this.s.q;
+    const n = Math.hypot(q.w, q.x, q.y, q.z);
+    if (!(n > 0) || !Number.isFinite(n)) return [];
+    return [{ name: "q", q: { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n } }];
   }
 }
 

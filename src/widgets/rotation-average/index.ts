@@ -11,6 +11,7 @@ import { conj, mul, neg, normalize, quat } from "../../math/quat";
 import { arcballTurn, dragView, keyTurn } from "../../scene/arcball";
 import type { KeyHelp } from "../base";
 import { defineWidget } from "../base";
+import type { CodeRotation } from "../kit/code";
 import type { RadioGroup } from "../kit/controls";
 import { radioGroup } from "../kit/controls";
 import { button, el } from "../kit/dom";
@@ -240,6 +241,11 @@ class RotationAverage extends SceneWidget<"rotation-average", Drag> {
       // Where the planes point on the screen, and the viewpoint, changed: said once the drag ends.
       this.changed();
     }
+  }
+
+  /** Copy as code: Markley's mean of the cluster. */
+  override codeRotations(): readonly CodeRotation[] {
+    return [{ name: "mean", q: meansOf(this.members()).markley }];
   }
 }
 

@@ -19,6 +19,7 @@ import * as V from "../../math/vec3";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import { frameLog } from "../../scene/frame-log";
 import { defineWidget, type KeyHelp } from "../base";
+import type { CodeRotation } from "../kit/code";
 import type { Field } from "../kit/controls";
 import { el } from "../kit/dom";
 import { fold } from "../kit/fold";
@@ -319,6 +320,11 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
     // The readouts' share of a drag, beside the frame's own "frame:shortest-arc", in the
     // page's bounded frame log: a measure per pointer move would be kept for the page's life.
     frameLog().record("input:shortest-arc", start, performance.now());
+  }
+
+  /** Copy as code: the shortest arc q = fromTo(a, b). */
+  override codeRotations(): readonly CodeRotation[] {
+    return [{ name: "q", q: this.arcState().q }];
   }
 }
 

@@ -17,6 +17,7 @@ import { parseQuat } from "../../math/parse";
 import { arcballTurn, dragView, isArrowKey, keyTurn } from "../../scene/arcball";
 import { toThree } from "../../scene/convert";
 import { defineWidget, type KeyHelp, type StepPosition } from "../base";
+import type { CodeRotation } from "../kit/code";
 import { el } from "../kit/dom";
 import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
 import { Motion } from "../kit/motion";
@@ -451,6 +452,20 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
     this.clearMessages();
     this.viewQuat = START_VIEW;
     super.reset();
+  }
+
+  /**
+   * Copy as code: p, q and slerp at t. Every tool's slerp goes the short way; the lesson's
+   * long way (p·q < 0 with the short-way test off) is written as its value at t instead.
+   */
+  override codeRotations(): readonly CodeRotation[] {
+    const s = this.current();
+    const short = s.shortest || s.dot >= 0;
+    return [
+      { name: "p", q: s.p },
+      { name: "q", q: s.q },
+      short ? { name: "s", q: s.p, slerp: { to: s.q, t: s.t } } : { name: "s", q: s.values.slerp },
+    ];
   }
 }
 
