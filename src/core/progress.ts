@@ -1,9 +1,13 @@
 /**
  * The one store of the student's progress, `localStorage["rotations.progress.v1"]`:
- * `{ visited: { [slug]: isoDate }, exercises: { [id]: { score, max, at } }, sound?: true }`.
+ * `{ visited: { [slug]: isoDate }, exercises: { [id]: { score, max, at } }, sound?: true,
+ * convention?: "unity" }`.
  * Whatever is stored there (another app's data, a hand edit, a half-written value) is read
  * as far as it is valid; the rest is treated as no progress, never as an error.
  */
+
+import type { Convention } from "../math/convention";
+import { COURSE, formatConvention, parseConvention, sameConvention } from "../math/convention";
 
 export const STORAGE_KEY = "rotations.progress.v1";
 
@@ -30,6 +34,8 @@ export interface Progress {
   readonly exercises: Readonly<Record<string, ExerciseResult>>;
   /** The reader turned the demos' sound on (it is off unless this is true). */
   readonly sound?: boolean;
+  /** The convention the reader chose (formatConvention's text); absent is the course's own. */
+  readonly convention?: string;
 }
 
 export type Listener = (progress: Progress) => void;
@@ -84,8 +90,20 @@ export function parseProgress(text: string | null): Progress {
         }),
       )
     : {};
-  // Only a real true turns the sound on: anything else stored there leaves it off.
-  return (data.sound === true ? { visited, exercises, sound: true } : { visited, exercises }) as Progress;
+  // Only a real true turns the sound on, and only a convention that parses is kept: anything
+  // else stored there leaves the default.
+  const convention =
+    typeof data.convention === "string" && data.convention.length <= MAX_ID_LENGTH
+      ? parseConvention(data.convention)
+      : undefined;
+  return {
+    visited,
+    exercises,
+    ...(data.sound === true ? { sound: true } : {}),
+    ...(convention && !sameConvention(convention, COURSE)
+      ? { convention: formatConvention(convention) }
+      : {}),
+  } as Progress;
 }
 
 function storage(): Storage | undefined {
@@ -131,8 +149,16 @@ export function recordExercise(id: string, score: number, max: number, now: Date
 
 /** Turns the demos' sound on or off, for every lesson and tab (off is the default). */
 export function setSound(on: boolean): void {
-  const { visited, exercises } = read();
-  write(on ? { visited, exercises, sound: true } : { visited, exercises });
+  const { visited, exercises, convention } = read();
+  const rest = convention === undefined ? { visited, exercises } : { visited, exercises, convention };
+  write(on ? { ...rest, sound: true } : rest);
+}
+
+/** Keeps the reader's convention for every lesson and tab; the course's own is stored as absent. */
+export function setConvention(c: Convention): void {
+  const { visited, exercises, sound } = read();
+  const rest = sound === true ? { visited, exercises, sound } : { visited, exercises };
+  write(sameConvention(c, COURSE) ? rest : { ...rest, convention: formatConvention(c) });
 }
 
 let listeningToOtherTabs = false;

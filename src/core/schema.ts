@@ -13,8 +13,24 @@ import type { Quat } from "../math/quat";
 import type { Vec3 } from "../math/vec3";
 
 export type AttrSpec =
-  | { readonly type: "quat"; readonly default: string; readonly doc: string }
-  | { readonly type: "vec3"; readonly default: string; readonly doc: string; readonly nonZero?: boolean }
+  | {
+      readonly type: "quat";
+      readonly default: string;
+      readonly doc: string;
+      /**
+       * What the convention switch changes in it: a rotation of the 3D views follows its
+       * component order and its axes (the default); a quaternion of the algebra only its order.
+       */
+      readonly space?: "algebra";
+    }
+  | {
+      readonly type: "vec3";
+      readonly default: string;
+      readonly doc: string;
+      readonly nonZero?: boolean;
+      /** A point of the complex plane (re, im, 0) is in no 3D frame: no convention changes it. */
+      readonly space?: "plane";
+    }
   | {
       readonly type: "angle" | "number";
       readonly default: string;
@@ -62,19 +78,23 @@ const angle = (
 const quat = (
   def: string,
   doc: string,
-): { readonly type: "quat"; readonly default: string; readonly doc: string } => ({
+  space?: "algebra",
+): { readonly type: "quat"; readonly default: string; readonly doc: string; readonly space?: "algebra" } => ({
   type: "quat",
   default: def,
   doc,
+  ...(space ? { space } : {}),
 });
 
 const vec = (
   def: string,
   doc: string,
-): { readonly type: "vec3"; readonly default: string; readonly doc: string } => ({
+  space?: "plane",
+): { readonly type: "vec3"; readonly default: string; readonly doc: string; readonly space?: "plane" } => ({
   type: "vec3",
   default: def,
   doc,
+  ...(space ? { space } : {}),
 });
 
 /** An exercise's "New numbers" seed: 0 is the lesson's own problem. */
@@ -95,8 +115,8 @@ export const WIDGETS = {
       "Two complex numbers z and w that you can drag, with their sum, their product and the conjugate of z drawn live, and a shape turned by e^(iθ).",
     needs3d: false,
     attributes: {
-      z: vec("1,0.5,0", "z as re,im,0 — the third component is ignored"),
-      w: vec("0.6,0.8,0", "w as re,im,0"),
+      z: vec("1,0.5,0", "z as re,im,0 — the third component is ignored", "plane"),
+      w: vec("0.6,0.8,0", "w as re,im,0", "plane"),
       theta: angle(30, "the angle θ of e^(iθ) that turns the shape, in degrees"),
       snap: { type: "boolean", default: "false", doc: "snap to the unit circle and to round angles" },
       mode: {
@@ -123,8 +143,8 @@ export const WIDGETS = {
       "Type two quaternions p and q and see p + q, pq, qp, the conjugate, the norm and the inverse.",
     needs3d: false,
     attributes: {
-      p: quat("(√2/2, 0, 0, √2/2)", "the first operand, w first"),
-      q: quat("(√2/2, 0, √2/2, 0)", "the second operand, w first"),
+      p: quat("(√2/2, 0, 0, √2/2)", "the first operand, w first", "algebra"),
+      q: quat("(√2/2, 0, √2/2, 0)", "the second operand, w first", "algebra"),
       op: {
         type: "enum",
         values: ["add", "mul", "conj", "norm", "inverse"],
@@ -139,11 +159,11 @@ export const WIDGETS = {
       "Compute q1q2 and q2q1 for q1 = (√2/2, 0, 0, √2/2) and q2 = (√2/2, 0, √2/2, 0), then check your answers.",
     needs3d: false,
     attributes: {
-      q1: quat("(√2/2, 0, 0, √2/2)", "q1, w first"),
-      q2: quat("(√2/2, 0, √2/2, 0)", "q2, w first"),
+      q1: quat("(√2/2, 0, 0, √2/2)", "q1, w first", "algebra"),
+      q2: quat("(√2/2, 0, √2/2, 0)", "q2, w first", "algebra"),
       variant: seed('0: the pair q1, q2 above; 1 to 9999: the seed of a new pair drawn by "Try another"'),
-      a1: quat("0", "the answer typed for q1q2 (0: none yet)"),
-      a2: quat("0", "the answer typed for q2q1 (0: none yet)"),
+      a1: quat("0", "the answer typed for q1q2 (0: none yet)", "algebra"),
+      a2: quat("0", "the answer typed for q2q1 (0: none yet)", "algebra"),
     },
   },
   "exercise-rotation": {
@@ -373,6 +393,17 @@ export const WIDGETS = {
         min: 0,
         max: 300,
       },
+    },
+  },
+  "convention-table": {
+    title: "One rotation in every convention",
+    description:
+      "One rotation, set as this course's yaw, pitch and roll, written in the conventions of this course, three.js, Unity, Blender and ROS side by side (each quaternion in its own component order and axes, each set of Euler angles in its own order), with the three classic mistakes shown as aeroplanes: x, y, z, w read as w, x, y, z; a right-handed quaternion used in Unity; the wrong Euler order.",
+    needs3d: true,
+    attributes: {
+      yaw: angle(60, "yaw about Y, in degrees (this course's convention)", -180, 180),
+      pitch: angle(30, "pitch about X, in degrees", -180, 180),
+      roll: angle(45, "roll about Z, in degrees", -180, 180),
     },
   },
 } as const satisfies Readonly<Record<string, WidgetSpec>>;

@@ -18,6 +18,7 @@ export const SHELL_KEYS: readonly string[] = [
   "embed",
   "widget",
   "print-pdf",
+  "convention",
 ];
 
 export type QueryEntry = readonly [key: string, value: string];

@@ -18,6 +18,7 @@ import { lessonSections, pageSlug } from "./sections";
 import { setupScrollables } from "./scrollables";
 import { setupShare } from "./share";
 import { setupTheme } from "./theme";
+import { setupConvention } from "./convention";
 import { setupKeyHelp } from "./key-help";
 import {
   clearHash,
@@ -57,6 +58,8 @@ function start(): void {
   const toolbar = document.getElementById("toolbar");
 
   setupTheme(shellParam(entries, "theme"), toolbar);
+  // Before any widget reads its state: they read links and show numbers in this convention.
+  setupConvention(shellParam(entries, "convention"), toolbar);
   if (has("embed")) setupEmbed();
 
   const isLesson = document.body.classList.contains("page-lesson");

@@ -68,3 +68,22 @@ describe("the sound preference", () => {
     expect(parseProgress(JSON.stringify({ visited: {}, exercises: {}, sound: true })).sound).toBe(true);
   });
 });
+
+describe("the convention preference", () => {
+  const stored = (convention: unknown): string => JSON.stringify({ visited: {}, exercises: {}, convention });
+
+  it("keeps a convention that parses, in its written form, and the sound beside it", () => {
+    expect(parseProgress(stored("unity")).convention).toBe("unity");
+    expect(parseProgress(stored("xyzw,zup,YXZ")).convention).toBe("xyzw,zup,YXZ");
+    // Three choices that make a preset are kept as its name.
+    expect(parseProgress(stored("xyzw,unity,unity")).convention).toBe("unity");
+    const both = JSON.stringify({ visited: {}, exercises: {}, sound: true, convention: "ros" });
+    expect(parseProgress(both)).toEqual({ visited: {}, exercises: {}, sound: true, convention: "ros" });
+  });
+
+  it("drops anything else, and the course's own convention, which is the default", () => {
+    for (const odd of ["Unity", "course", "", 3, null, {}, "xyzw,unity", "x".repeat(300), "__proto__"]) {
+      expect(parseProgress(stored(odd)).convention).toBeUndefined();
+    }
+  });
+});

@@ -15,6 +15,7 @@ import type { Vec3 } from "../../math/vec3";
 import { normalize } from "../../math/vec3";
 import {
   DEG_PER_RAD,
+  inOrder,
   MINUS,
   RAD_PER_DEG,
   showAngle,
@@ -81,7 +82,9 @@ export function readoutTex(s: AxisAngleState): string {
     .replace(MINUS, "-")
     .replace("°", "^\\circ");
   const r = [s.axis.x, s.axis.y, s.axis.z].map((c) => texNumber(c)).join(", ");
-  const qs = [q.w, q.x, q.y, q.z].map((c) => texNumber(c)).join(", ");
+  const qs = inOrder(q)
+    .map((c) => texNumber(c))
+    .join(", ");
   const rows = [0, 1, 2]
     .map((i) => [0, 1, 2].map((j) => texNumber(m[3 * i + j] ?? 0)).join(" & "))
     .join(" \\\\ ");

@@ -11,7 +11,16 @@ import { parseQuat, parseQuatExact } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { isFiniteQuat, mul, norm, normalize, toAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
-import { MINUS, RAD_PER_DEG, showNumber, showQuat, showRounded, showVec, texNumber } from "../kit/format";
+import {
+  inOrder,
+  MINUS,
+  RAD_PER_DEG,
+  showNumber,
+  showQuat,
+  showRounded,
+  showVec,
+  texNumber,
+} from "../kit/format";
 import type { AxisLine, Frame, Product, Stage } from "./compose";
 import { axisLines, clampS, composeAt, products, stageAt } from "./compose";
 
@@ -325,9 +334,7 @@ const AXIS_ZERO = 1e-9;
 const AXIS_MATCH = 1e-9;
 
 function quatTex(q: Quat, exact: ExactQuat | undefined): string {
-  const parts = exact
-    ? [exact.w, exact.x, exact.y, exact.z].map(eToTex)
-    : [q.w, q.x, q.y, q.z].map((c) => texNumber(c));
+  const parts = exact ? inOrder(exact).map(eToTex) : inOrder(q).map((c) => texNumber(c));
   return `(${parts.join(", ")})`;
 }
 

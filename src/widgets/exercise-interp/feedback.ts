@@ -8,13 +8,15 @@ import type { Quat } from "../../math/quat";
 import { dot } from "../../math/quat";
 import * as V from "../../math/vec3";
 import type { Vec3 } from "../../math/vec3";
-import { DEG_PER_RAD, showRounded, texNumber } from "../kit/format";
+import { DEG_PER_RAD, inOrder, showRounded, texNumber } from "../kit/format";
 import type { Verdict } from "./checker";
 import type { Kind, Problem } from "./problems";
 import { averageAnswer, gimbalAnswer, shortWayAnswer, shortestArcAnswer, unitPair } from "./problems";
 
 export function showQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map((c) => showRounded(c).text).join(", ")})`;
+  return `(${inOrder(q)
+    .map((c) => showRounded(c).text)
+    .join(", ")})`;
 }
 
 function showVec(v: Vec3): string {
@@ -145,7 +147,7 @@ function tupleTex(c: readonly number[]): string {
 }
 
 function quatTex(q: Quat): string {
-  return tupleTex([q.w, q.x, q.y, q.z]);
+  return tupleTex(inOrder(q));
 }
 
 function vecTex(v: Vec3): string {

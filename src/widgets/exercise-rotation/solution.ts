@@ -7,7 +7,7 @@
 import type { Exact, ExactQuat } from "../../math/exact";
 import { E0, eNeg, eQuat, eToTex, eToText, eqToTex, eqToText, rational } from "../../math/exact";
 import { coarseText } from "../../math/answer";
-import { showAngle, showSurd } from "../kit/format";
+import { inOrder, showAngle, showSurd } from "../kit/format";
 import {
   cosOf,
   exactAxisAngle,
@@ -32,7 +32,7 @@ function tuple(parts: readonly Exact[]): string {
 }
 
 function qTuple(q: ExactQuat): string {
-  return tuple([q.w, q.x, q.y, q.z]);
+  return tuple(inOrder(q));
 }
 
 /** "1 + 2i", "−3 − i": the given point, from its integer parts. */
@@ -238,7 +238,7 @@ function tupleTex(parts: readonly Exact[]): string {
 }
 
 function qTupleTex(q: ExactQuat): string {
-  return tupleTex([q.w, q.x, q.y, q.z]);
+  return tupleTex(inOrder(q));
 }
 
 function vecTex(v: { readonly x: number; readonly y: number; readonly z: number }): string {

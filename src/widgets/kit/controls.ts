@@ -9,6 +9,7 @@
  *   draft mode it also shows each keystroke that parses at once, as a draft;
  * - a radio group and a select hand over only their own values.
  */
+import { followOrderWords } from "./convention";
 import "./kit.css";
 import { el } from "./dom";
 import type { Child } from "./dom";
@@ -146,6 +147,8 @@ export function field<T>(o: FieldOptions<T>): Field {
   input.autocomplete = "off";
   if (o.inputMode !== undefined) input.inputMode = o.inputMode;
   if (o.placeholder !== undefined) input.placeholder = o.placeholder;
+  followOrderWords(label);
+  followOrderWords(input, "placeholder");
   const error = el("p", {
     className: classes("kit-error", o.errorClass),
     id: `${o.id}-error`,

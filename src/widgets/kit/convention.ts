@@ -16,17 +16,30 @@ import {
   vecFromAxes,
   vecToAxes,
 } from "../../math/convention";
+import type { AttrSpec, AttrValue } from "../../core/schema";
+import { formatNumber } from "../../core/url-state";
 import { parseQuat, parseQuatSyntax, parseVec3 } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
-import { DIGITS, showNumber } from "./format";
+import { DIGITS, orderWords, setComponentOrder, showNumber } from "./format";
 import { CONVENTION } from "./strings";
 
 /** Dispatched on window when the active convention changes; detail is the new Convention. */
 export const CONVENTION_EVENT = "rotations:convention";
 
 let active: Convention = COURSE;
+let inUrl: Convention = COURSE;
+
+/** The convention the page's URL was written in when it loaded (its ?convention=, or the course's). */
+export function urlConvention(): Convention {
+  return inUrl;
+}
+
+/** Set once by the shell, before any widget reads the URL. */
+export function setUrlConvention(c: Convention): void {
+  inUrl = c;
+}
 
 export function activeConvention(): Convention {
   return active;
@@ -36,6 +49,7 @@ export function activeConvention(): Convention {
 export function setActiveConvention(c: Convention): void {
   if (sameConvention(c, active)) return;
   active = c;
+  setComponentOrder(c.order);
   window.dispatchEvent(new CustomEvent<Convention>(CONVENTION_EVENT, { detail: c }));
 }
 
@@ -112,4 +126,81 @@ export function parseQuatIn(text: string, c: Convention = active, axes = true): 
 /** A vector typed in the convention's axes, as a course vector. Throws parseVec3's errors. */
 export function parseVecIn(text: string, c: Convention = active): Vec3 {
   return vecFromAxes(parseVec3(text), c.axes);
+}
+
+/** The note in a widget's bar: which convention its numbers are in. */
+export function conventionNoteText(c: Convention, space: "full" | "algebra" | "none"): string {
+  return space === "algebra"
+    ? CONVENTION.noteAlgebra(conventionTag(c, { axes: false }))
+    : CONVENTION.note(conventionTag(c));
+}
+
+/* ------------------------------------------------------------------ attributes and URLs */
+
+/**
+ * How much of a convention an attribute follows: a rotation or a vector of the 3D views all of
+ * it ("full"), a quaternion of the algebra only its order, a point of the complex plane or any
+ * other kind of value none. A widget may refine this for a value whose meaning depends on its
+ * state (an exercise's answer is a complex number for one kind and a rotation for another).
+ */
+export type Space = "full" | "algebra" | "none";
+
+export function spaceOf(spec: AttrSpec): Space {
+  if (spec.type === "quat") return spec.space === "algebra" ? "algebra" : "full";
+  if (spec.type === "vec3") return spec.space === "plane" ? "none" : "full";
+  return "none";
+}
+
+const EXACT = 1e-12;
+const SURDS: readonly [number, string][] = [
+  [Math.SQRT1_2, "√2/2"],
+  [Math.sqrt(3) / 2, "√3/2"],
+];
+
+/** A number for a field or a link: √2/2 and √3/2 by name (as the lessons write them), else 10 digits. */
+function fieldNumber(n: number): string {
+  for (const [value, name] of SURDS) {
+    if (Math.abs(Math.abs(n) - value) < EXACT) return n < 0 ? `-${name}` : name;
+  }
+  return formatNumber(n);
+}
+
+/**
+ * The text of a course value in convention `c`, as a field shows it and the URL carries it;
+ * undefined when the value does not follow conventions (it keeps the text it had).
+ */
+export function attrTextIn(value: AttrValue, space: Space, c: Convention = active): string | undefined {
+  if (space === "none" || typeof value !== "object") return undefined;
+  if ("w" in value) {
+    const n = quatToConvention(value, space === "full" ? c : { ...c, axes: "course" });
+    return n.map(fieldNumber).join(",");
+  }
+  const v = vecToAxes(value, c.axes);
+  return [v.x, v.y, v.z].map(fieldNumber).join(",");
+}
+
+/** A URL's text, written in convention `c`, as a course value; throws the parser's errors. */
+export function attrFromText(text: string, value: AttrValue, space: Space, c: Convention): AttrValue {
+  if (space === "none" || typeof value !== "object") return value;
+  if ("w" in value) return parseQuatIn(text, c, space === "full");
+  return parseVecIn(text, c);
+}
+
+const ORDER_WORDS = /\((?:w, x, y, z|x, y, z, w)\)/gu;
+const HAS_ORDER_WORDS = /\((?:w, x, y, z|x, y, z, w)\)/u;
+
+/**
+ * Keeps the component order named in a label or placeholder ("Quaternion q (w, x, y, z)") the
+ * active one, now and after each switch: a field says the order it reads.
+ */
+export function followOrderWords(target: HTMLElement, attr?: "placeholder"): void {
+  const template = attr === undefined ? target.textContent : (target.getAttribute(attr) ?? "");
+  if (!HAS_ORDER_WORDS.test(template)) return;
+  const write = (): void => {
+    const text = template.replace(ORDER_WORDS, orderWords());
+    if (attr === undefined) target.textContent = text;
+    else target.setAttribute(attr, text);
+  };
+  write();
+  onConventionChange(write);
 }

@@ -48,9 +48,32 @@ export function showVec(v: Vec3, decimals = DIGITS): string {
   return `(${[v.x, v.y, v.z].map((c) => showNumber(c, decimals)).join(", ")})`;
 }
 
-/** (w, x, y, z), w first as on the slides, each to four decimals. */
+/**
+ * The order readouts write a quaternion's four numbers in: w first as on the slides, or w last
+ * when the toolbar's convention says so (kit/convention.ts sets it). It lives here, not in each
+ * readout, so that every tuple a widget writes follows the switch and none is missed.
+ */
+let componentOrder: "wxyz" | "xyzw" = "wxyz";
+
+export function setComponentOrder(order: "wxyz" | "xyzw"): void {
+  componentOrder = order;
+}
+
+/** q's components in the order readouts write them. */
+export function inOrder<T>(q: { readonly w: T; readonly x: T; readonly y: T; readonly z: T }): [T, T, T, T] {
+  return componentOrder === "wxyz" ? [q.w, q.x, q.y, q.z] : [q.x, q.y, q.z, q.w];
+}
+
+/** The names of the components in that order, for a field's label: "(w, x, y, z)". */
+export function orderWords(): string {
+  return componentOrder === "wxyz" ? "(w, x, y, z)" : "(x, y, z, w)";
+}
+
+/** (w, x, y, z), w first as on the slides (or w last, see inOrder), each to four decimals. */
 export function showQuat(q: Quat, decimals = DIGITS): string {
-  return `(${[q.w, q.x, q.y, q.z].map((c) => showNumber(c, decimals)).join(", ")})`;
+  return `(${inOrder(q)
+    .map((c) => showNumber(c, decimals))
+    .join(", ")})`;
 }
 
 /** An angle as set on a slider: whole degrees as they are, others to one decimal: "−45°", "12.5°". */

@@ -141,8 +141,10 @@ export const CONVENTION = {
   changed: (name: string) => `Every quaternion, vector and angle is now written in the convention: ${name}.`,
   problem: (text: string, known: string) =>
     `Ignored ?convention=${text}: not a convention (${known}, or three choices such as xyzw,zup,YXZ)`,
-  /** What only the component order changes: widgets of pure algebra have no axes. */
-  orderOnly: "The algebra has no axes: only the order of the components follows the convention.",
+  /** A widget's note of the convention its numbers are in. */
+  note: (tag: string) => `In ${tag}`,
+  /** The algebra has no axes: only the order of its components follows the convention. */
+  noteAlgebra: (order: string) => `Written ${order}; the algebra has no axes`,
 } as const;
 
 /**

@@ -10,8 +10,9 @@ import type { Quat } from "../../math/quat";
 import { conj, inverse, isFiniteQuat, mul, normSq, pure, toAxisAngle, vectorPart } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import { parseQuat, parseVec3 } from "../../math/parse";
+import { parseQuatIn, parseVecIn } from "../kit/convention";
 import {
+  inOrder,
   MINUS,
   RAD_PER_DEG,
   showAngle,
@@ -106,9 +107,9 @@ function usable<T>(parse: (text: string) => T, problem: (v: T) => string | undef
 }
 
 /** A typed q: parsed, and refused with the reason when q p q⁻¹ cannot use it. */
-export const parseUsableQuat = usable(parseQuat, quatProblem);
+export const parseUsableQuat = usable((text) => parseQuatIn(text), quatProblem);
 /** A typed p: parsed, and refused with the reason when it cannot be turned. */
-export const parseUsableVec = usable(parseVec3, vectorProblem);
+export const parseUsableVec = usable((text) => parseVecIn(text), vectorProblem);
 
 /** The two products of q p q⁻¹ and the one of q p q*. q must pass quatProblem. */
 export function stateOf(q: Quat, p: Vec3): RotateVectorState {
@@ -171,7 +172,11 @@ export function showScale(n: number): string {
 }
 
 /** In the formula, trailing zeros go (0.5, not 0.5000): the typeset lines must fit a phone. */
-const vecTex = (v: Vec3): string => `(${[v.x, v.y, v.z].map((c) => texNumber(c)).join(", ")})`;
+/** A quaternion of TeX parts w and v, in the order readouts write: "(0,\ 1, 0, 0)" or "(1, 0, 0,\ 0)". */
+const partsTex = (w: string, v: Vec3): string => {
+  const rest = [v.x, v.y, v.z].map((c) => texNumber(c)).join(", ");
+  return inOrder({ w: "w", x: "x", y: "y", z: "z" })[0] === "w" ? `(${w},\\ ${rest})` : `(${rest},\\ ${w})`;
+};
 /** For the sentences a reader sees: "(0, 1, 0)", trimmed as in the formula, with a true minus. */
 const shortNumber = (n: number): string => showRounded(n).text;
 const vecShort = (v: Vec3): string => `(${[v.x, v.y, v.z].map(shortNumber).join(", ")})`;
@@ -270,21 +275,25 @@ export function stepNote(s: RotateVectorState, step: Step): string {
 
 /** The numbers of the steps so far, typeset: each step adds its lines, w of each product marked. */
 export function readoutTex(s: RotateVectorState, step: Step): string {
-  const q = [s.q.w, s.q.x, s.q.y, s.q.z].map((c) => texNumber(c)).join(", ");
+  const q = inOrder(s.q)
+    .map((c) => texNumber(c))
+    .join(", ");
   const lines = [`q &= (${q})`, `|q|^2 &= ${showScale(s.normSq).replace(MINUS, "-")}`];
-  lines.push(`(0, \\mathbf p) &= (0,\\ ${vecTex(s.p).slice(1)}`);
+  lines.push(`(0, \\mathbf p) &= ${partsTex("0", s.p)}`);
   const marked = (w: number, zero: boolean, rest: Vec3): string =>
-    `(\\underbrace{${zero ? "0" : texNumber(w)}}_{w\\,${zero ? "=" : "\\ne"}\\,0},\\ ${vecTex(rest).slice(1)}`;
+    partsTex(`\\underbrace{${zero ? "0" : texNumber(w)}}_{w\\,${zero ? "=" : "\\ne"}\\,0}`, rest);
   if (step >= 1) {
     lines.push(`q\\,\\mathbf p &= ${marked(s.qp.w, isZeroW(s, s.qp.w), vectorPart(s.qp))}`);
   }
   if (step >= 2) {
-    const inv = [s.qInverse.w, s.qInverse.x, s.qInverse.y, s.qInverse.z].map((c) => texNumber(c)).join(", ");
+    const inv = inOrder(s.qInverse)
+      .map((c) => texNumber(c))
+      .join(", ");
     lines.push(`q^{-1} &= (${inv})`);
     lines.push(`(q\\,\\mathbf p)\\,q^{-1} &= ${marked(s.result.w, isZeroW(s, s.result.w), rotated(s))}`);
     if (!s.unit) {
       const k = showScale(s.normSq).replace(MINUS, "-");
-      lines.push(`(q\\,\\mathbf p)\\,q^{*} &= (0,\\ ${vecTex(rotatedByConjugate(s)).slice(1)}`);
+      lines.push(`(q\\,\\mathbf p)\\,q^{*} &= ${partsTex("0", rotatedByConjugate(s))}`);
       lines.push(`&= ${k}\\,(q\\,\\mathbf p)\\,q^{-1}`);
     }
   }

@@ -11,7 +11,16 @@ import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import type { Float32Result } from "./float32";
 import { arccosWay32, errorOf, melax32 } from "./float32";
-import { MINUS, RAD_PER_DEG, showDegrees, showNumber, showQuat, showVec, texNumber } from "../kit/format";
+import {
+  inOrder,
+  MINUS,
+  RAD_PER_DEG,
+  showDegrees,
+  showNumber,
+  showQuat,
+  showVec,
+  texNumber,
+} from "../kit/format";
 /** Within this many degrees of 0° or 180°, θ = 180.0000° would hide the distance: it is said too. */
 const CLOSE_TO_END_DEG = 0.01;
 /** Below this, 1 − |â·b̂| is written out (1 − 3.8 × 10⁻⁹): four decimals would show 1.0000. */
@@ -158,7 +167,7 @@ function texDot(d: number): string {
 
 /** A float32 quaternion, each component with float32's digits. */
 export function showQuat32(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map(show32).join(", ")})`;
+  return `(${inOrder(q).map(show32).join(", ")})`;
 }
 
 /** A length that may be tiny near the ends (|r|, s): four decimals would show 0. */
@@ -180,7 +189,9 @@ function texVec(v: Vec3): string {
 }
 
 function texQuat(q: Quat): string {
-  return `(${[q.w, q.x, q.y, q.z].map((c) => texNumber(c)).join(", ")})`;
+  return `(${inOrder(q)
+    .map((c) => texNumber(c))
+    .join(", ")})`;
 }
 
 function texDegrees(deg: number): string {
