@@ -20,6 +20,18 @@ import {
 import type { AttrSpec, AttrValue, StateName, WidgetName, WidgetSpec, WidgetState } from "../core/schema";
 import { WIDGETS, parseAttr } from "../core/schema";
 import { LiveStatus } from "./kit/live";
+import type { Convention } from "../math/convention";
+import { COURSE, sameConvention } from "../math/convention";
+import type { Space } from "./kit/convention";
+import {
+  activeConvention,
+  attrFromText,
+  attrTextIn,
+  conventionNoteText,
+  onConventionChange,
+  spaceOf,
+  urlConvention,
+} from "./kit/convention";
 import { UrlWriter } from "./url-writer";
 import { describeBy, describedBy, isGlobalAttribute, keyboardFocus, typingInto } from "./element-facts";
 import { KEY_HELP, RESET, resetSaid, unknownAttributeText } from "./kit/strings";
@@ -76,6 +88,8 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   private readonly hint: HTMLParagraphElement;
   /** True while an input event of a text field is being handled (see changed()). */
   private typing = false;
+  /** Which convention the numbers are written in, when it is not the course's. */
+  private readonly conventionNote = document.createElement("p");
   /** The summary in words: the widget's accessible description, kept current. */
   private readonly summaryText: HTMLParagraphElement;
   /** "Copy as code", made the first time codeRotations() has one. */
@@ -109,6 +123,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     this.followUpdates();
     this.readAttributes();
     this.readUrl();
+    this.followConvention();
     this.buildChrome();
     this.setup();
     this.update();
@@ -269,10 +284,95 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       notify(`Ignored ?${quoteForNotice(key)}: ${message}`, { ignored: `?${quoteForNotice(key)}` });
     }
     const entries = new Map(this.entries);
-    for (const [name, entry] of values) entries.set(name, entry);
+    // The schema read each value as the course writes it; a link written in another
+    // convention (its ?convention=) is read again in that one.
+    const written = urlConvention();
+    for (const [name, entry] of values) {
+      let value = entry.value;
+      if (!sameConvention(written, COURSE)) {
+        try {
+          value = attrFromText(entry.text, entry.value, this.space(name, entries), written);
+        } catch (e) {
+          const key = quoteForNotice(this.urlPrefix + name);
+          notify(`Ignored ?${key}: ${messageOf(e)}`, { ignored: `?${key}` });
+          continue;
+        }
+      }
+      entries.set(name, { value, text: entry.text });
+    }
     this.setEntries(entries);
     this.committed = new Map([...this.entries].map(([name, entry]) => [name, entry.text]));
   }
+
+  /**
+   * How much of the convention an attribute follows (kit/convention.ts). A widget whose value
+   * means different things in different states overrides this; `entries` are the values so far.
+   */
+  protected attrSpace(values: Readonly<Record<string, AttrValue>>, name: string, spec: AttrSpec): Space {
+    return spaceOf(spec);
+  }
+
+  private space(name: string, entries: ReadonlyMap<string, Entry> = this.entries): Space {
+    const spec = this.attrSpec(name);
+    if (!spec) return "none";
+    return this.attrSpace(Object.fromEntries([...entries].map(([n, e]) => [n, e.value])), name, spec);
+  }
+
+  /** Every value that follows the convention, written again in `c`: the fields and the link show it. */
+  private retext(c: Convention): void {
+    const entries = new Map<string, Entry>();
+    for (const [name, entry] of this.entries) {
+      const text = attrTextIn(entry.value, this.space(name), c);
+      entries.set(name, text === undefined ? entry : { value: entry.value, text });
+      if (text !== undefined && this.committed.has(name)) this.committed.set(name, text);
+    }
+    this.setEntries(entries);
+  }
+
+  /**
+   * The values are kept in the course's convention and written in the active one. At the start
+   * (a lesson's attributes are the course's; a link may be in another) and at every switch of
+   * the toolbar's convention, the texts are written again, the view redrawn and the URL rewritten.
+   */
+  private followConvention(): void {
+    const start = activeConvention();
+    if (!sameConvention(start, COURSE) || !sameConvention(urlConvention(), COURSE)) {
+      this.retext(start);
+      if (!sameConvention(start, urlConvention())) this.scheduleUrlWrite();
+    }
+    onConventionChange((c) => {
+      this.retext(c);
+      this.showConvention();
+      this.conventionChanged();
+      this.update();
+      // The toolbar says the switch once; each widget's description follows it without a word.
+      this.refreshSummary();
+      this.scheduleUrlWrite();
+    });
+  }
+
+  /**
+   * How much of the convention this widget's numbers follow: all of it when it holds a rotation
+   * or a vector of the 3D views, the component order alone for the algebra, none for the plane.
+   */
+  protected conventionSpace(): Space {
+    const spaces = Object.keys(this.spec.attributes).map((name) => this.space(name));
+    if (spaces.includes("full")) return "full";
+    return spaces.includes("algebra") ? "algebra" : "none";
+  }
+
+  private showConvention(): void {
+    const c = activeConvention();
+    const space = this.conventionSpace();
+    this.conventionNote.hidden = space === "none" || sameConvention(c, COURSE);
+    this.conventionNote.textContent = conventionNoteText(c, space);
+  }
+
+  /**
+   * Called after a switch of convention, before the redraw: a widget whose fields are only
+   * written as the student types puts `this.text(...)` back in them here.
+   */
+  protected conventionChanged(): void {}
 
   private buildChrome(): void {
     const fallback = this.querySelector(":scope > .widget-fallback");
@@ -305,7 +405,9 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     reset.addEventListener("click", () => {
       this.reset();
     });
-    this.bar.append(this.hint, reset);
+    this.conventionNote.className = "widget-convention";
+    this.showConvention();
+    this.bar.append(this.hint, this.conventionNote, reset);
     this.append(this.body, this.bar, status);
   }
 
@@ -313,6 +415,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
   reset(): void {
     this.setEntries(new Map(this.initial));
     this.committed = new Map([...this.initial].map(([name, entry]) => [name, entry.text]));
+    if (!sameConvention(activeConvention(), COURSE)) this.retext(activeConvention());
     this.url.cancel();
     replaceSearch(withoutPrefix(location.search, this.urlPrefix));
     this.update();
@@ -385,9 +488,17 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     for (const [name, entry] of this.entries) {
       const start = this.initial.get(name);
       const text = this.committed.get(name) ?? entry.text;
-      updates.set(name, start?.text === text ? null : text);
+      // In another convention the lesson's own text reads differently: its value is compared.
+      const unchanged = start !== undefined && (start.text === text || this.sameAsStart(name, start, text));
+      updates.set(name, unchanged ? null : text);
     }
     replaceSearch(withWidgetParams(location.search, this.urlPrefix, updates));
+  }
+
+  private sameAsStart(name: string, start: Entry, text: string): boolean {
+    const space = this.space(name);
+    if (space === "none" || typeof start.value !== "object") return false;
+    return attrTextIn(start.value, space, activeConvention()) === text;
   }
 
   /* ------------------------------------------------------------ speaking */

@@ -14,6 +14,9 @@ import "../kit/kit.css";
 import "./rotate-vector.css";
 import type { Quat } from "../../math/quat";
 import { parseQuat, parseVec3 } from "../../math/parse";
+import type { Axes } from "../../math/convention";
+import { quatToAxes, vecToAxes } from "../../math/convention";
+import { activeConvention } from "../kit/convention";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
@@ -112,7 +115,7 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
     this.stepButtons = steps.buttons;
     const out = readouts(this.s, steps.group);
     this.out = out;
-    this.liveTex = new LiveTex(out.tex, this, () => stepReadout(this.s, this.stepShown));
+    this.liveTex = new LiveTex(out.tex, this, () => stepReadout(this.shown, this.stepShown));
 
     const shown = (name: Typed) => (): string => this.shownText(name);
     // The same text again changes nothing: the URL and the announcement stay as they are.
@@ -247,8 +250,26 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
 
   /* ------------------------------------------------------------ state */
 
+  /**
+   * The state as the active convention computes it: q and p in its axes, then the same two
+   * products. The numbers of each step are what a student of that engine would get, where
+   * converting the course's products one by one would not be (a pure quaternion (0, p) turns
+   * as a vector under a mirror, q as an axis).
+   */
+  private get shown(): RotateVectorState {
+    const { axes } = activeConvention();
+    if (axes === "course") return this.s;
+    if (this.shownCache?.s !== this.s || this.shownCache.axes !== axes) {
+      const s = this.s;
+      this.shownCache = { s, axes, shown: stateOf(quatToAxes(s.q, axes), vecToAxes(s.p, axes)) };
+    }
+    return this.shownCache.shown;
+  }
+
+  private shownCache: { s: RotateVectorState; axes: Axes; shown: RotateVectorState } | undefined;
+
   protected update(): void {
-    const s = this.s;
+    const s = this.shown;
     if (this.fields) for (const name of ["q", "p"] as const) this.fields[name].show(this.shownText(name));
     const out = this.out;
     if (out) {
@@ -261,14 +282,14 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
       out.compare.classList.toggle("is-scaling", !s.unit);
     }
     for (const [step, b] of this.stepButtons) b.setAttribute("aria-pressed", String(step === this.stepShown));
-    this.labels.name(s.unit, showScale(s.normSq));
+    this.labels.name(this.s.unit, showScale(this.s.normSq));
     this.liveTex?.update(this.input.drag !== undefined);
     this.sceneDirty = true;
     this.requestRender();
   }
 
   protected describe(): string {
-    return describeState(this.s, this.stepShown);
+    return describeState(this.shown, this.stepShown);
   }
 
   protected override summary(): readonly string[] {
