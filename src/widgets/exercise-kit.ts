@@ -13,6 +13,7 @@ import { recordExercise, read as readProgress } from "../core/progress";
 import type { StateName } from "../core/schema";
 import type { KeyHelp } from "./base";
 import { WidgetElement } from "./base";
+import type { CodeRotation } from "./kit/code";
 import type { HintOptions, HintStep } from "./exercise-hints";
 import { HintList, partClass } from "./exercise-hints";
 import { button, el } from "./kit/dom";
@@ -94,6 +95,17 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
   override keyHelp(): readonly KeyHelp[] {
     const choices = this.querySelector('input[type="radio"]') !== null;
     return [EXERCISE_KEYS.check, ...(choices ? [EXERCISE_KEYS.choices] : []), ...super.keyHelp()];
+  }
+
+  /** Copy as code: the worked solution's rotations, once the solution is shown. */
+  override codeRotations(): readonly CodeRotation[] {
+    const { shown, total } = this.hintProgress();
+    return total > 0 && shown >= total ? this.solutionRotations() : [];
+  }
+
+  /** The rotations of the problem's worked solution; none where it has none (the plane, a cross product). */
+  protected solutionRotations(): readonly CodeRotation[] {
+    return [];
   }
 
   /** The hints open now, of how many. */

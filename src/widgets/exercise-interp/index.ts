@@ -11,7 +11,7 @@ import "../exercise.css";
 import "./exercise-interp.css";
 import { parseQuat } from "../../math/parse";
 import type { Quat } from "../../math/quat";
-import { quat } from "../../math/quat";
+import { normalize, quat } from "../../math/quat";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
 import { texStep } from "../exercise-hints";
@@ -23,7 +23,17 @@ import type { GimbalAnswers, Result, Verdict } from "./checker";
 import { checkGimbal, checkQuatAnswers, readDegrees } from "./checker";
 import { fieldLabels, hints, message, question, showT } from "./feedback";
 import type { Kind, Problem } from "./problems";
-import { KINDS, MAX_VARIANT, nextSeed, problemFor } from "./problems";
+import {
+  KINDS,
+  MAX_VARIANT,
+  averageAnswer,
+  nextSeed,
+  problemFor,
+  shortestArcAnswer,
+  unitPair,
+} from "./problems";
+import type { CodeRotation } from "../kit/code";
+import { fromEuler } from "../../math/euler";
 
 const ATTRS = WIDGETS["exercise-interp"].attributes;
 /** The answers' attribute value that means "nothing typed". */
@@ -329,6 +339,32 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
 
   protected describe(): string {
     return `${this.given.textContent} ${this.scoreText.textContent}`.trim();
+  }
+
+  /** The rotations of the solution: the arc, the gimbal's orientation, p, q and slerp, or the members and their mean. */
+  protected override solutionRotations(): readonly CodeRotation[] {
+    const p = this.problem;
+    switch (p.kind) {
+      case "shortest-arc":
+        return [{ name: "q", q: shortestArcAnswer(p) }];
+      case "gimbal": {
+        const rad = Math.PI / 180;
+        return [{ name: "q", q: fromEuler({ yaw: p.yaw * rad, pitch: p.pitch * rad, roll: p.roll * rad }) }];
+      }
+      case "short-way": {
+        const { p: from, q } = unitPair(p);
+        return [
+          { name: "p", q: from },
+          { name: "q", q },
+          { name: "s", q: from, slerp: { to: q, t: p.t } },
+        ];
+      }
+      case "average":
+        return [
+          ...p.qs.map((q, i) => ({ name: `q${i + 1}`, q: normalize(q) })),
+          { name: "mean", q: averageAnswer(p) },
+        ];
+    }
   }
 }
 

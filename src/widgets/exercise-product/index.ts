@@ -12,7 +12,8 @@ import { renderTex } from "../../core/katex-lazy";
 import type { ExactQuat } from "../../math/exact";
 import { parseQuat, parseQuatExact } from "../../math/parse";
 import type { Quat } from "../../math/quat";
-import { quat } from "../../math/quat";
+import { norm, quat } from "../../math/quat";
+import type { CodeRotation } from "../kit/code";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
 import { ExerciseElement } from "../exercise-kit";
@@ -220,6 +221,21 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   protected describe(): string {
     return `${this.given.textContent} ${this.scoreText.textContent}`.trim();
   }
+
+  /** The two factors and both products, when both are rotations (unit quaternions). */
+  protected override solutionRotations(): readonly CodeRotation[] {
+    const { q1, q2 } = this.problem;
+    if (Math.abs(norm(q1) - 1) > UNIT || Math.abs(norm(q2) - 1) > UNIT) return [];
+    return [
+      { name: "q1", q: q1 },
+      { name: "q2", q: q2 },
+      { name: "q1q2", q: q1, product: { by: q2 } },
+      { name: "q2q1", q: q2, product: { by: q1 } },
+    ];
+  }
 }
+
+/** A factor typed to 15 digits is still a rotation; an algebra exercise's (1, 2, 0, 0) is not. */
+const UNIT = 1e-9;
 
 defineWidget("exercise-product", ExerciseProduct);

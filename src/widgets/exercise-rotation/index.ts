@@ -19,7 +19,9 @@ import { exerciseRotationPurpose, summarizeExerciseRotation } from "../kit/summa
 import type { AttrValue } from "../../core/schema";
 import { WIDGETS } from "../../core/schema";
 import type { Verdict } from "./checker";
-import { MAX_SCORE, asQuat, check, distinct, parseAnswer } from "./checker";
+import { MAX_SCORE, asQuat, check, distinct, parseAnswer, turnQuat } from "./checker";
+import type { CodeRotation } from "../kit/code";
+import { fromAxisAngle } from "../../math/quat";
 import type { Kind, Problem } from "./problems";
 import { KINDS, LESSON_PROBLEMS, MAX_VARIANT, nextSeed, variant } from "./problems";
 import { answerLabel, feedback, placeholder, question, steps } from "./solution";
@@ -168,6 +170,21 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
 
   protected describe(): string {
     return `${this.given.textContent} ${this.variantLabel.textContent} ${this.answer.message.textContent}`.trim();
+  }
+
+  /** The rotation of the solution: θ about the axis, or q1, q2 and q2 q1 (q1 first). */
+  protected override solutionRotations(): readonly CodeRotation[] {
+    const p = this.problem;
+    if (p.kind === "axis-angle")
+      return [{ name: "q", q: fromAxisAngle(p.axis, (p.degrees * Math.PI) / 180) }];
+    if (p.kind !== "compose") return [];
+    const q1 = turnQuat(p.q1);
+    const q2 = turnQuat(p.q2);
+    return [
+      { name: "q1", q: q1 },
+      { name: "q2", q: q2 },
+      { name: "q2q1", q: q2, product: { by: q1 } },
+    ];
   }
 }
 

@@ -405,6 +405,8 @@ class RotateVector extends SceneWidget<"rotate-vector", Drag> {
     const q = this.s.q;
     const n = Math.hypot(q.w, q.x, q.y, q.z);
     if (!(n > 0) || !Number.isFinite(n)) return [];
+    // A unit q as typed, not divided by a norm of 1 ± ε, which would change its last digit.
+    if (Math.abs(n - 1) <= 4 * Number.EPSILON) return [{ name: "q", q }];
     return [{ name: "q", q: { w: q.w / n, x: q.x / n, y: q.y / n, z: q.z / n } }];
   }
 }
