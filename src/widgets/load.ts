@@ -24,6 +24,7 @@ const MODULES: Partial<Record<WidgetName, () => Promise<unknown>>> = {
   "rotation-average": () => import("./rotation-average/index"),
   "fk-chain": () => import("./fk-chain/index"),
   "ik-ccd": () => import("./ik-ccd/index"),
+  "convention-table": () => import("./convention-table/index"),
 };
 
 /** The widgets that have a module; the others are left as their fallback text. */

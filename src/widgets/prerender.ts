@@ -21,6 +21,7 @@ import {
   vectorProblem as rotateVectorVectorProblem,
 } from "./rotate-vector/readout";
 import { readoutTex as shortestArcTex, stateOf as shortestArcState } from "./shortest-arc/readout";
+import { readoutTex as conventionTableTex } from "./convention-table/readout";
 
 import { parseQuatExact } from "../math/parse";
 import { solve, withExact } from "./exercise-product/solution";
@@ -79,6 +80,12 @@ export const PRERENDER: Partial<Record<WidgetName, (attrs: Attrs) => string>> = 
       ),
     );
   },
+  "convention-table": (attrs) =>
+    conventionTableTex({
+      yaw: attr("convention-table", attrs, "yaw") as number,
+      pitch: attr("convention-table", attrs, "pitch") as number,
+      roll: attr("convention-table", attrs, "roll") as number,
+    }),
   "complex-plane": (attrs) => {
     const point = (key: string) => {
       const v = attr("complex-plane", attrs, key) as Vec3;
