@@ -36,6 +36,7 @@ const OTHER_STATE: Readonly<Record<string, readonly (readonly [string, string, s
   "rotation-average": [["preset", "straddle", "wide"]],
   "fk-chain": [["j1", "-90", "90"]],
   "ik-ccd": [["steps", "30", "0"]],
+  "convention-table": [["yaw", "-90", "90"]],
 };
 
 /** The lessons that hold, between them, every kind of widget. */

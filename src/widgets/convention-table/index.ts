@@ -13,7 +13,8 @@ import type { KeyHelp } from "../base";
 import { defineWidget } from "../base";
 import type { Range } from "../kit/controls";
 import { range } from "../kit/controls";
-import { activeConvention, conventionName, onConventionChange } from "../kit/convention";
+import type { CodeRotation } from "../kit/code";
+import { activeConvention, conventionName } from "../kit/convention";
 import { el } from "../kit/dom";
 import { titledFold } from "../kit/fold";
 import { RAD_PER_DEG, showAngle, showQuat } from "../kit/format";
@@ -54,7 +55,6 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
   private readonly items = el("ol", { className: "ct-mistake-list" });
   protected override viewQuat: Quat = START_VIEW;
   private grid: GridParts | undefined;
-  private unfollow: (() => void) | undefined;
 
   constructor() {
     super("convention-table");
@@ -79,21 +79,6 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
     );
     this.requestRender();
     this.changed();
-  }
-
-  override connectedCallback(): void {
-    super.connectedCallback();
-    // The toolbar's switch moves the highlight (and a custom convention gets its own row).
-    this.unfollow ??= onConventionChange(() => {
-      this.update();
-      this.changed();
-    });
-  }
-
-  override disconnectedCallback(): void {
-    this.unfollow?.();
-    this.unfollow = undefined;
-    super.disconnectedCallback();
   }
 
   private angles(): Angles {
@@ -171,6 +156,7 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
     const a = this.angles();
     for (const name of ANGLES) this.sliders.get(name)?.set(a[name]);
     const q = meant(a);
+    // The base redraws after every switch of the toolbar's convention: the highlight follows it.
     this.table.show(tableCaption(a), conventionRows(q, activeConvention()));
     const facts = this.mistakeFacts();
     const wLast = quatToConvention(q, PRESETS.three);
@@ -209,6 +195,11 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
       view: this.viewQuat,
     };
     return summarizeConventionTable(facts);
+  }
+
+  /** The rotation meant: "Copy as code" writes it for each tool, converted as the table does. */
+  override codeRotations(): readonly CodeRotation[] {
+    return [{ name: "q", q: meant(this.angles()) }];
   }
 
   override keyHelp(): readonly KeyHelp[] {
