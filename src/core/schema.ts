@@ -28,8 +28,11 @@ export type AttrSpec =
       readonly default: string;
       readonly doc: string;
       readonly nonZero?: boolean;
-      /** A point of the complex plane (re, im, 0) is in no 3D frame: no convention changes it. */
-      readonly space?: "plane";
+      /**
+       * A point of the complex plane (re, im, 0) is in no 3D frame: no convention changes it. A
+       * rotation's axis is an axial vector, which a mirror (Unity's axes) also flips.
+       */
+      readonly space?: "plane" | "axial";
     }
   | {
       readonly type: "angle" | "number";
@@ -89,8 +92,13 @@ const quat = (
 const vec = (
   def: string,
   doc: string,
-  space?: "plane",
-): { readonly type: "vec3"; readonly default: string; readonly doc: string; readonly space?: "plane" } => ({
+  space?: "plane" | "axial",
+): {
+  readonly type: "vec3";
+  readonly default: string;
+  readonly doc: string;
+  readonly space?: "plane" | "axial";
+} => ({
   type: "vec3",
   default: def,
   doc,
@@ -235,7 +243,13 @@ export const WIDGETS = {
       "A rotation quaternion built from an axis and an angle, (cos θ/2, sin θ/2 · axis), applied to a model.",
     needs3d: true,
     attributes: {
-      axis: { type: "vec3", default: "0,0,1", doc: "the rotation axis (normalized for you)", nonZero: true },
+      axis: {
+        type: "vec3",
+        default: "0,0,1",
+        doc: "the rotation axis (normalized for you)",
+        nonZero: true,
+        space: "axial",
+      },
       angle: angle(90, "the rotation angle θ, in degrees", -720, 720),
       sweep: {
         type: "boolean",

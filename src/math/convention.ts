@@ -99,6 +99,20 @@ export function vecFromAxes(v: Vec3, axes: Axes): Vec3 {
 }
 
 /**
+ * A rotation's axis, written in `axes`: an axial vector, which a mirror flips as well as maps,
+ * so that the same angle about it is the same turn (the vector part of quatToAxes).
+ */
+export function axisToAxes(v: Vec3, axes: Axes): Vec3 {
+  const w = vecToAxes(v, axes);
+  return axes === "unity" ? vec3(-w.x, -w.y, -w.z) : w;
+}
+
+export function axisFromAxes(v: Vec3, axes: Axes): Vec3 {
+  const w = vecFromAxes(v, axes);
+  return axes === "unity" ? vec3(-w.x, -w.y, -w.z) : w;
+}
+
+/**
  * A rotation quaternion in the course's axes, written in `axes`: the one that turns the
  * converted vector to the converted image. A change of axes M maps the rotation R to M R Mᵀ;
  * its quaternion keeps w and maps the vector part as an axis, an axial vector, which a mirror

@@ -357,7 +357,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
    */
   protected conventionSpace(): Space {
     const spaces = Object.keys(this.spec.attributes).map((name) => this.space(name));
-    if (spaces.includes("full")) return "full";
+    if (spaces.includes("full") || spaces.includes("axial")) return "full";
     return spaces.includes("algebra") ? "algebra" : "none";
   }
 
@@ -451,7 +451,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       const spec = this.attrSpec(name);
       // The types rule out a name the schema lacks; a value forced past them is a bug to hear of.
       if (!spec) throw new TypeError(`${this.widgetName} has no attribute "${name}"`);
-      const text = written[name] ?? formatValue(spec, value);
+      const text = written[name] ?? this.formatIn(name, spec, value);
       entries.set(name, { value, text });
       if (!draft) this.committed.set(name, text);
     }
@@ -493,6 +493,13 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       updates.set(name, unchanged ? null : text);
     }
     replaceSearch(withWidgetParams(location.search, this.urlPrefix, updates));
+  }
+
+  /** A value as text in the active convention (formatValue's text in the course's). */
+  private formatIn(name: string, spec: AttrSpec, value: AttrValue): string {
+    const c = activeConvention();
+    if (sameConvention(c, COURSE)) return formatValue(spec, value);
+    return attrTextIn(value, this.space(name), c) ?? formatValue(spec, value);
   }
 
   private sameAsStart(name: string, start: Entry, text: string): boolean {

@@ -7,6 +7,8 @@ import { fromEuler, LOCK_TOLERANCE, toEuler } from "../../src/math/euler";
 import type { AxisAngles, Convention, EulerOrder } from "../../src/math/convention";
 import {
   AXES,
+  axisFromAxes,
+  axisToAxes,
   COMPONENT_ORDERS,
   COURSE,
   EULER_ORDERS,
@@ -61,6 +63,26 @@ describe("axes", () => {
         expectClose(Q.rotate(quatToAxes(q, axes), vecToAxes(v, axes)), image, CHAIN * 10);
         expectClose(quatFromAxes(quatToAxes(q, axes), axes), q, 0);
       }),
+      { numRuns: RUNS },
+    );
+  });
+
+  it("an axis converts as the vector part of its quaternion, so the same angle about it is the same turn", () => {
+    fc.assert(
+      fc.property(
+        vector,
+        fc.double({ min: -6, max: 6, noNaN: true }),
+        fc.constantFrom(...AXES),
+        (v, a, axes) => {
+          const u = V.normalize(v);
+          expectClose(
+            Q.fromAxisAngle(axisToAxes(u, axes), a),
+            quatToAxes(Q.fromAxisAngle(u, a), axes),
+            1e-15,
+          );
+          expectClose(axisFromAxes(axisToAxes(v, axes), axes), v, 0);
+        },
+      ),
       { numRuns: RUNS },
     );
   });
@@ -199,15 +221,14 @@ describe("Euler orders", () => {
       fc.assert(
         fc.property(angle, angle, fc.constantFrom(-1, 1), (a, c, sign) => {
           const [first, last] = ends[order];
-          const at = (p: number, r: number): AxisAngles =>
-            ({
-              x: 0,
-              y: 0,
-              z: 0,
-              [first]: p,
-              [last]: r,
-              [middleOf[order]]: (sign * Math.PI) / 2,
-            });
+          const at = (p: number, r: number): AxisAngles => ({
+            x: 0,
+            y: 0,
+            z: 0,
+            [first]: p,
+            [last]: r,
+            [middleOf[order]]: (sign * Math.PI) / 2,
+          });
           const q = fromEulerOrder(at(a, c), order);
           const r = toEulerOrder(q, order);
           expect(r.locked).toBe(true);

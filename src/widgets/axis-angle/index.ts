@@ -9,7 +9,7 @@ import type { Quat } from "../../math/quat";
 import { rotate } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
-import { parseVec3 } from "../../math/parse";
+import { parseAxisIn } from "../kit/convention";
 import { arcballTurn, dragView, keyTurn, turnInView, worldDirectionAt } from "../../scene/arcball";
 import type { KeyHelp, StepPosition } from "../base";
 import { defineWidget } from "../base";
@@ -25,7 +25,7 @@ import { COVER_MAX, coverSentence, coverStep, coverStepPosition } from "./cover"
 import { coverView } from "./cover-view";
 import type { CoverView } from "./cover-view";
 import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
-import { describeState, readoutLines, readoutTex, roundAxis, stateOf } from "./readout";
+import { describeState, readoutLines, readoutTex, roundAxis, shownIn, stateOf } from "./readout";
 import { AxisAngleScene } from "./scene";
 
 /** A press this close to the axis tip (scene units, about a fingertip at the usual size) grabs it. */
@@ -91,8 +91,8 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
   protected setup(): void {
     const current = (): ReturnType<typeof stateOf> => stateOf(this.state.axis, this.state.angle);
     this.liveTex = new LiveTex(this.tex, this, () => ({
-      tex: readoutTex(current()),
-      text: readoutLines(current())
+      tex: readoutTex(shownIn(current()), current().q),
+      text: readoutLines(shownIn(current()), current().q)
         .map((l) => l.text)
         .join("; "),
     }));
@@ -117,7 +117,7 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
       className: "aa-axis",
       errorClass: "aa-error",
       parse: (text) => {
-        const v = parseVec3(text);
+        const v = parseAxisIn(text);
         if (V.lengthSq(v) === 0)
           throw new RangeError("the zero vector has no direction: give a non-zero vector");
         return v;
@@ -177,7 +177,9 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
     this.angleRange?.set(s.angle);
     this.axisField?.show(spacedList(this.text("axis")));
     this.textReadout.replaceChildren(
-      ...readoutLines(s).map((l) => el("li", { text: l.text, attrs: { "data-value": l.name } })),
+      ...readoutLines(shownIn(s), s.q).map((l) =>
+        el("li", { text: l.text, attrs: { "data-value": l.name } }),
+      ),
     );
     this.cover?.show(s.angle);
     this.liveTex?.update(this.input.drag !== undefined || this.motion.playing);
@@ -185,7 +187,8 @@ class AxisAngle extends SceneWidget<"axis-angle", Drag> {
   }
 
   protected describe(): string {
-    const said = describeState(stateOf(this.state.axis, this.state.angle));
+    const s = stateOf(this.state.axis, this.state.angle);
+    const said = describeState(shownIn(s), s.q);
     return this.cover ? `${said} ${coverSentence(this.state.angle)}` : said;
   }
 

@@ -13,6 +13,9 @@ import type { Quat } from "../../math/quat";
 import { fromAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import { normalize } from "../../math/vec3";
+import type { Convention } from "../../math/convention";
+import { axisToAxes, quatToAxes } from "../../math/convention";
+import { activeConvention, eulerIn } from "../kit/convention";
 import {
   DEG_PER_RAD,
   inOrder,
@@ -52,32 +55,36 @@ function eulerDegrees(rad: number): string {
   return Number(t) === 0 ? "0.0" : t;
 }
 
-export function readoutLines(s: AxisAngleState): ReadoutLine[] {
-  const { q, m, euler } = s;
-  const [yaw, pitch, roll] = [euler.yaw, euler.pitch, euler.roll].map((a) =>
-    showAngle(Number(eulerDegrees(a))),
-  );
+/**
+ * The state as the active convention writes it: the axis, q and the matrix in its axes, the
+ * Euler angles in its order. Converting q and the axis alike keeps q = (cos θ/2, sin θ/2 · r̂).
+ */
+export function shownIn(s: AxisAngleState, c: Convention = activeConvention()): AxisAngleState {
+  if (c.axes === "course" && c.euler === "YXZ") return s;
+  const q = quatToAxes(s.q, c.axes);
+  return { ...s, axis: axisToAxes(s.axis, c.axes), q, m: toMat3(q) };
+}
+
+const eulerShown = (deg: number): string => showAngle(Number(eulerDegrees(deg * RAD_PER_DEG)));
+
+export function readoutLines(s: AxisAngleState, course: Quat = s.q): ReadoutLine[] {
+  const { q, m } = s;
   const row = (i: number): string =>
     [m[3 * i], m[3 * i + 1], m[3 * i + 2]].map((v) => showNumber(v ?? 0)).join(", ");
   return [
     { name: "axis", text: `axis r = ${showVec(s.axis)}` },
     { name: "angle", text: `angle θ = ${showAngle(s.angle)}` },
     { name: "q", text: `q = ${showQuat(q)}` },
-    {
-      name: "euler",
-      text:
-        `yaw ${yaw ?? ""}, pitch ${pitch ?? ""}, roll ${roll ?? ""}` +
-        (euler.locked ? " (gimbal lock: only yaw minus or plus roll is defined; roll shown as 0)" : ""),
-    },
+    { name: "euler", text: eulerIn(course, eulerShown).text },
     { name: "matrix", text: `matrix rows: (${row(0)}), (${row(1)}), (${row(2)})` },
   ];
 }
 
-export function readoutTex(s: AxisAngleState): string {
-  const { q, m, euler } = s;
-  const ypr = [euler.yaw, euler.pitch, euler.roll]
-    .map((a) => `${eulerDegrees(a).replace(/\.0$/u, "")}^\\circ`)
-    .join(", ");
+export function readoutTex(s: AxisAngleState, course: Quat = s.q): string {
+  const { q, m } = s;
+  const euler = eulerIn(course, (deg) =>
+    showAngle(Number(eulerDegrees(deg * RAD_PER_DEG).replace(/\.0$/u, ""))),
+  );
   const half = showAngle(s.angle / 2)
     .replace(MINUS, "-")
     .replace("°", "^\\circ");
@@ -91,13 +98,13 @@ export function readoutTex(s: AxisAngleState): string {
   return (
     `\\begin{aligned} \\hat{\\mathbf r} &= (${r}) \\\\ ` +
     `q &= (\\cos ${half},\\ \\sin ${half}\\,\\hat{\\mathbf r}) \\\\ ` +
-    `&= (${qs}) \\\\ (\\psi, \\vartheta, \\varphi) &= (${ypr}) \\\\ ` +
+    `&= (${qs}) \\\\ ${euler.tex.replace(" = ", " &= ")} \\\\ ` +
     `R &= \\begin{pmatrix} ${rows} \\end{pmatrix} \\end{aligned}`
   );
 }
 
-export function describeState(s: AxisAngleState): string {
-  const lines = readoutLines(s);
+export function describeState(s: AxisAngleState, course: Quat = s.q): string {
+  const lines = readoutLines(s, course);
   return `${lines[1]?.text ?? ""} about ${lines[0]?.text ?? ""}: ${lines[2]?.text ?? ""}.`;
 }
 

@@ -10,6 +10,9 @@
  */
 import "./compose-order.css";
 import type { Quat } from "../../math/quat";
+import type { ExactQuat } from "../../math/exact";
+import { COURSE, quatToAxes, sameConvention } from "../../math/convention";
+import { activeConvention } from "../kit/convention";
 import { arcballTurn, dragView } from "../../scene/arcball";
 import { parseAttr, WIDGETS } from "../../core/schema";
 import { defineWidget, type KeyHelp, type StepPosition } from "../base";
@@ -124,11 +127,35 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
 
   private current(): ComposeState {
     this.cached ??= composeState(this.unit("q1"), this.unit("q2"), this.frame, this.s, {
-      q1: exactUnit(this.text("q1")),
-      q2: exactUnit(this.text("q2")),
+      q1: this.exactText("q1"),
+      q2: this.exactText("q2"),
     });
     return this.cached;
   }
+
+  /** The exact form of a typed factor: its text is w first only in the course's convention. */
+  private exactText(name: QName): ExactQuat | undefined {
+    return sameConvention(activeConvention(), COURSE) ? exactUnit(this.text(name)) : undefined;
+  }
+
+  /**
+   * The state as the active convention writes it: both factors in its axes, and everything
+   * else (products, axes, the planes now) computed from them, as a student of that engine
+   * would. The views draw current(), in the course's axes.
+   */
+  private shown(): ComposeState {
+    const { axes } = activeConvention();
+    if (axes === "course") return this.current();
+    this.shownCache ??= composeState(
+      quatToAxes(this.unit("q1"), axes),
+      quatToAxes(this.unit("q2"), axes),
+      this.frame,
+      this.s,
+    );
+    return this.shownCache;
+  }
+
+  private shownCache: ComposeState | undefined;
 
   /* ---------------------------------------------------------- building */
 
@@ -158,7 +185,7 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     });
     this.panel = panel;
     this.liveTex = new LiveTex(panel.tex, this, () => {
-      const st = this.current();
+      const st = this.shown();
       return {
         tex: readoutTex(st),
         text: readoutLines(st)
@@ -200,7 +227,8 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     const panel = this.panel;
     if (!panel) return;
     this.cached = undefined;
-    const st = this.current();
+    this.shownCache = undefined;
+    const st = this.shown();
     for (const [name, f] of panel.fields) {
       f.show(this.text(name));
       // A zero q from a link is said too: the lesson's value stands in for it (unit()).
@@ -225,7 +253,8 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
     const panel = this.panel;
     if (!panel) return;
     this.cached = undefined;
-    const st = this.current();
+    this.shownCache = undefined;
+    const st = this.shown();
     const lines = readoutLines(st);
     const { input, output } = panel.scrubber;
     panel.scrubber.set(roundS(st.s));
@@ -249,7 +278,7 @@ class ComposeOrder extends SceneWidget<"compose-order", Drag> {
   }
 
   protected describe(): string {
-    return describeState(this.current());
+    return describeState(this.shown());
   }
 
   protected override summary(): readonly string[] {

@@ -8,6 +8,7 @@
 import type { ExactQuat } from "../../math/exact";
 import { E1, eEquals, eqMul, eqNormSq, eToTex } from "../../math/exact";
 import { parseQuat, parseQuatExact } from "../../math/parse";
+import { parseQuatIn } from "../kit/convention";
 import type { Quat } from "../../math/quat";
 import { isFiniteQuat, mul, norm, normalize, toAxisAngle } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
@@ -55,7 +56,7 @@ export type QuatInput =
 export function readQuatInput(name: string, text: string): QuatInput {
   let q: Quat;
   try {
-    q = parseQuat(text);
+    q = parseQuatIn(text);
   } catch (e) {
     return {
       ok: false,

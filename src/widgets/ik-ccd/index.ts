@@ -4,9 +4,9 @@
  * screen at its own depth, moved with the arrow keys, or typed; the arm after N iterations
  * is recomputed from the starting pose (ccd.ts), so the same link shows the same arm.
  */
+import { parseVecIn, showVecIn } from "../kit/convention";
 import "./ik-ccd.css";
 import { Mesh, MeshLambertMaterial, SphereGeometry } from "three";
-import { parseVec3 } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
@@ -19,7 +19,7 @@ import { mul } from "../../math/quat";
 import type { Field } from "../kit/controls";
 import { field } from "../kit/controls";
 import { button, el } from "../kit/dom";
-import { RAD_PER_DEG, showVec, spacedList } from "../kit/format";
+import { RAD_PER_DEG, spacedList } from "../kit/format";
 import { Motion, playButton } from "../kit/motion";
 import { SceneWidget } from "../kit/scene-widget";
 import { IK_CCD_KEYS, summarizeIkCcd } from "../kit/summaries/ik-ccd";
@@ -106,12 +106,12 @@ class IkCcd extends SceneWidget<"ik-ccd", Drag> {
       label: "Target x, y, z",
       className: "kin-target",
       errorClass: "kin-error",
-      parse: parseVec3,
+      parse: (text) => parseVecIn(text),
       commit: (target, text) => {
         this.setValues({ target }, { target: text });
       },
       // The previous target stays: a typo loses nothing.
-      refused: (reason) => `Not a target: ${reason}. The target is still ${showVec(this.target)}.`,
+      refused: (reason) => `Not a target: ${reason}. The target is still ${showVecIn(this.target)}.`,
       fallbackReason: "give three numbers x, y, z",
     });
     const controls = el(

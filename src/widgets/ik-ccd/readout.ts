@@ -3,8 +3,9 @@
  * next one turns, the distance left, and whether the target is reached, out of reach or
  * at the base, in words.
  */
+import { showVecIn } from "../kit/convention";
 import type { Vec3 } from "../../math/vec3";
-import { showNumber, showVec } from "../kit/format";
+import { showNumber } from "../kit/format";
 import type { Solution } from "./ccd";
 import { REACH } from "./ccd";
 
@@ -25,7 +26,7 @@ export function readoutLines(
   return [
     { name: "iterations", text: `Iterations: ${iterations}; the next one turns joint ${s.nextJoint + 1}` },
     { name: "distance", text: `Distance to the target: ${showNumber(s.distance)}` },
-    { name: "end", text: `End effector: ${showVec(s.end)}` },
-    { name: "target", text: `Target: ${showVec(target)}` },
+    { name: "end", text: `End effector: ${showVecIn(s.end)}` },
+    { name: "target", text: `Target: ${showVecIn(target)}` },
   ];
 }

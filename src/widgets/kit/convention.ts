@@ -6,8 +6,14 @@
  * switch changes what is shown and never the rotation itself.
  */
 import type { Convention } from "../../math/convention";
+import type { AxisIndex } from "../../math/convention";
 import {
+  appliedAxes,
+  AXIS_LETTERS,
+  axisFromAxes,
+  axisToAxes,
   COURSE,
+  eulerToConvention,
   componentNames,
   presetOf,
   quatFromConvention,
@@ -22,6 +28,7 @@ import { parseQuat, parseQuatSyntax, parseVec3 } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
+import { vec3 } from "../../math/vec3";
 import { DIGITS, orderWords, setComponentOrder, showNumber } from "./format";
 import { CONVENTION } from "./strings";
 
@@ -123,13 +130,78 @@ export function parseQuatIn(text: string, c: Convention = active, axes = true): 
   return quatFromConvention(n, { order: "wxyz", axes: axes ? c.axes : "course", euler: c.euler });
 }
 
+/** A rotation axis typed in the convention's axes, as a course axis. Throws parseVec3's errors. */
+export function parseAxisIn(text: string, c: Convention = active): Vec3 {
+  return axisFromAxes(parseVec3(text), c.axes);
+}
+
+/** A course axis in the convention's axes, for a readout. */
+export function showAxisIn(v: Vec3, c: Convention = active, decimals = DIGITS): string {
+  const w = axisToAxes(v, c.axes);
+  return `(${[w.x, w.y, w.z].map((n) => showNumber(n, decimals)).join(", ")})`;
+}
+
+export interface EulerShown {
+  /** "yaw 30°, pitch 0°, roll 0°" in the course; "x 0°, y 30°, z 0° (intrinsic XYZ)" in another order. */
+  readonly text: string;
+  /** The angles in TeX, named as in the text: (ψ, ϑ, φ) = (…) or (x, y, z) = (…). */
+  readonly tex: string;
+  readonly locked: boolean;
+}
+
+/**
+ * A course rotation's Euler angles as the convention reads them: in its axes and its order,
+ * listed in the order they are applied, each rounded by `show` (degrees in, text out).
+ */
+export function eulerIn(q: Quat, show: (deg: number) => string, c: Convention = active): EulerShown {
+  const r = eulerToConvention(q, c);
+  const deg = (i: AxisIndex): number => [r.angles.x, r.angles.y, r.angles.z][i]! * (180 / Math.PI);
+  const axes = appliedAxes(c.euler);
+  if (c.euler === "YXZ") {
+    const [yaw, pitch, roll] = axes.map((i) => show(deg(i)));
+    return {
+      text: `yaw ${yaw}, pitch ${pitch}, roll ${roll}${r.locked ? ` (${CONVENTION.eulerLockedCourse})` : ""}`,
+      tex: `(\\psi, \\vartheta, \\varphi) = (${axes.map((i) => texDegrees(show(deg(i)))).join(", ")})`,
+      locked: r.locked,
+    };
+  }
+  const letters = axes.map((i) => AXIS_LETTERS[i]);
+  const text = axes.map((i) => `${AXIS_LETTERS[i]} ${show(deg(i))}`).join(", ");
+  return {
+    text: `${text} (${CONVENTION.euler[c.euler]})${r.locked ? `; ${CONVENTION.eulerLocked}` : ""}`,
+    tex: `(${letters.map((l) => `\\theta_${l}`).join(", ")}) = (${axes.map((i) => texDegrees(show(deg(i)))).join(", ")})`,
+    locked: r.locked,
+  };
+}
+
+function texDegrees(shown: string): string {
+  return shown.replace("\u2212", "-").replace("°", "^\\circ");
+}
+
+/**
+ * A course axis named by its letter ("Y"), as the convention names the same turn's axis: "Z" in
+ * a z-up frame, "−Y" in Unity's mirrored axes (the same angle about it turns the other way).
+ */
+export function axisNameIn(letter: string, c: Convention = active): string {
+  const index = ["X", "Y", "Z"].indexOf(letter.toUpperCase());
+  if (index < 0) return letter;
+  const v = axisToAxes(vec3(index === 0 ? 1 : 0, index === 1 ? 1 : 0, index === 2 ? 1 : 0), c.axes);
+  const parts: [number, string][] = [
+    [v.x, "X"],
+    [v.y, "Y"],
+    [v.z, "Z"],
+  ];
+  const [value, name] = parts.find(([n]) => n !== 0) ?? [1, letter];
+  return value < 0 ? `\u2212${name}` : name;
+}
+
 /** A vector typed in the convention's axes, as a course vector. Throws parseVec3's errors. */
 export function parseVecIn(text: string, c: Convention = active): Vec3 {
   return vecFromAxes(parseVec3(text), c.axes);
 }
 
 /** The note in a widget's bar: which convention its numbers are in. */
-export function conventionNoteText(c: Convention, space: "full" | "algebra" | "none"): string {
+export function conventionNoteText(c: Convention, space: Space): string {
   return space === "algebra"
     ? CONVENTION.noteAlgebra(conventionTag(c, { axes: false }))
     : CONVENTION.note(conventionTag(c));
@@ -143,16 +215,18 @@ export function conventionNoteText(c: Convention, space: "full" | "algebra" | "n
  * other kind of value none. A widget may refine this for a value whose meaning depends on its
  * state (an exercise's answer is a complex number for one kind and a rotation for another).
  */
-export type Space = "full" | "algebra" | "none";
+export type Space = "full" | "axial" | "algebra" | "none";
 
 export function spaceOf(spec: AttrSpec): Space {
   if (spec.type === "quat") return spec.space === "algebra" ? "algebra" : "full";
-  if (spec.type === "vec3") return spec.space === "plane" ? "none" : "full";
+  if (spec.type === "vec3")
+    return spec.space === "plane" ? "none" : spec.space === "axial" ? "axial" : "full";
   return "none";
 }
 
 const EXACT = 1e-12;
 const SURDS: readonly [number, string][] = [
+  [Math.SQRT2, "√2"],
   [Math.SQRT1_2, "√2/2"],
   [Math.sqrt(3) / 2, "√3/2"],
 ];
@@ -175,7 +249,7 @@ export function attrTextIn(value: AttrValue, space: Space, c: Convention = activ
     const n = quatToConvention(value, space === "full" ? c : { ...c, axes: "course" });
     return n.map(fieldNumber).join(",");
   }
-  const v = vecToAxes(value, c.axes);
+  const v = space === "axial" ? axisToAxes(value, c.axes) : vecToAxes(value, c.axes);
   return [v.x, v.y, v.z].map(fieldNumber).join(",");
 }
 
@@ -183,7 +257,7 @@ export function attrTextIn(value: AttrValue, space: Space, c: Convention = activ
 export function attrFromText(text: string, value: AttrValue, space: Space, c: Convention): AttrValue {
   if (space === "none" || typeof value !== "object") return value;
   if ("w" in value) return parseQuatIn(text, c, space === "full");
-  return parseVecIn(text, c);
+  return space === "axial" ? parseAxisIn(text, c) : parseVecIn(text, c);
 }
 
 const ORDER_WORDS = /\((?:w, x, y, z|x, y, z, w)\)/gu;

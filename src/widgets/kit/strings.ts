@@ -141,6 +141,9 @@ export const CONVENTION = {
   changed: (name: string) => `Every quaternion, vector and angle is now written in the convention: ${name}.`,
   problem: (text: string, known: string) =>
     `Ignored ?convention=${text}: not a convention (${known}, or three choices such as xyzw,zup,YXZ)`,
+  eulerLockedCourse: "gimbal lock: only yaw minus or plus roll is defined; roll shown as 0",
+  eulerLocked:
+    "gimbal lock: only the first and last angle's sum or difference is defined; the last shown as 0",
   /** A widget's note of the convention its numbers are in. */
   note: (tag: string) => `In ${tag}`,
   /** The algebra has no axes: only the order of its components follows the convention. */
@@ -176,14 +179,13 @@ export const CODE = {
       "gl-matrix: quat.fromValues(x, y, z, w), w last; right-handed, y up, the same axes as this course",
     scipy: "SciPy: from_quat([x, y, z, w]), scalar last; right-handed, y up, the same axes as this course",
   },
-  eulerThree:
-    "The same rotation: Euler angles in radians, by axis (x, y, z), turned in the intrinsic order 'YXZ'",
+  eulerThree: "As Euler angles: radians, by axis (x, y, z), turned in the intrinsic order 'YXZ'",
   eulerUnity:
-    "The same rotation: Quaternion.Euler(x, y, z) in degrees, turning z about z, then x about x, then y about y (world axes)",
+    "As Euler angles: Quaternion.Euler(x, y, z) in degrees turns z about z, then x about x, then y about y (world axes)",
   eulerGlMatrix:
-    "The same rotation: fromEuler in degrees, by axis (x, y, z), turned in the intrinsic order 'yxz'",
-  eulerScipy:
-    "The same rotation: 'YXZ' (uppercase: intrinsic), the angles in that order (y, x, z), in degrees",
+    "As Euler angles: fromEuler in degrees, by axis (x, y, z), turned in the intrinsic order 'yxz'",
+  eulerScipy: "As Euler angles: 'YXZ' (uppercase: intrinsic), the angles in that order (y, x, z), in degrees",
+  misR: "Each rotation's angle (radians, 0 to pi) and axis, as mis.angle and mis.axis print them",
   float32: "gl-matrix stores float32 unless glMatrix.setMatrixArrayType(Array) is called first",
   productR: (left: string, right: string) => `${right} first, then ${left}: the product ${left} ${right}`,
   slerpAt: (t: string) => `slerp at t = ${t}, computed: the package has no slerp`,

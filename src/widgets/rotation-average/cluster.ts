@@ -3,11 +3,12 @@
  * each), the two means of src/math/average.ts, the angle between them, and the text of the
  * readout. Degrees appear only here, at the edge the student sees.
  */
+import { showQuatIn } from "../kit/convention";
 import { markleyMean, naiveMean } from "../../math/average";
 import type { Quat } from "../../math/quat";
 import { angleBetween, dot, fromAxisAngle, mul, neg, normalize, normSq } from "../../math/quat";
 import { vec3 } from "../../math/vec3";
-import { DEG_PER_RAD, RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
+import { DEG_PER_RAD, RAD_PER_DEG, showDegrees } from "../kit/format";
 
 export const MEMBERS = 6;
 export type Preset = "tight" | "wide" | "straddle";
@@ -93,13 +94,13 @@ export interface ReadoutLine {
 
 export function readoutLines(members: readonly Quat[], m: Means): ReadoutLine[] {
   const lines: ReadoutLine[] = [
-    { name: "markley", text: `Markley's mean (top eigenvector of Σ q qᵀ): ${showQuat(m.markley)}` },
+    { name: "markley", text: `Markley's mean (top eigenvector of Σ q qᵀ): ${showQuatIn(m.markley)}` },
     {
       name: "naive",
       text:
         m.naive === undefined
           ? "Naive mean: none: the components cancel out exactly"
-          : `Naive mean (normalized sum of components): ${showQuat(m.naive)}`,
+          : `Naive mean (normalized sum of components): ${showQuatIn(m.naive)}`,
     },
     {
       name: "between",
@@ -113,7 +114,7 @@ export function readoutLines(members: readonly Quat[], m: Means): ReadoutLine[] 
   members.forEach((q, i) => {
     lines.push({
       name: `m${i + 1}`,
-      text: `Member ${i + 1}: ${showQuat(q)}, w ${q.w < 0 ? "< 0" : "≥ 0"}, ${signOf(q, m.markley) === "same side" ? "on the mean's side (q·mean ≥ 0)" : "stored as −q (q·mean < 0)"}`,
+      text: `Member ${i + 1}: ${showQuatIn(q)}, w ${q.w < 0 ? "< 0" : "≥ 0"}, ${signOf(q, m.markley) === "same side" ? "on the mean's side (q·mean ≥ 0)" : "stored as −q (q·mean < 0)"}`,
     });
   });
   return lines;
@@ -124,7 +125,7 @@ export function describe(m: Means, negated: number): string {
     m.naive === undefined
       ? "The naive mean does not exist: the components cancel."
       : `The naive mean is ${showDegrees(m.between ?? 0)} away from it.`;
-  return `Markley's mean ${showQuat(m.markley)}. ${naive} ${negated} of ${MEMBERS} members are stored on the other side, as −q.`;
+  return `Markley's mean ${showQuatIn(m.markley)}. ${naive} ${negated} of ${MEMBERS} members are stored on the other side, as −q.`;
 }
 
 /** How many members lie on the other side of the mean (q·mean < 0). */

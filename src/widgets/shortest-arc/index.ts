@@ -32,6 +32,8 @@ import { Float32Panel } from "./f32-panel";
 import { HALF_HEIGHT, SPHERE, START_VIEW } from "./layout";
 import { directionField, pickGroup, planeToggle, presets, viewLegend } from "./panel";
 import type { ReadoutLine, ShortestArcState } from "./readout";
+import { vecToAxes } from "../../math/convention";
+import { activeConvention } from "../kit/convention";
 import { caseSentence, describeState, readoutLines, readoutTex, roundDirection, stateOf } from "./readout";
 import type { Which } from "./scene";
 import { ShortestArcScene } from "./scene";
@@ -102,11 +104,22 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
     return stateOf(this.a, this.b);
   }
 
+  /**
+   * The arc as the active convention computes it: a and b in its axes, then fromTo. Its
+   * axis a × b comes out as an axis should (flipped by Unity's mirror), so every step of the
+   * readout is what a student of that engine would get. The picture draws arcState().
+   */
+  private shownState(): ShortestArcState {
+    const { axes } = activeConvention();
+    if (axes === "course") return this.arcState();
+    return stateOf(vecToAxes(this.a, axes), vecToAxes(this.b, axes));
+  }
+
   /* ------------------------------------------------------------------ setup */
 
   protected setup(): void {
     this.liveTex = new LiveTex(this.tex, this, () => {
-      const s = this.arcState();
+      const s = this.shownState();
       return {
         tex: readoutTex(s),
         text: readoutLines(s)
@@ -187,7 +200,7 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
   /* ----------------------------------------------------------------- update */
 
   protected update(): void {
-    const s = this.arcState();
+    const s = this.shownState();
     for (const which of ["a", "b"] as const) {
       const field = this.fields?.[which];
       if (!field || document.activeElement === field.input) continue;
@@ -223,7 +236,7 @@ class ShortestArc extends SceneWidget<"shortest-arc", Drag> {
   }
 
   protected describe(): string {
-    return describeState(this.arcState());
+    return describeState(this.shownState());
   }
 
   protected override summary(): readonly string[] {

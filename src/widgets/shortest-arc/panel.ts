@@ -3,7 +3,7 @@
  * arrow the keys move, the aeroplane's checkbox, the presets for b and the key to the
  * picture's colours. No state here: index.ts wires these to the widget's state.
  */
-import { parseVec3 } from "../../math/parse";
+import { parseVecIn } from "../kit/convention";
 import type { Vec3 } from "../../math/vec3";
 import * as V from "../../math/vec3";
 import { fromAxisAngle, rotate } from "../../math/quat";
@@ -16,7 +16,7 @@ import type { Which } from "./scene";
 
 /** A typed direction: three numbers, not all zero. */
 export function parseDirection(text: string): Vec3 {
-  const v = parseVec3(text);
+  const v = parseVecIn(text);
   if (V.lengthSq(v) === 0) throw new RangeError("the zero vector has no direction: give a non-zero vector");
   return v;
 }

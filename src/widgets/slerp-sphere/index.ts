@@ -19,7 +19,8 @@ import { toThree } from "../../scene/convert";
 import { defineWidget, type KeyHelp, type StepPosition } from "../base";
 import type { CodeRotation } from "../kit/code";
 import { el } from "../kit/dom";
-import { RAD_PER_DEG, showNumber, showQuat, spacedList } from "../kit/format";
+import { RAD_PER_DEG, showNumber, spacedList } from "../kit/format";
+import { showQuatIn } from "../kit/convention";
 import { Motion } from "../kit/motion";
 import { Voice, soundSwitch } from "../kit/sound";
 import { speedRatio } from "../../math/interp-speed";
@@ -166,7 +167,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
       typed: (name, q, text) => {
         this.typed(name, q, text);
       },
-      kept: (name) => `${name} is still ${showQuat(this.unit(name))}.`,
+      kept: (name) => `${name} is still ${showQuatIn(this.unit(name))}.`,
       negate: () => {
         const q = this.state.q;
         this.setValues({ q: neg(q) }, { q: quatText(neg(q)) });
@@ -174,7 +175,10 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
       preset: (pr) => {
         this.motion.pause();
         this.clearMessages();
-        this.setValues({ p: parseQuat(pr.p), q: parseQuat(pr.q) }, { p: pr.p, q: pr.q });
+        // The presets are written in the course's convention; the fields show them in the active one.
+        const p = parseQuat(pr.p);
+        const q = parseQuat(pr.q);
+        this.setValues({ p, q }, { p: quatText(p), q: quatText(q) });
       },
     });
     this.panel = panel;
@@ -338,7 +342,7 @@ class SlerpSphere extends SceneWidget<"slerp-sphere", Drag> {
     const unit = normalize(raw);
     // 1e-9: "√2/2" typed exactly is unit to rounding, and keeps its text in the URL.
     if (Math.abs(length - 1) > 1e-9) {
-      f.error.textContent = `Normalized: |${name}| was ${showNumber(length)}, so ${name} is now ${showQuat(unit)}.`;
+      f.error.textContent = `Normalized: |${name}| was ${showNumber(length)}, so ${name} is now ${showQuatIn(unit)}.`;
       this.setValues({ [name]: unit }, { [name]: quatText(unit) });
     } else {
       f.error.textContent = "";

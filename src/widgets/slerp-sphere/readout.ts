@@ -13,8 +13,10 @@ import { METHOD_LABELS } from "./palette";
 import type { Rotation } from "./paths";
 import { tipOf } from "./paths";
 import { TIP_VECTOR } from "./layout";
-import { parseQuat } from "../../math/parse";
-import { RAD_PER_DEG, showNumber, showQuat, showRounded, showVec } from "../kit/format";
+import type { Convention } from "../../math/convention";
+import { quatToConvention } from "../../math/convention";
+import { activeConvention, parseQuatIn, showQuatIn, showVecIn } from "../kit/convention";
+import { RAD_PER_DEG, showNumber, showRounded } from "../kit/format";
 
 export interface SlerpState {
   /** Unit p and q: what the methods are given. */
@@ -97,7 +99,7 @@ export interface ReadoutLine {
 export function readoutLines(s: SlerpState): ReadoutLine[] {
   const tipText = METHODS.map((m) => {
     const tip = s.tips[m];
-    return `${METHOD_LABELS[m]} ${tip ? showVec(tip) : "none (no rotation)"}`;
+    return `${METHOD_LABELS[m]} ${tip ? showVecIn(tip) : "none (no rotation)"}`;
   }).join("; ");
   const shrink =
     s.rotation === "conjugate"
@@ -105,21 +107,21 @@ export function readoutLines(s: SlerpState): ReadoutLine[] {
       : "";
   return [
     { name: "t", text: `t = ${showNumber(s.t, 2)}` },
-    { name: "p", text: `p = ${showQuat(s.p)}` },
-    { name: "q", text: `q = ${showQuat(s.q)}` },
+    { name: "p", text: `p = ${showQuatIn(s.p)}` },
+    { name: "q", text: `q = ${showQuatIn(s.q)}` },
     {
       name: "dot",
       text: `p·q = ${showNumber(s.dot)}: q is ${turnDegrees(sphereAngleOf(s.dot))} from p on the sphere of quaternions`,
     },
     {
       name: "used",
-      text: `q used = ${s.negated ? "−q" : "q"} = ${showQuat(s.used)}: a turn of ${turnDegrees(2 * s.alpha)}`,
+      text: `q used = ${s.negated ? "−q" : "q"} = ${showQuatIn(s.used)}: a turn of ${turnDegrees(2 * s.alpha)}`,
     },
-    { name: "lerp", text: `lerp(t) = ${showQuat(s.values.lerp)}` },
+    { name: "lerp", text: `lerp(t) = ${showQuatIn(s.values.lerp)}` },
     { name: "lerp-norm", text: `|lerp(t)| = ${showNumber(s.lerpNorm)}${shrink}` },
-    { name: "nlerp", text: `nlerp(t) = ${showQuat(s.values.nlerp)}` },
-    { name: "slerp", text: `slerp(t) = ${showQuat(s.values.slerp)}` },
-    { name: "fast", text: `fast slerp(t) = ${showQuat(s.values.fast)}` },
+    { name: "nlerp", text: `nlerp(t) = ${showQuatIn(s.values.nlerp)}` },
+    { name: "slerp", text: `slerp(t) = ${showQuatIn(s.values.slerp)}` },
+    { name: "fast", text: `fast slerp(t) = ${showQuatIn(s.values.fast)}` },
     { name: "tips", text: `nose tip: ${tipText}` },
   ];
 }
@@ -179,8 +181,8 @@ export function describeState(s: SlerpState): string {
   const way = s.negated ? "to −q, the short way" : s.dot < 0 ? "to q, the long way" : "to q";
   return (
     `t = ${showNumber(s.t, 2)}, from p ${way}, a turn of ${turnDegrees(2 * s.alpha)}. ` +
-    `slerp(t) = ${showQuat(s.values.slerp)}, |lerp(t)| = ${showNumber(s.lerpNorm)}` +
-    (slerpTip ? `; slerp turns the nose to ${showVec(slerpTip)}.` : ".")
+    `slerp(t) = ${showQuatIn(s.values.slerp)}, |lerp(t)| = ${showNumber(s.lerpNorm)}` +
+    (slerpTip ? `; slerp turns the nose to ${showVecIn(slerpTip)}.` : ".")
   );
 }
 
@@ -188,8 +190,9 @@ export function describeState(s: SlerpState): string {
  * A quaternion as URL text: six decimals (a direction to within 1e-6, far below what a
  * drag can aim), trailing zeros dropped, ASCII minus so that a link stays readable.
  */
-export function quatText(q: Quat): string {
-  return [q.w, q.x, q.y, q.z]
+export function quatText(q: Quat, c: Convention = activeConvention()): string {
+  // In the active convention: the link and the field are written in it (see kit/convention.ts).
+  return quatToConvention(q, c)
     .map((n) => {
       const r = Math.round(n * 1e6) / 1e6;
       return Object.is(r, -0) ? "0" : String(r);
@@ -204,7 +207,7 @@ export function quatText(q: Quat): string {
 export function readQuatInput(text: string): Quat {
   let raw: Quat;
   try {
-    raw = parseQuat(text);
+    raw = parseQuatIn(text);
   } catch (e) {
     throw new Error(`Not a quaternion: ${e instanceof Error ? e.message : "give four numbers w, x, y, z"}.`, {
       cause: e,
