@@ -5,7 +5,7 @@
  * so the five snippets cannot disagree about what the rotation is.
  *
  * Each snippet says its convention in a comment, gives every rotation as the tool's
- * quaternion and again as the tool's Euler angles (R's package has no Euler order to trust:
+ * quaternion and then again as the tool's Euler angles (R's package has no Euler order to trust:
  * it gets the axis and angle its mis.axis/mis.angle print instead), and writes a slerp or a
  * product with the tool's own call, naming the rotations already written when it can.
  * tests/widgets/kit/code.test.ts runs the three.js and gl-matrix snippets against the real
@@ -70,8 +70,10 @@ interface Writer {
   readonly header: readonly string[];
   /** A rotation given by its quaternion, already in the tool's axes. */
   quat(name: string, q: Quat): string;
-  /** The lines after every rotation: the same one as Euler angles (R: its axis and angle). */
-  extra(name: string, q: Quat): readonly string[];
+  /** The line after every rotation: the same one as Euler angles (R: its axis and angle). */
+  extra(name: string, q: Quat): string;
+  /** Said once, before the Euler lines: the order and the units. */
+  readonly extraNote: string;
   slerp(name: string, from: string, to: string, t: number): string;
   product(name: string, left: string, right: string): string;
   /** An operand not written before, inline. */
@@ -86,9 +88,10 @@ const THREE: Writer = {
   axes: "course",
   header: [`// ${CODE.convention.three}`, 'import * as THREE from "three";'],
   quat: (name, q) => `const ${name} = ${THREE.literal(q)};`,
+  extraNote: `// ${CODE.eulerThree}`,
   extra: (name, q) => {
     const e = eulerOf(q, "course");
-    return [`// ${CODE.eulerThree}`, `const ${name}Euler = new THREE.Euler(${n4(e.x, e.y, e.z)}, 'YXZ');`];
+    return `const ${name}Euler = new THREE.Euler(${n4(e.x, e.y, e.z)}, 'YXZ');`;
   },
   slerp: (name, from, to, t) =>
     `const ${name} = new THREE.Quaternion().slerpQuaternions(${from}, ${to}, ${codeNumber(t)});`,
@@ -100,12 +103,10 @@ const UNITY: Writer = {
   axes: "unity",
   header: [`// ${CODE.convention.unity}`, "using UnityEngine;"],
   quat: (name, q) => `Quaternion ${name} = ${UNITY.literal(q)};`,
+  extraNote: `// ${CODE.eulerUnity}`,
   extra: (name, q) => {
     const e = eulerOf(q, "unity");
-    return [
-      `// ${CODE.eulerUnity}`,
-      `Quaternion ${name}Euler = Quaternion.Euler(${[e.x, e.y, e.z].map((a) => `${degrees(a)}f`).join(", ")});`,
-    ];
+    return `Quaternion ${name}Euler = Quaternion.Euler(${[e.x, e.y, e.z].map((a) => `${degrees(a)}f`).join(", ")});`;
   },
   slerp: (name, from, to, t) => `Quaternion ${name} = Quaternion.Slerp(${from}, ${to}, ${codeNumber(t)}f);`,
   product: (name, l, r) => `Quaternion ${name} = ${l} * ${r};`,
@@ -122,9 +123,10 @@ const R: Writer = {
   axes: "course",
   header: [`# ${CODE.convention.r}`, "library(rotations)"],
   quat: (name, q) => `${name} <- ${R.literal(q)}`,
+  extraNote: `# ${CODE.misR}`,
   extra: (name, q) => {
     const m = misOf(q);
-    return [`mis.angle(${name}); mis.axis(${name})   # ${codeNumber(m.angle)}; ${m.axis}`];
+    return `mis.angle(${name}); mis.axis(${name})   # ${codeNumber(m.angle)}; ${m.axis}`;
   },
   // The package has no slerp: the value at t is written out, computed here.
   slerp: () => "",
@@ -137,12 +139,10 @@ const GL_MATRIX: Writer = {
   axes: "course",
   header: [`// ${CODE.convention.glMatrix}`, `// ${CODE.float32}`, 'import { quat } from "gl-matrix";'],
   quat: (name, q) => `const ${name} = ${GL_MATRIX.literal(q)};`,
+  extraNote: `// ${CODE.eulerGlMatrix}`,
   extra: (name, q) => {
     const e = eulerOf(q, "course");
-    return [
-      `// ${CODE.eulerGlMatrix}`,
-      `const ${name}Euler = quat.fromEuler(quat.create(), ${[e.x, e.y, e.z].map(degrees).join(", ")}, "yxz");`,
-    ];
+    return `const ${name}Euler = quat.fromEuler(quat.create(), ${[e.x, e.y, e.z].map(degrees).join(", ")}, "yxz");`;
   },
   slerp: (name, from, to, t) =>
     `const ${name} = quat.slerp(quat.create(), ${from}, ${to}, ${codeNumber(t)});`,
@@ -154,12 +154,10 @@ const SCIPY: Writer = {
   axes: "course",
   header: [`# ${CODE.convention.scipy}`, "from scipy.spatial.transform import Rotation, Slerp"],
   quat: (name, q) => `${name} = ${SCIPY.literal(q)}`,
+  extraNote: `# ${CODE.eulerScipy}`,
   extra: (name, q) => {
     const e = eulerOf(q, "course");
-    return [
-      `# ${CODE.eulerScipy}`,
-      `${name}_euler = Rotation.from_euler('YXZ', [${[e.y, e.x, e.z].map(degrees).join(", ")}], degrees=True)`,
-    ];
+    return `${name}_euler = Rotation.from_euler('YXZ', [${[e.y, e.x, e.z].map(degrees).join(", ")}], degrees=True)`;
   },
   slerp: (name, from, to, t) =>
     `${name} = Slerp([0, 1], Rotation.concatenate([${from}, ${to}]))(${codeNumber(t)})`,
@@ -183,6 +181,8 @@ export function codeFor(target: CodeTarget, rotations: readonly CodeRotation[]):
   const written: { name: string; q: Quat }[] = [];
   const operand = (q: Quat): string => written.find((r) => sameQuat(r.q, q))?.name ?? w.literal(toAxes(q));
   const lines = [...w.header];
+  // Every rotation's Euler line comes after all the quaternions, under one note.
+  const extras: string[] = [];
   for (const r of rotations) {
     let value = r.q;
     if (r.slerp) {
@@ -196,8 +196,9 @@ export function codeFor(target: CodeTarget, rotations: readonly CodeRotation[]):
     } else {
       lines.push(w.quat(r.name, toAxes(r.q)));
     }
-    lines.push(...w.extra(r.name, value));
+    extras.push(w.extra(r.name, value));
     written.push({ name: r.name, q: value });
   }
+  if (extras.length > 0) lines.push(w.extraNote, ...extras);
   return `${lines.join("\n")}\n`;
 }
