@@ -64,6 +64,12 @@ export class HintList<S extends HintStep> {
     this.render();
   }
 
+  /** The same steps open, written again: the problem's numbers changed (a switch of convention). */
+  redraw(): void {
+    this.list.replaceChildren();
+    this.render();
+  }
+
   private render(): void {
     const all = this.o.steps();
     while (this.list.children.length > this.shown) this.list.lastElementChild?.remove();

@@ -44,6 +44,12 @@ export interface Score {
   readonly max: number;
 }
 
+/** Whether a value is a quaternion or vector with every component 0: no answer typed. */
+export function isZero(v: unknown): boolean {
+  if (typeof v !== "object" || v === null) return false;
+  return Object.values(v).every((n) => n === 0);
+}
+
 /** The base of a checked exercise: Reset rebuilds the problem, and a Check keeps the best score. */
 export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElement<N> {
   /** True during Reset: update() must rebuild even when the seed did not change, to clear the answers. */
@@ -163,10 +169,13 @@ export abstract class ExerciseElement<N extends ExerciseName> extends WidgetElem
     clearVerdict(this.partPrefix, f);
   }
 
-  /** An answer attribute's text for its field: `none` (the "nothing typed" value) is an empty field. */
+  /**
+   * An answer attribute's text for its field: `none` (the "nothing typed" value) is an empty
+   * field. So is its all-zero value written in another convention ("0,0,0,0" for "0").
+   */
   protected answerText(attr: StateName<N>, none: string): string {
     const text = this.text(attr);
-    return text === none ? "" : text;
+    return text === none || isZero(this.state[attr]) ? "" : text;
   }
 
   /** "The lesson's numbers." or "Variant 3: new numbers.": the variant line of a seeded exercise. */
