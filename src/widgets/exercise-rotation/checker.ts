@@ -3,7 +3,9 @@
  * common mistake are computed with src/math (complex.ts, quat.ts) — never re-derived here —
  * and a typed answer is matched against them. Answers are lists of components: (re, im) for
  * a complex number, (w, x, y, z) for a quaternion (w first, as on the slides), (x, y, z) for
- * a vector.
+ * a vector. A problem comes already written in the active convention's axes (problemIn); a
+ * quaternion typed in its component order is read into (w, x, y, z) (exercise-convention.ts),
+ * so only the order mistake depends on the order.
  */
 import type { Complex } from "../../math/complex";
 import { add, complex, expi, mul as cmul } from "../../math/complex";
@@ -14,13 +16,13 @@ import {
   agrees,
   compare,
   readComplex,
-  readQuat,
   readVec3,
   roundsFrom,
   trigInDegrees,
   values,
 } from "../../math/answer";
 import { errorSpan } from "../../math/parse";
+import type { ComponentOrder } from "../../math/convention";
 import type { Quat } from "../../math/quat";
 import type { CommonVerdict } from "../exercise-kit";
 import { conj, fromAxisAngle, mul, pure, quat, rotate, vectorPart } from "../../math/quat";
@@ -29,6 +31,7 @@ import { cross, length } from "../../math/vec3";
 import type { AxisAngleProblem, ComplexRotate, Compose, Cross, Problem, Turn } from "./problems";
 import { RAD_PER_DEG } from "../kit/format";
 import { AXES } from "./problems";
+import { listedIn, misordered, readQuatIn } from "../exercise-convention";
 
 /*
  * Whether a typed answer is a value is src/math/answer.ts's to say, as for every checked
@@ -135,15 +138,15 @@ function complexMistakes(p: ComplexRotate): Candidate[] {
   ];
 }
 
-function axisAngleMistakes(p: AxisAngleProblem): Candidate[] {
+function axisAngleMistakes(p: AxisAngleProblem, order: ComponentOrder): Candidate[] {
   const q = rotationOf(p);
   const r = length(p.axis);
   return [
     // fromAxisAngle halves its angle: twice θ gives (cos θ, sin θ · r̂), the full angle.
     { mistake: "full-angle", value: ofQuat(fromAxisAngle(p.axis, 2 * p.degrees * RAD_PER_DEG)) },
     { mistake: "unnormalized", value: [q.w, q.x * r, q.y * r, q.z * r] },
-    // (x, y, z, w) typed where (w, x, y, z) is read.
-    { mistake: "xyzw", value: [q.x, q.y, q.z, q.w] },
+    // The other component order typed: (x, y, z, w) where (w, x, y, z) is read, or w first where w comes last.
+    { mistake: "xyzw", value: misordered(ofQuat(q), order) },
     { mistake: "conjugate", value: ofQuat(conj(q)) },
     // cos(θ/2) and sin(θ/2) on a calculator left in radians: θ/2 degrees read as radians.
     { mistake: "wrong-unit", value: ofQuat(fromAxisAngle(p.axis, p.degrees)) },
@@ -184,14 +187,14 @@ function apart(p: Problem, a: Answer, b: Answer, by: number): boolean {
 /**
  * The mistakes that give a wrong answer for this problem: a mistake that happens to give
  * the right answer (the unnormalized axis when it has length 1, the sign of a half turn) is
- * no mistake here and has no hint.
+ * no mistake here and has no hint. `order` is the component order the answer is read in.
  */
-export function candidates(p: Problem): Candidate[] {
+export function candidates(p: Problem, order: ComponentOrder = "wxyz"): Candidate[] {
   const all =
     p.kind === "complex-rotate"
       ? complexMistakes(p)
       : p.kind === "axis-angle"
-        ? axisAngleMistakes(p)
+        ? axisAngleMistakes(p, order)
         : p.kind === "compose"
           ? composeMistakes(p)
           : crossMistakes(p);
@@ -222,11 +225,17 @@ function scaleOf(a: Answer, right: Answer): number | undefined {
  * Whether every mistake this kind recognises can be told apart in problem `p`: the right
  * answer and each mistake's answer are DISTINCT apart (the same mistake in two ways, such
  * as the sign of either angle, may coincide), none of them is a scaled right answer, and
- * only the mistakes that cannot apply (see `candidates`) are missing.
+ * only the mistakes that cannot apply (see `candidates`) are missing. The order mistake is
+ * another list in each component order: a problem is drawn distinct in both (a test sweeps
+ * the seeds and finds the same draws as with w first alone).
  */
 export function distinct(p: Problem): boolean {
+  return distinctIn(p, "wxyz") && (p.kind !== "axis-angle" || distinctIn(p, "xyzw"));
+}
+
+function distinctIn(p: Problem, order: ComponentOrder): boolean {
   const right = rightAnswer(p);
-  const list = candidates(p);
+  const list = candidates(p, order);
   const present = new Set(list.map((c) => c.mistake));
   const optional: readonly Mistake[] =
     p.kind === "axis-angle" && length(p.axis) === 1 ? ["unnormalized"] : [];
@@ -260,21 +269,24 @@ export interface Check {
   readonly value?: Answer;
 }
 
-/** The typed text as an answer of the problem's kind, with its precision; throws parse.ts's errors, with their positions. */
-export function readAnswer(p: Problem, text: string): TypedNumber[] {
-  return READERS[p.kind](text);
+/**
+ * The typed text as an answer of the problem's kind, with its precision, a quaternion as
+ * (w, x, y, z) whatever `order` it was listed in; throws parse.ts's errors, with their positions.
+ */
+export function readAnswer(p: Problem, text: string, order: ComponentOrder = "wxyz"): TypedNumber[] {
+  return READERS[p.kind](text, order);
 }
 
-const READERS: Readonly<Record<Problem["kind"], (text: string) => TypedNumber[]>> = {
+const READERS: Readonly<Record<Problem["kind"], (text: string, order: ComponentOrder) => TypedNumber[]>> = {
   "complex-rotate": readComplex,
-  "axis-angle": readQuat,
+  "axis-angle": readQuatIn,
   compose: readVec3,
   cross: readVec3,
 };
 
 /** The typed text as an answer of the problem's kind; throws parse.ts's errors, with their positions. */
-export function parseAnswer(p: Problem, text: string): Answer {
-  return values(readAnswer(p, text));
+export function parseAnswer(p: Problem, text: string, order: ComponentOrder = "wxyz"): Answer {
+  return values(readAnswer(p, text, order));
 }
 
 /** Whether the typed answer is `a` (or, for a quaternion, −a), to the precision typed. */
@@ -308,11 +320,12 @@ function roundingOfLength(typed: readonly TypedNumber[]): number {
   return Math.sqrt(typed.length) * 0.5 * 10 ** -Math.min(...decimals);
 }
 
-export function check(p: Problem, text: string): Check {
+/** Judges `text` as the answer to `p` (in the convention's axes), a quaternion read in `order`. */
+export function check(p: Problem, text: string, order: ComponentOrder = "wxyz"): Check {
   if (text.trim() === "") return { verdict: { kind: "empty" }, score: 0 };
   let typed: TypedNumber[];
   try {
-    typed = readAnswer(p, text);
+    typed = readAnswer(p, text, order);
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     const message = e instanceof Error ? e.message : "this is not a number I can read";
@@ -332,7 +345,8 @@ export function check(p: Problem, text: string): Check {
   // cos(45) for cos(45°), read off what was typed: the most telling hint, so it comes before
   // the mistakes' values (the calculator's radians typed as numbers gives the same ones).
   if (p.kind === "axis-angle" || p.kind === "complex-rotate") {
-    const inDegrees = trigInDegrees(text, p.kind === "axis-angle" ? "quaternion" : "complex");
+    const found = trigInDegrees(text, p.kind === "axis-angle" ? "quaternion" : "complex");
+    const inDegrees = found && (p.kind === "axis-angle" ? listedIn(found, text, order) : found);
     if (
       inDegrees &&
       matches(
@@ -346,7 +360,7 @@ export function check(p: Problem, text: string): Check {
   }
   // The right answer rounded to the decimals typed is no mistake, whatever else it rounds to.
   const rounding = roundsFrom(typed, right) || (upToSign(p) && roundsFrom(typed, negated(right)));
-  for (const c of rounding ? [] : candidates(p)) {
+  for (const c of rounding ? [] : candidates(p, order)) {
     if (matches(p, typed, c.value)) return result({ kind: "mistake", mistake: c.mistake });
   }
   // Before any judgement of the length or a component: a right answer typed too roughly is

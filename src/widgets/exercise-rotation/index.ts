@@ -8,22 +8,33 @@
  * and a link with an answer is checked again on load. Each Check is recorded in the progress
  * store, keeping the best score. Messages are plain text; the hints are typeset with
  * KaTeX, loaded when the first hint is shown.
+ *
+ * The problem follows the toolbar's convention (problems.ts, problemIn): its axes, points and
+ * quaternions are written in the convention's axes, a quaternion is typed and shown in its
+ * component order, and the answer is kept in the course's (the URL's `answer` and `vector`
+ * are written in the convention, as every widget's). The complex plane and the cross product
+ * follow none (see problemIn).
  */
 import "../exercise.css";
 import "./exercise-rotation.css";
 import { defineWidget } from "../base";
 import type { AnswerField } from "../exercise-kit";
 import { texStep } from "../exercise-hints";
-import { ExerciseElement } from "../exercise-kit";
+import { ExerciseElement, isZero } from "../exercise-kit";
+import type { Convention } from "../../math/convention";
+import { quatFromAxes, sameConvention, vecFromAxes } from "../../math/convention";
+import type { Space } from "../kit/convention";
+import { activeConvention, attrTextIn } from "../kit/convention";
+import { vec3 } from "../../math/vec3";
 import { exerciseRotationPurpose, summarizeExerciseRotation } from "../kit/summaries/exercise-rotation";
-import type { AttrValue } from "../../core/schema";
+import type { AttrSpec, AttrValue } from "../../core/schema";
 import { WIDGETS } from "../../core/schema";
 import type { Verdict } from "./checker";
 import { MAX_SCORE, asQuat, check, distinct, parseAnswer, turnQuat } from "./checker";
 import type { CodeRotation } from "../kit/code";
 import { fromAxisAngle } from "../../math/quat";
 import type { Kind, Problem } from "./problems";
-import { KINDS, LESSON_PROBLEMS, MAX_VARIANT, nextSeed, variant } from "./problems";
+import { KINDS, LESSON_PROBLEMS, MAX_VARIANT, nextSeed, problemIn, variant } from "./problems";
 import { answerLabel, feedback, placeholder, question, steps } from "./solution";
 
 const SPEC = WIDGETS["exercise-rotation"].attributes;
@@ -39,8 +50,11 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
     steps: () => steps(this.problem),
     item: texStep,
   });
-  private shown: { kind: Kind; seed: number } | undefined;
+  private shown: { kind: Kind; seed: number; convention: Convention } | undefined;
+  /** The problem in the course's convention, as drawn. */
   private problem: Problem = LESSON_PROBLEMS["complex-rotate"];
+  /** The problem as the convention shown poses it: what the question, the checker and the hints use. */
+  private posed: Problem = this.problem;
 
   constructor() {
     super("exercise-rotation", "er");
@@ -58,6 +72,50 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   /** The attribute this kind's answer is kept in. */
   private get answerAttr(): "answer" | "vector" {
     return this.kind === "compose" || this.kind === "cross" ? "vector" : "answer";
+  }
+
+  /**
+   * `answer` is a complex number for complex-rotate (the plane: no convention) and a rotation
+   * for axis-angle; `vector` a point for compose, and the cross product's numbers for cross.
+   */
+  protected override attrSpace(
+    values: Readonly<Record<string, AttrValue>>,
+    name: string,
+    spec: AttrSpec,
+  ): Space {
+    const kind = values.kind;
+    if (name === "answer") return kind === "axis-angle" ? "full" : "none";
+    if (name === "vector") return kind === "compose" ? "full" : "none";
+    return super.attrSpace(values, name, spec);
+  }
+
+  /**
+   * A switch of convention with an answer typed: the field keeps the same rotation or point,
+   * written in the new convention, even when it was not yet stored; a text that does not
+   * parse stays as it is, to be told so on Check.
+   */
+  protected override conventionChanged(): void {
+    const before = this.shown?.convention;
+    const text = this.answer.input.value.trim();
+    if (!before || text === "") return;
+    const attr = this.answerAttr;
+    try {
+      const value = this.courseValue(parseAnswer(this.posed, text, before.order), before);
+      const space = this.attrSpace({ kind: this.kind }, attr, SPEC[attr]);
+      const again = attrTextIn(value, space, activeConvention());
+      if (again !== undefined) this.answer.input.value = again;
+    } catch {
+      // Unreadable in either convention: left for Check to say so.
+    }
+  }
+
+  /** A parsed answer (in convention `c`) as the course value its attribute keeps. */
+  private courseValue(a: readonly number[], c: Convention): AttrValue {
+    const p = this.problem;
+    if (p.kind === "axis-angle") return quatFromAxes(asQuat(a), c.axes);
+    const v = vec3(a[0] ?? 0, a[1] ?? 0, a[2] ?? 0);
+    if (p.kind === "compose") return vecFromAxes(v, c.axes);
+    return p.kind === "cross" ? v : complexAsQuat(p, a);
   }
 
   protected setup(): void {
@@ -87,10 +145,9 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
       return;
     }
     let value: AttrValue;
+    const c = this.shown?.convention ?? activeConvention();
     try {
-      const a = parseAnswer(this.problem, text);
-      value =
-        attr === "vector" ? { x: a[0] ?? 0, y: a[1] ?? 0, z: a[2] ?? 0 } : complexAsQuat(this.problem, a);
+      value = this.courseValue(parseAnswer(this.posed, text, c.order), c);
     } catch {
       // Said under the field when it is checked; the URL keeps the last answer that parsed.
       return;
@@ -104,7 +161,8 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
 
   /** Checks the answer; `record` (a press of Check) stores the score, a restore from a link does not. */
   protected check(record: boolean): void {
-    const result = check(this.problem, this.answer.input.value);
+    const order = (this.shown?.convention ?? activeConvention()).order;
+    const result = check(this.posed, this.answer.input.value, order);
     this.showVerdict(result.verdict);
     const readable = result.value !== undefined;
     this.noteProgress(
@@ -126,7 +184,7 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   }
 
   private showVerdict(v: Verdict): void {
-    this.verdict(this.answer, feedback(this.problem, v), v.kind === "correct" || v.kind === "negated", v);
+    this.verdict(this.answer, feedback(this.posed, v), v.kind === "correct" || v.kind === "negated", v);
   }
 
   private newNumbers(): void {
@@ -141,20 +199,32 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   protected update(): void {
     const kind = this.kind;
     const seed = this.seed;
-    if (this.shown && this.shown.kind === kind && this.shown.seed === seed && !this.resetting) return;
-    const fresh = this.shown !== undefined;
-    this.shown = { kind, seed };
+    const convention = activeConvention();
+    const before = this.shown;
+    const same = before !== undefined && before.kind === kind && before.seed === seed;
+    if (same && sameConvention(before.convention, convention) && !this.resetting) return;
+    // Only the convention changed: the same problem in new numbers, the typed answer kept
+    // (conventionChanged wrote it anew) and judged again if it had been.
+    const switched = same && !this.resetting;
+    const wasJudged = switched && this.answer.message.textContent !== "";
+    const fresh = before !== undefined;
+    this.shown = { kind, seed, convention };
     this.problem = seed === 0 ? LESSON_PROBLEMS[kind] : variant(kind, seed, distinct);
-    this.newProblem(exerciseRotationPurpose(kind));
+    this.posed = problemIn(this.problem, convention.axes);
+    if (!switched) this.newProblem(exerciseRotationPurpose(kind));
     this.dataset.kind = kind;
-    this.given.textContent = question(this.problem);
+    this.given.textContent = question(this.posed);
     this.variantLabel.textContent = this.variantWords(seed);
-    this.answer.label.textContent = answerLabel(this.problem);
-    this.answer.input.placeholder = placeholder(this.problem);
-    this.hintList.clear();
+    this.answer.label.textContent = answerLabel(this.posed);
+    this.answer.input.placeholder = placeholder(this.posed);
+    if (switched) this.hintList.redraw();
+    else this.hintList.clear();
     this.clearVerdict(this.answer);
-    const text = this.text(this.answerAttr);
-    this.answer.input.value = text === NO_ANSWER || text === NO_VECTOR ? "" : text;
+    if (switched) {
+      if (wasJudged) this.check(false);
+      return;
+    }
+    this.answer.input.value = isZero(this.state[this.answerAttr]) ? "" : this.text(this.answerAttr);
     // An answer restored from a link is checked again, so the page shows what its sender saw.
     if (!fresh && this.answer.input.value !== "") this.check(false);
   }

@@ -8,6 +8,8 @@
  * integer axes and points), so that the answer has an exact form the student can type with
  * √, and every common mistake gives an answer of its own (see candidates.ts).
  */
+import type { Axes } from "../../math/convention";
+import { axisToAxes, vecToAxes } from "../../math/convention";
 import { mulberry32 as random } from "../../math/random";
 import type { Vec3 } from "../../math/vec3";
 import { vec3 } from "../../math/vec3";
@@ -175,4 +177,43 @@ export function nextSeed(current: number, next: () => number = Math.random): num
   let seed = current;
   while (seed === current) seed = 1 + Math.floor(next() * MAX_VARIANT);
   return seed;
+}
+
+/**
+ * The problem as a tool with other axes poses it: the same rotations and points, written in
+ * `axes`, so that every number of the question, the answer and the worked solution is what a
+ * student of that tool computes with the same formulas. An axis is axial (axisToAxes: Unity's
+ * mirror flips it too), a point is a point; a turn about the course's x axis is a turn about
+ * ±one of the tool's axes, and "−90° about x" is kept rather than "90° about −x".
+ *
+ * The complex plane is no 3D frame, and the cross product stays the numbers given: it is
+ * lesson 2's algebra of number triples, the same formula in every frame; written in Unity's
+ * mirrored axes a × b would be flipped (an axial vector), and its hints' right hand a left.
+ * The conversions are signed permutations, so every mistake stays as far from the right
+ * answer as in the course (`distinct` holds in every convention).
+ */
+export function problemIn(p: Problem, axes: Axes): Problem {
+  if (axes === "course") return p;
+  switch (p.kind) {
+    case "complex-rotate":
+    case "cross":
+      return p;
+    case "axis-angle":
+      return { ...p, axis: clean(axisToAxes(p.axis, axes)) };
+    case "compose":
+      return { ...p, q1: turnIn(p.q1, axes), q2: turnIn(p.q2, axes), p: clean(vecToAxes(p.p, axes)) };
+  }
+}
+
+function turnIn(t: Turn, axes: Axes): Turn {
+  const v = axisToAxes(AXES[t.axis], axes);
+  const [axis, sign]: [AxisName, number] = v.x !== 0 ? ["x", v.x] : v.y !== 0 ? ["y", v.y] : ["z", v.z];
+  // 180° and −180° are one turn: the lesson's 180 stays 180.
+  const degrees = sign < 0 && Math.abs(t.degrees) !== 180 ? -t.degrees : t.degrees;
+  return { axis, degrees };
+}
+
+/** −0 would show as "−0". */
+function clean(v: Vec3): Vec3 {
+  return vec3(v.x + 0, v.y + 0, v.z + 0);
 }

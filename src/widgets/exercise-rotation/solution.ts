@@ -7,7 +7,7 @@
 import type { Exact, ExactQuat } from "../../math/exact";
 import { E0, eNeg, eQuat, eToTex, eToText, eqToTex, eqToText, rational } from "../../math/exact";
 import { coarseText } from "../../math/answer";
-import { inOrder, showAngle, showSurd } from "../kit/format";
+import { inOrder, orderWords, showAngle, showSurd } from "../kit/format";
 import {
   cosOf,
   exactAxisAngle,
@@ -22,6 +22,29 @@ import { rightAnswer, rotationOf, turnQuat } from "./checker";
 import type { AxisAngleProblem, ComplexRotate, Compose, Cross, Problem, Turn } from "./problems";
 import { rotate } from "../../math/quat";
 import { cross, dot } from "../../math/vec3";
+
+/**
+ * Whether the active component order writes w last (three.js, Unity, ROS): then a quaternion is
+ * typed and shown (x, y, z, w), and its formula (sin(θ/2) · r̂, cos(θ/2)). The problem itself
+ * comes already in the convention's axes (problems.ts, problemIn).
+ */
+function wLast(): boolean {
+  return inOrder({ w: 0, x: 1, y: 1, z: 1 })[0] !== 0;
+}
+
+/** "w first" or "w last": where the order puts the real part. */
+function wPlace(): string {
+  return wLast() ? "w last" : "w first";
+}
+
+/** The formula (cos(θ/2), sin(θ/2) · r̂) in the component order: `scalar` and `vector` as written. */
+function pair(scalar: string, vector: string): string {
+  return wLast() ? `(${vector}, ${scalar})` : `(${scalar}, ${vector})`;
+}
+
+function pairTex(scalar: string, vector: string): string {
+  return wLast() ? `\\left(${vector},\\ ${scalar}\\right)` : `\\left(${scalar},\\ ${vector}\\right)`;
+}
 
 function complexText(re: Exact, im: Exact): string {
   return eqToText(eQuat(re, im, E0, E0));
@@ -85,7 +108,7 @@ function questionText(p: Problem): string {
     case "complex-rotate":
       return `Rotate the point z = ${givenComplex(p)} by θ = ${showAngle(p.degrees)} about 0. Type the result as a complex number a + bi.`;
     case "axis-angle":
-      return `Build the unit quaternion q for a rotation by θ = ${showAngle(p.degrees)} about the axis r = ${axisText(p.axis)}. Type q = (w, x, y, z), w first, or w + xi + yj + zk.`;
+      return `Build the unit quaternion q for a rotation by θ = ${showAngle(p.degrees)} about the axis r = ${axisText(p.axis)}. Type q = ${orderWords()}, ${wPlace()}, or w + xi + yj + zk.`;
     case "compose":
       return `q1 is the rotation by ${turnText(p.q1)}, q2 the rotation by ${turnText(p.q2)}. Where does the composite q2q1 send p = ${showVec(p.p)}? Type the vector (x, y, z).`;
     case "cross":
@@ -93,7 +116,7 @@ function questionText(p: Problem): string {
   }
 }
 
-/** The placeholder of the answer field: the form, never a value. */
+/** The placeholder of the answer field: the form, never a value; a quaternion's in the active order. */
 const PLACEHOLDERS: Readonly<Record<Problem["kind"], string>> = {
   "complex-rotate": "a + bi, e.g. √3/2 + 1/2 i",
   "axis-angle": "(w, x, y, z) or w + xi + yj + zk",
@@ -102,7 +125,7 @@ const PLACEHOLDERS: Readonly<Record<Problem["kind"], string>> = {
 };
 
 export function placeholder(p: Problem): string {
-  return PLACEHOLDERS[p.kind];
+  return PLACEHOLDERS[p.kind].replace("(w, x, y, z)", orderWords());
 }
 
 const ANSWER_LABELS: Readonly<Record<Problem["kind"], string>> = {
@@ -145,7 +168,7 @@ export function feedback(p: Problem, v: Verdict): string {
     case "negated":
       return `Right, with a note: this is −q, and −q is the same rotation as q = ${answerText(p)} (lesson 3, "q and −q"): both count.`;
     case "scaled":
-      return `The direction is right but the length is not: your vector is ${fixed(v.factor)} times as long as the answer. A rotation keeps lengths; q p q* with a non-unit q scales by |q|². Build each q as (cos(θ/2), sin(θ/2) · axis), which has length 1.`;
+      return `The direction is right but the length is not: your vector is ${fixed(v.factor)} times as long as the answer. A rotation keeps lengths; q p q* with a non-unit q scales by |q|². Build each q as ${pair("cos(θ/2)", "sin(θ/2) · axis")}, which has length 1.`;
     case "length":
       return lengthFeedback(p, v.length, v.expected);
     case "wrong":
@@ -181,13 +204,16 @@ function mistakeFeedback(p: Problem, m: Mistake): string {
     case "swapped-parts":
       return "The real and imaginary parts are swapped: the real part of (a + bi)(c + di) is ac − bd, the imaginary part ad + bc.";
     case "full-angle":
-      return "This uses the full angle θ: (cos θ, sin θ · r̂). A rotation quaternion uses half the angle, (cos(θ/2), sin(θ/2) · r̂) — lesson 4 shows why.";
+      return `This uses the full angle θ: ${pair("cos θ", "sin θ · r̂")}. A rotation quaternion uses half the angle, ${pair("cos(θ/2)", "sin(θ/2) · r̂")} — lesson 4 shows why.`;
     case "unnormalized":
       return p.kind === "axis-angle"
         ? `The axis was not normalized: r = ${axisText(p.axis)} has length ${eToText(unitAxis(p).length)}. Divide it by its length first, so that q has length 1.`
         : "The axis was not normalized.";
     case "xyzw":
-      return "The components are in the order (x, y, z, w): here w comes first, as on the slides, (w, x, y, z) = (cos(θ/2), sin(θ/2) · r̂).";
+      // The order mistake is the other order: w last typed where w comes first, or w first where it comes last.
+      return wLast()
+        ? "The components are in the order (w, x, y, z): in this convention w comes last, (x, y, z, w) = (sin(θ/2) · r̂, cos(θ/2)). Write w first only as a sum, w + xi + yj + zk."
+        : "The components are in the order (x, y, z, w): here w comes first, as on the slides, (w, x, y, z) = (cos(θ/2), sin(θ/2) · r̂).";
     case "conjugate":
       return "This is the conjugate q*: the rotation by −θ, the opposite way. The vector part is +sin(θ/2) · r̂ for a rotation by +θ (right hand: thumb along r, fingers curl the positive way).";
     case "order":
@@ -312,13 +338,13 @@ function axisAngleSteps(p: AxisAngleProblem): Step[] {
     { title: "The unit axis", text: normalize, tex: normalizeTex },
     {
       title: "Half the angle",
-      text: `q = (cos(θ/2), sin(θ/2) · r̂) with θ/2 = ${h}: cos ${h} = ${eToText(cosOf(half))}, sin ${h} = ${eToText(sinOf(half))}.`,
-      tex: `$q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat r\\right)$ with $\\tfrac{\\theta}{2} = ${ht}$: $\\cos ${ht} = ${eToTex(cosOf(half))}$, $\\sin ${ht} = ${eToTex(sinOf(half))}$.`,
+      text: `q = ${pair("cos(θ/2)", "sin(θ/2) · r̂")} with θ/2 = ${h}: cos ${h} = ${eToText(cosOf(half))}, sin ${h} = ${eToText(sinOf(half))}.`,
+      tex: `$q = ${pairTex("\\cos\\tfrac{\\theta}{2}", "\\sin\\tfrac{\\theta}{2}\\,\\hat r")}$ with $\\tfrac{\\theta}{2} = ${ht}$: $\\cos ${ht} = ${eToTex(cosOf(half))}$, $\\sin ${ht} = ${eToTex(sinOf(half))}$.`,
     },
     {
       title: "Worked solution",
-      text: `q = ${qTuple(q)}, w first. −q = ${qTuple(minus)} is the same rotation and counts too.`,
-      tex: `$q = ${qTupleTex(q)}$, $w$ first. $-q = ${qTupleTex(minus)}$ is the same rotation and counts too.`,
+      text: `q = ${qTuple(q)}, ${wPlace()}. −q = ${qTuple(minus)} is the same rotation and counts too.`,
+      tex: `$q = ${qTupleTex(q)}$, $w$ ${wLast() ? "last" : "first"}. $-q = ${qTupleTex(minus)}$ is the same rotation and counts too.`,
     },
   ];
 }
@@ -331,8 +357,8 @@ function composeSteps(p: Compose): Step[] {
   return [
     {
       title: "The two quaternions",
-      text: `q = (cos(θ/2), sin(θ/2) · axis): q1 = ${qTuple(q1)} (${turnText(p.q1)}), q2 = ${qTuple(q2)} (${turnText(p.q2)}).`,
-      tex: `$q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\cdot\\text{axis}\\right)$: $q_1 = ${qTupleTex(q1)}$ (${turnTex(p.q1)}), $q_2 = ${qTupleTex(q2)}$ (${turnTex(p.q2)}).`,
+      text: `q = ${pair("cos(θ/2)", "sin(θ/2) · axis")}: q1 = ${qTuple(q1)} (${turnText(p.q1)}), q2 = ${qTuple(q2)} (${turnText(p.q2)}).`,
+      tex: `$q = ${pairTex("\\cos\\tfrac{\\theta}{2}", "\\sin\\tfrac{\\theta}{2}\\cdot\\text{axis}")}$: $q_1 = ${qTupleTex(q1)}$ (${turnTex(p.q1)}), $q_2 = ${qTupleTex(q2)}$ (${turnTex(p.q2)}).`,
     },
     {
       title: "Right to left",
