@@ -1,10 +1,27 @@
 /**
  * What <gimbal-lock> computes and says, without the DOM or three.js: the turn of each of
  * the three nested rings, when the gimbal counts as locked, what is still determined there,
- * and the readout in words. The convention is src/math/euler.ts's (intrinsic yaw about Y,
- * then pitch about the turned X, then roll about the new Z: q = qY(ψ) qX(ϑ) qZ(φ)); angles
- * are degrees here, at the edge the student sees, and radians inside src/math.
+ * and the readout in words. The course's convention is src/math/euler.ts's (intrinsic yaw
+ * about Y, then pitch about the turned X, then roll about the new Z: q = qY(ψ) qX(ϑ) qZ(φ));
+ * angles are degrees here, at the edge the student sees, and radians inside src/math.
+ *
+ * In another convention (src/math/convention.ts) the three angles are that convention's, in
+ * its Euler order and its axes: `yaw`, `pitch` and `roll` then name the outer, middle and
+ * inner ring (the first, middle and last angle of the order), and every function that takes
+ * a Convention reads them so. Without one it is the course's, as before.
  */
+import type { AxisIndex, Convention } from "../../math/convention";
+import {
+  AXIS_LETTERS,
+  COURSE,
+  componentNames,
+  eulerFromConvention,
+  eulerToConvention,
+  intrinsicAxes,
+  quatFromAxes,
+  quatToConvention,
+  vecFromAxes,
+} from "../../math/convention";
 import type { Euler } from "../../math/euler";
 import { fromEuler, toEuler } from "../../math/euler";
 import type { Quat } from "../../math/quat";
@@ -13,8 +30,10 @@ import type { Vec3 } from "../../math/vec3";
 import { X_AXIS, Y_AXIS, Z_AXIS } from "../../math/vec3";
 import { parseAttr, WIDGETS } from "../../core/schema";
 import type { StepPosition } from "../base";
-import { DIGITS, MINUS, RAD_PER_DEG, showDegrees, showQuat } from "../kit/format";
+import { DIGITS, MINUS, RAD_PER_DEG, showDegrees, showNumber, showQuat } from "../kit/format";
 import { positionAmong, stopFrom } from "../kit/steps";
+import type { GimbalWords } from "../kit/summaries/gimbal-lock";
+import { gimbalWords } from "../kit/summaries/gimbal-lock";
 
 /** Four decimals, as every readout of the course: enough to see 89.9999° is not 90°. */
 const SCALE = 10 ** DIGITS;
@@ -47,9 +66,61 @@ export function toRadians(a: Angles): Euler {
   return { yaw: a.yaw * RAD_PER_DEG, pitch: a.pitch * RAD_PER_DEG, roll: a.roll * RAD_PER_DEG };
 }
 
-/** The orientation the three angles build: src/math's fromEuler. */
-export function orientation(a: Angles): Quat {
-  return fromEuler(toRadians(a));
+/* ------------------------------------------------------------------ the convention's order */
+
+/**
+ * Whether a convention's angles are the course's own: its order YXZ in its axes. Then
+ * src/math/euler.ts builds and reads them, to the last bit as before the conventions.
+ */
+export function isCourseGimbal(c: Convention): boolean {
+  return c.euler === COURSE.euler && c.axes === COURSE.axes;
+}
+
+/** Two conventions whose angles are the same numbers for every rotation (the component order names no angle). */
+export function sameGimbal(a: Convention, b: Convention): boolean {
+  return a.euler === b.euler && a.axes === b.axes;
+}
+
+/** The convention's axis each ring turns about: outer (yaw), middle (pitch), inner (roll). */
+export function ringAxisIndex(c: Convention): Readonly<Record<AngleName, AxisIndex>> {
+  const [i, j, k] = intrinsicAxes(c.euler);
+  return { yaw: i, pitch: j, roll: k };
+}
+
+function unit(i: AxisIndex): Vec3 {
+  return { x: i === 0 ? 1 : 0, y: i === 1 ? 1 : 0, z: i === 2 ? 1 : 0 };
+}
+
+/**
+ * Each ring's axis in its own frame, in the picture (the course's axes): the convention's
+ * axis mapped into the scene. In Unity's axes the z ring's axis is the scene's −z.
+ */
+export function ringLocalAxes(c: Convention = COURSE): Readonly<Record<AngleName, Vec3>> {
+  const at = ringAxisIndex(c);
+  return {
+    yaw: vecFromAxes(unit(at.yaw), c.axes),
+    pitch: vecFromAxes(unit(at.pitch), c.axes),
+    roll: vecFromAxes(unit(at.roll), c.axes),
+  };
+}
+
+/** The angles by the axis each turns about, in radians, as src/math/convention.ts takes them. */
+function byAxis(a: Angles, c: Convention): { x: number; y: number; z: number } {
+  const at = ringAxisIndex(c);
+  const out = [0, 0, 0];
+  for (const name of ANGLE_NAMES) out[at[name]] = a[name] * RAD_PER_DEG;
+  return { x: out[0] ?? 0, y: out[1] ?? 0, z: out[2] ?? 0 };
+}
+
+/** The orientation the three angles build: src/math's fromEuler, or the convention's order. */
+export function orientation(a: Angles, c: Convention = COURSE): Quat {
+  if (isCourseGimbal(c)) return fromEuler(toRadians(a));
+  return eulerFromConvention(byAxis(a, c), c);
+}
+
+/** The words of the convention's gimbal (kit/summaries/gimbal-lock.ts). */
+export function wordsOf(c: Convention = COURSE): GimbalWords {
+  return gimbalWords(c);
 }
 
 /** Rounds to the readout's four decimals (and turns −0 into 0). */
@@ -58,7 +129,13 @@ export function round4(n: number): number {
 }
 
 /** The Euler reading of q in degrees, rounded as the readout shows it, and whether toEuler split it at the lock. */
-export function anglesOf(q: Quat): Angles & { readonly split: boolean } {
+export function anglesOf(q: Quat, c: Convention = COURSE): Angles & { readonly split: boolean } {
+  if (!isCourseGimbal(c)) {
+    const r = eulerToConvention(q, c);
+    const at = ringAxisIndex(c);
+    const deg = (name: AngleName): number => round4(r.angles[AXIS_LETTERS[at[name]]] / RAD_PER_DEG);
+    return { yaw: deg("yaw"), pitch: deg("pitch"), roll: deg("roll"), split: r.locked };
+  }
   const e = toEuler(q);
   return {
     yaw: round4(e.yaw / RAD_PER_DEG),
@@ -82,7 +159,15 @@ export interface RingTurns {
   readonly roll: Quat;
 }
 
-export function ringTurns(a: Angles): RingTurns {
+export function ringTurns(a: Angles, c: Convention = COURSE): RingTurns {
+  if (!isCourseGimbal(c)) {
+    // Each turn about the convention's axis, taken into the scene's axes: the product of the
+    // three is then eulerFromConvention, since a change of axes keeps products.
+    const at = ringAxisIndex(c);
+    const turn = (name: AngleName): Quat =>
+      quatFromAxes(fromAxisAngle(unit(at[name]), a[name] * RAD_PER_DEG), c.axes);
+    return { yaw: turn("yaw"), pitch: turn("pitch"), roll: turn("roll") };
+  }
   return {
     yaw: fromAxisAngle(Y_AXIS, a.yaw * RAD_PER_DEG),
     pitch: fromAxisAngle(X_AXIS, a.pitch * RAD_PER_DEG),
@@ -91,16 +176,17 @@ export function ringTurns(a: Angles): RingTurns {
 }
 
 /** The orientation of each ring in the world: qY, qY qX and qY qX qZ. */
-export function ringFrames(a: Angles): RingTurns {
-  const t = ringTurns(a);
+export function ringFrames(a: Angles, c: Convention = COURSE): RingTurns {
+  const t = ringTurns(a, c);
   const pitch = mul(t.yaw, t.pitch);
   return { yaw: t.yaw, pitch, roll: mul(pitch, t.roll) };
 }
 
-/** The axis each ring turns about, in world coordinates: Y, the yawed X, the nose. */
-export function ringAxes(a: Angles): Readonly<Record<AngleName, Vec3>> {
-  const f = ringFrames(a);
-  return { yaw: Y_AXIS, pitch: rotate(f.yaw, X_AXIS), roll: rotate(f.pitch, Z_AXIS) };
+/** The axis each ring turns about, in world coordinates: Y, the yawed X, the nose (in the course). */
+export function ringAxes(a: Angles, c: Convention = COURSE): Readonly<Record<AngleName, Vec3>> {
+  const f = ringFrames(a, c);
+  const local = ringLocalAxes(c);
+  return { yaw: local.yaw, pitch: rotate(f.yaw, local.pitch), roll: rotate(f.pitch, local.roll) };
 }
 
 /**
@@ -153,9 +239,9 @@ export function wrap180(deg: number): number {
 }
 
 export interface LockReading {
-  /** +1 at pitch +90° (ψ − φ matters), −1 at −90° (ψ + φ matters). */
+  /** +1 at pitch +90° (ψ − φ matters in the course), −1 at −90° (ψ + φ matters). */
   readonly sign: 1 | -1;
-  /** The combination in the lesson's letters: "ψ − φ" or "ψ + φ". */
+  /** The combination in the lesson's letters: "ψ − φ" or "ψ + φ"; "x + z" in three.js's XYZ. */
   readonly combination: string;
   /** Its value in degrees, in (−180°, 180°]. */
   readonly value: number;
@@ -163,13 +249,18 @@ export interface LockReading {
 
 /**
  * What is left at the lock: R_Y(ψ) R_X(90°) R_Z(φ) = R_Y(ψ − φ) R_X(90°), and at −90° the
- * sum ψ + φ (lesson 6). Undefined away from the lock.
+ * sum ψ + φ (lesson 6). In an order whose axes run cyclically (XYZ) it is the other way
+ * round: R_X(a) R_Y(90°) R_Z(c) = R_X(a + c) R_Y(90°). Undefined away from the lock.
  */
-export function lockReading(a: Angles): LockReading | undefined {
+export function lockReading(a: Angles, c: Convention = COURSE): LockReading | undefined {
   if (!isLocked(a.pitch)) return undefined;
-  return a.pitch > 0
-    ? { sign: 1, combination: `ψ ${MINUS} φ`, value: wrap180(round4(a.yaw - a.roll)) }
-    : { sign: -1, combination: "ψ + φ", value: wrap180(round4(a.yaw + a.roll)) };
+  const w = gimbalWords(c);
+  const sign = a.pitch > 0 ? 1 : -1;
+  // +1: first + last matters; −1: first − last.
+  const sum = sign * w.sign > 0;
+  const combination = `${w.symbol.yaw} ${sum ? "+" : MINUS} ${w.symbol.roll}`;
+  const value = wrap180(round4(sum ? a.yaw + a.roll : a.yaw - a.roll));
+  return { sign, combination, value };
 }
 
 /**
@@ -177,10 +268,10 @@ export function lockReading(a: Angles): LockReading | undefined {
  * and pitch in [−90°, 90°]. An attribute or a link may say yaw="270" or pitch="100"
  * (the schema allows ±360°); that is read as the orientation it builds.
  */
-export function canonical(a: Angles): Angles {
+export function canonical(a: Angles, c: Convention = COURSE): Angles {
   const inRange = (n: AngleName): boolean => a[n] >= RANGE[n].min && a[n] <= RANGE[n].max;
   if (inRange("yaw") && inRange("pitch") && inRange("roll")) return a;
-  const { yaw, pitch, roll } = anglesOf(orientation(a));
+  const { yaw, pitch, roll } = anglesOf(orientation(a, c), c);
   return { yaw, pitch, roll };
 }
 
@@ -190,9 +281,9 @@ export function canonical(a: Angles): Angles {
  * A typed angle, in degrees. Throws an Error whose message says what is wrong in words: not
  * a number, radians (π) where degrees are meant, or outside the slider's range.
  */
-export function parseTypedAngle(name: AngleName, text: string): number {
+export function parseTypedAngle(name: AngleName, text: string, w: GimbalWords = gimbalWords()): number {
   const trimmed = text.trim();
-  const label = capital(name);
+  const label = w.course ? capital(name) : w.label[name];
   if (trimmed === "") throw new SyntaxError(`type a number of degrees, such as 30`);
   // parseNumber reads "π/2" as a number, 1.5708, which would be taken as degrees here.
   if (/π|pi/iu.test(trimmed)) throw new SyntaxError(`type degrees (such as 90), not radians with π`);
@@ -208,9 +299,11 @@ export function parseTypedAngle(name: AngleName, text: string): number {
   const { min, max } = RANGE[name];
   if (!(n >= min && n <= max)) {
     const why =
-      name === "pitch"
-        ? "; past ±90° the same orientation is pitch 180° − ϑ with yaw and roll turned by 180°"
-        : "; that is once round";
+      name !== "pitch"
+        ? "; that is once round"
+        : w.course
+          ? "; past ±90° the same orientation is pitch 180° − ϑ with yaw and roll turned by 180°"
+          : `; past ±90° the same orientation is ${w.name.pitch} 180° ${MINUS} ${w.name.pitch} with ${w.pair} turned by 180°`;
     throw new RangeError(`${label} goes from ${exactDegrees(min)} to ${exactDegrees(max)}${why}`);
   }
   return n + 0;
@@ -244,14 +337,22 @@ export function fieldText(deg: number): string {
 export type Mode = "euler" | "quaternion";
 
 export interface GimbalState {
+  /** In the convention's order: yaw the outer ring's angle, pitch the middle's, roll the inner's. */
   readonly angles: Angles;
   /** The orientation shown: fromEuler of the angles, or the dragged quaternion in quaternion mode. */
   readonly q: Quat;
   readonly mode: Mode;
+  /** The convention the angles (and q's readout) are written in; the course's when absent. */
+  readonly convention: Convention;
 }
 
-export function stateOf(angles: Angles, mode: Mode = "euler", q: Quat = orientation(angles)): GimbalState {
-  return { angles, q, mode };
+export function stateOf(
+  angles: Angles,
+  mode: Mode = "euler",
+  q?: Quat,
+  convention: Convention = COURSE,
+): GimbalState {
+  return { angles, q: q ?? orientation(angles, convention), mode, convention };
 }
 
 export type LineName = AngleName | "q" | "locked";
@@ -266,38 +367,51 @@ export interface ReadoutLine {
 /** The sentence of the lock line, without the "locked:" prefix. */
 export function lockSentence(s: GimbalState): string {
   const { angles, mode } = s;
-  const lock = lockReading(angles);
+  const w = gimbalWords(s.convention);
+  const n = w.name;
+  const middle = w.course ? "pitch" : w.label.pitch;
+  const lock = lockReading(angles, s.convention);
   if (lock) {
     const where = lock.sign > 0 ? "+90°" : `${MINUS}90°`;
     const what = `only ${lock.combination} = ${readoutDegrees(lock.value)} matters`;
     return mode === "quaternion"
-      ? `yes: the Euler reading is singular at pitch ${where}; ${what}, so it reports roll 0 and puts it all in yaw`
-      : `yes: at pitch ${where}, ${what}; yaw and roll turn the plane about the same vertical axis`;
+      ? `yes: the Euler reading is singular at ${middle} ${where}; ${what}, so it reports ${n.roll} 0 and puts it all in ${n.yaw}`
+      : `yes: at ${middle} ${where}, ${what}; ${w.pair} turn the plane about the same ${w.sharedAxis}`;
   }
   const away = readoutDegrees(90 - Math.abs(angles.pitch));
   if (isNearLock(angles.pitch)) {
     const f = rateFactor(angles.pitch).toFixed(1);
     return mode === "quaternion"
-      ? `no, but near: pitch is ${away} from ±90°, where the reading becomes singular; a small turn of the plane can move yaw or roll ${f} times as far`
-      : `no, but near: pitch is ${away} from ±90°; the yaw and roll axes are only ${exactDegrees(90 - Math.abs(angles.pitch))} from parallel`;
+      ? `no, but near: ${middle} is ${away} from ±90°, where the reading becomes singular; a small turn of the plane can move ${n.yaw} or ${n.roll} ${f} times as far`
+      : `no, but near: ${middle} is ${away} from ±90°; the ${w.pair} axes are only ${exactDegrees(90 - Math.abs(angles.pitch))} from parallel`;
   }
-  return `no: pitch is ${away} from ±90°`;
+  // The course's readout has said this since lesson 6; another order also says what would merge.
+  return w.course
+    ? `no: pitch is ${away} from ±90°`
+    : `no: ${middle} is ${away} from ±90°, where ${w.pair} would merge`;
 }
 
 export function readoutLines(s: GimbalState): ReadoutLine[] {
   const { angles, q } = s;
+  const w = gimbalWords(s.convention);
   const angleLine = (n: AngleName): ReadoutLine => ({
     name: n,
-    text: `${n} ${SYMBOL[n]} = ${readoutDegrees(angles[n])}`,
+    text: `${w.label[n]} = ${readoutDegrees(angles[n])}`,
     exact: String(angles[n]),
   });
+  // q as the convention writes it (its component order and axes), named so; exact stays the course's w, x, y, z.
+  const c = s.convention;
+  const inCourse = c.order === COURSE.order && c.axes === COURSE.axes;
+  const shownQ = quatToConvention(q, c);
   return [
     angleLine("yaw"),
     angleLine("pitch"),
     angleLine("roll"),
     {
       name: "q",
-      text: `q = ${showQuat(q)}`,
+      text: inCourse
+        ? `q = ${showQuat(q)}`
+        : `q (${componentNames(c.order).join(", ")}) = (${shownQ.map((v) => showNumber(v)).join(", ")})`,
       exact: [q.w, q.x, q.y, q.z].map(String).join(","),
     },
     { name: "locked", text: `locked: ${lockSentence(s)}`, exact: String(isLocked(angles.pitch)) },
@@ -307,8 +421,10 @@ export function readoutLines(s: GimbalState): ReadoutLine[] {
 /** The state in one sentence, for the screen reader's live status. */
 export function describeState(s: GimbalState): string {
   const { angles } = s;
-  const head = `Yaw ${exactDegrees(angles.yaw)}, pitch ${exactDegrees(angles.pitch)}, roll ${exactDegrees(angles.roll)}.`;
-  const lock = lockReading(angles);
+  const w = gimbalWords(s.convention);
+  const l = w.course ? w.name : w.label;
+  const head = `${w.course ? capital(l.yaw) : l.yaw} ${exactDegrees(angles.yaw)}, ${l.pitch} ${exactDegrees(angles.pitch)}, ${l.roll} ${exactDegrees(angles.roll)}.`;
+  const lock = lockReading(angles, s.convention);
   if (lock) return `${head} Gimbal lock: only ${lock.combination} = ${exactDegrees(lock.value)} matters.`;
   if (isNearLock(angles.pitch)) return `${head} Near gimbal lock.`;
   return head;
@@ -345,8 +461,8 @@ export function ringJump(before: Angles, after: Angles, qBefore: Quat, qAfter: Q
   return most > 20 && most > 10 * turned ? { turned, yaw, roll } : undefined;
 }
 
-export function jumpSentence(j: Jump): string {
-  return `the rings jumped: yaw by ${exactDegrees(round1(j.yaw))} and roll by ${exactDegrees(round1(j.roll))} while the plane turned ${exactDegrees(round1(j.turned))}`;
+export function jumpSentence(j: Jump, w: GimbalWords = gimbalWords()): string {
+  return `the rings jumped: ${w.name.yaw} by ${exactDegrees(round1(j.yaw))} and ${w.name.roll} by ${exactDegrees(round1(j.roll))} while the plane turned ${exactDegrees(round1(j.turned))}`;
 }
 
 function round1(n: number): number {

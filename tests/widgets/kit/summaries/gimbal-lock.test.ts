@@ -1,9 +1,15 @@
 import { describe, expect, it } from "vitest";
+import type { Convention } from "../../../../src/math/convention";
+import { PRESETS as CONVENTIONS } from "../../../../src/math/convention";
 import { IDENTITY, angleBetween } from "../../../../src/math/quat";
 import type { Angles } from "../../../../src/widgets/gimbal-lock/gimbal";
 import { isLocked, isNearLock, lockReading, orientation } from "../../../../src/widgets/gimbal-lock/gimbal";
 import { PRESETS, eulerLerp, slerpAt } from "../../../../src/widgets/gimbal-lock/interp";
-import { gimbalLockKeys, summarizeGimbalLock } from "../../../../src/widgets/kit/summaries/gimbal-lock";
+import {
+  gimbalLockKeys,
+  gimbalWords,
+  summarizeGimbalLock,
+} from "../../../../src/widgets/kit/summaries/gimbal-lock";
 
 function said(
   a: Angles,
@@ -84,5 +90,53 @@ describe("summarizeGimbalLock", () => {
     expect(gimbalLockKeys("euler")[0]?.does).toMatch(/Turn the view/u);
     expect(gimbalLockKeys("quaternion")[0]?.does).toMatch(/Turn the plane/u);
     expect(gimbalLockKeys("euler").map((k) => k.keys)).toEqual(["Arrow keys", "Shift+arrow keys", "N"]);
+  });
+});
+
+/** The summary of angles in a convention's order, as the widget builds it. */
+function saidIn(c: Convention, a: Angles, mode: "euler" | "quaternion" = "euler"): string[] {
+  return summarizeGimbalLock({
+    q: orientation(a, c),
+    pitch: a.pitch,
+    locked: isLocked(a.pitch),
+    near: isNearLock(a.pitch),
+    mode,
+    lock: lockReading(a, c),
+    view: IDENTITY,
+    words: gimbalWords(c),
+  }).slice(1);
+}
+
+describe("summarizeGimbalLock in every Euler order", () => {
+  it("three.js's XYZ: the lock at y ±90°, where x and z merge (their sum at +90°)", () => {
+    const c = CONVENTIONS.three;
+    expect(saidIn(c, { yaw: 30, pitch: 20, roll: 10 })).toEqual([
+      "No gimbal lock: the middle angle, y, is 20°, far from ±90°, where x and z would merge, and the three rings turn about three different axes.",
+    ]);
+    expect(saidIn(c, { yaw: 30, pitch: 90, roll: 10 })).toEqual([
+      "The x (outer) and z (inner) rings now turn about the same X axis: gimbal lock. Only x + z = 40° matters.",
+    ]);
+    expect(saidIn(c, { yaw: 30, pitch: -90, roll: 10 })[0]).toMatch(/Only x − z = 20° matters\.$/u);
+    expect(saidIn(c, { yaw: 0, pitch: 85, roll: 0 })).toEqual([
+      "Near gimbal lock: the middle angle, y, is 5° from 90°, so the x and z axes are only 5° apart.",
+    ]);
+  });
+
+  it("aerospace ZYX in ROS's z-up axes: z and x merge about the vertical, their difference at +90°", () => {
+    expect(saidIn(CONVENTIONS.ros, { yaw: 30, pitch: 90, roll: 10 })).toEqual([
+      "The z (outer) and x (inner) rings now turn about the same vertical axis: gimbal lock. Only z − x = 20° matters.",
+    ]);
+  });
+
+  it("Unity: y outermost, x in the middle; in quaternion mode the reading puts it all in y", () => {
+    expect(saidIn(CONVENTIONS.unity, { yaw: 30, pitch: -90, roll: 10 }, "quaternion")).toEqual([
+      "The y (outer) and z (inner) rings now turn about the same vertical axis: gimbal lock.",
+      "The Euler reading is singular here: it says z 0 and puts the whole turn in y.",
+    ]);
+  });
+
+  it("the course's words without the order, and with it", () => {
+    const a = { yaw: 60, pitch: 90, roll: 10 };
+    expect(saidIn(CONVENTIONS.course, a)).toEqual(said(a).slice(1));
   });
 });
