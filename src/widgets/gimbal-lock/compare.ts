@@ -5,12 +5,28 @@
  * made only once the panel is first opened (a page holds only a few WebGL contexts).
  */
 import type { WidgetState } from "../../core/schema";
+import type { Convention } from "../../math/convention";
 import type { SceneView, SceneViewOptions } from "../../scene/view";
 import { Motion } from "../kit/motion";
 import type { CompareScene } from "./compare-scene";
 import { buildCompare, placeCompare, setPaths } from "./compare-scene";
 import type { PathSummary, PresetId } from "./interp";
-import { PRESETS, compareLines, compareSentence, eulerAt, slerpAt, summarize } from "./interp";
+import type { Preset } from "./interp";
+import {
+  PRESETS,
+  PRESET_IDS,
+  SAMPLES,
+  compareFrame,
+  compareLines,
+  compareSentence,
+  eulerAt,
+  presetIn,
+  slerpAt,
+  summarize,
+} from "./interp";
+import type { Quat } from "../../math/quat";
+import { mul } from "../../math/quat";
+import { sameGimbal } from "./gimbal";
 import { COMPARE_HALF_HEIGHT } from "./layout";
 import type { ComparePanel } from "./panel";
 import { comparePanel, readoutItem } from "./panel";
@@ -27,6 +43,8 @@ export interface CompareHost {
   readonly preset: () => PresetId;
   /** t, within [0, 1]. */
   readonly t: () => number;
+  /** The page's convention: the presets' angles are its order's. */
+  readonly convention: () => Convention;
   /** Sets the comparison's state (the announcement then speaks of the comparison). */
   readonly set: (values: Partial<WidgetState<"gimbal-lock">>) => void;
   readonly addScene: (
@@ -41,7 +59,7 @@ export interface CompareHost {
 export class Comparison {
   readonly panel: ComparePanel;
   private scene: CompareScene | undefined;
-  private summary: { id: PresetId; paths: PathSummary } | undefined;
+  private summary: { id: PresetId; convention: Convention; paths: PathSummary } | undefined;
   /** Set when a play reaches B: it stops at t = 1 exactly, not at t rounded to the slider. */
   private reachedEnd = false;
 
@@ -104,9 +122,14 @@ export class Comparison {
     this.motion.pause();
   }
 
+  /** The chosen preset, in the page's order. */
+  private preset(): Preset {
+    return presetIn(PRESETS[this.host.preset()], this.host.convention());
+  }
+
   /** What a screen reader hears after the comparison's state changed. */
   describe(): string {
-    return compareSentence(PRESETS[this.host.preset()], this.host.t());
+    return compareSentence(this.preset(), this.host.t(), this.host.convention());
   }
 
   /** State → panel: the controls, and while open the readout and the picture. */
@@ -116,19 +139,34 @@ export class Comparison {
     if (c.details.open !== open) c.details.open = open;
     const t = this.host.t();
     c.preset.set(this.host.preset());
+    // The choices' A and B are written in the page's order.
+    for (const option of c.preset.select.options) {
+      const id = PRESET_IDS.find((p) => p === option.value);
+      const text = id === undefined ? undefined : presetIn(PRESETS[id], this.host.convention()).label;
+      if (text !== undefined && option.textContent !== text) option.textContent = text;
+    }
     c.t.set(t);
     const playing = this.motion.playing;
     c.play.textContent = playing ? "Pause" : t >= 1 ? "Play again" : "Play";
     c.play.setAttribute("aria-pressed", String(playing));
     if (!c.details.open) return;
-    const lines = compareLines(PRESETS[this.host.preset()], t, this.paths());
+    const lines = compareLines(this.preset(), t, this.paths(), this.host.convention());
     c.readout.replaceChildren(...lines.map((l) => readoutItem(l.name, l.exact, l.text)));
     this.host.view()?.requestRender();
   }
 
+  /** Whether the paths drawn are those of the preset and the order of now. */
+  private fresh(): boolean {
+    const s = this.summary;
+    return s !== undefined && s.id === this.host.preset() && sameGimbal(s.convention, this.host.convention());
+  }
+
   private paths(): PathSummary {
     const id = this.host.preset();
-    if (this.summary?.id !== id) this.summary = { id, paths: summarize(PRESETS[id]) };
+    const convention = this.host.convention();
+    if (!this.summary || !this.fresh()) {
+      this.summary = { id, convention, paths: summarize(this.preset(), SAMPLES, convention) };
+    }
     return this.summary.paths;
   }
 
@@ -145,7 +183,7 @@ export class Comparison {
       },
       (view) => {
         this.scene = buildCompare();
-        setPaths(this.scene, this.paths());
+        setPaths(this.scene, this.framedPaths());
         view.scene.add(this.scene.root);
       },
     );
@@ -155,10 +193,23 @@ export class Comparison {
   private place(): void {
     const c = this.scene;
     if (!c) return;
-    if (this.summary && this.summary.id !== this.host.preset()) setPaths(c, this.paths());
-    const preset = PRESETS[this.host.preset()];
+    if (this.summary && !this.fresh()) setPaths(c, this.framedPaths());
+    const preset = this.preset();
     const t = this.host.t();
-    placeCompare(c, { euler: eulerAt(preset, t), slerp: slerpAt(preset, t) });
+    const convention = this.host.convention();
+    const f = compareFrame(convention);
+    placeCompare(c, {
+      euler: mul(f, eulerAt(preset, t, convention)),
+      slerp: mul(f, slerpAt(preset, t, convention)),
+    });
+  }
+
+  /** The paths as drawn: turned by compareFrame, so that they run where the camera looks. */
+  private framedPaths(): PathSummary {
+    const s = this.paths();
+    const f = compareFrame(this.host.convention());
+    const turn = (path: readonly Quat[]): Quat[] => path.map((q) => mul(f, q));
+    return { ...s, euler: turn(s.euler), slerp: turn(s.slerp) };
   }
 
   /** A play reached B: false, so that the motion stops (and stops at t = 1). */

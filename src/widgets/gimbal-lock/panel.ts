@@ -2,50 +2,75 @@
  * The controls and fixed texts of <gimbal-lock>, built with the kit: the convention line,
  * the mode radios, one row per angle (slider, typed degrees, its error), the lock buttons,
  * the stage's floating labels, and the comparison panel's controls and stage. No state here:
- * index.ts wires these to the widget's state.
+ * index.ts wires these to the widget's state. Every name follows the Euler order of the
+ * page's convention (GimbalWords); index.ts builds them again when it changes.
  */
+import type { Convention } from "../../math/convention";
+import { COURSE, intrinsicAxes, isExtrinsic } from "../../math/convention";
+import { CONVENTION } from "../kit/strings";
+import type { GimbalWords } from "../kit/summaries/gimbal-lock";
+import { gimbalWords } from "../kit/summaries/gimbal-lock";
 import type { Field, Range, RadioGroup, Select } from "../kit/controls";
 import { field, radioGroup, range, select } from "../kit/controls";
 import { button, el } from "../kit/dom";
 import type { AngleName, Mode } from "./gimbal";
-import {
-  ANGLE_NAMES,
-  AXIS_NAME,
-  RANGE,
-  SYMBOL,
-  capital,
-  exactDegrees,
-  fieldText,
-  parseTypedAngle,
-} from "./gimbal";
+import { ANGLE_NAMES, RANGE, capital, exactDegrees, fieldText, parseTypedAngle } from "./gimbal";
 import type { PresetId } from "./interp";
 import { PRESETS, PRESET_IDS } from "./interp";
 import { RING_CSS } from "./layout";
 
-/** q = q_Y(ψ) q_X(ϑ) q_Z(φ), with real subscripts (no KaTeX needed for one fixed line). */
-function formula(): HTMLElement {
+/** q = q_Y(ψ) q_X(ϑ) q_Z(φ), with real subscripts (no KaTeX needed for one line). */
+function formula(w: GimbalWords): HTMLElement {
   const f = el("span", { className: "gl-formula" }, "q = ");
-  for (const [axis, symbol] of [
-    ["Y", "ψ"],
-    ["X", "ϑ"],
-    ["Z", "φ"],
-  ] as const) {
-    f.append("q", el("sub", { text: axis }), `(${symbol})`);
-    if (axis !== "Z") f.append("\u2009");
+  for (const name of ANGLE_NAMES) {
+    f.append("q", el("sub", { text: w.axis[name] }), `(${w.symbol[name]})`);
+    if (name !== "roll") f.append("\u2009");
   }
   return f;
 }
 
-export function conventionLine(): HTMLParagraphElement {
-  return el(
-    "p",
-    { className: "gl-convention" },
-    "Intrinsic turns, in this order: yaw ψ about Y, then pitch ϑ about the turned X, then roll φ about the new Z (the nose): ",
-    formula(),
-    " (three.js order ",
-    el("code", { text: "'YXZ'" }),
-    ").",
-  );
+/** What the axes are, when they are not the course's: "Axes: left-handed, y up, z forward." */
+function axesNote(c: Convention): string {
+  return c.axes === COURSE.axes ? "" : ` Axes: ${CONVENTION.axes[c.axes]}.`;
+}
+
+/**
+ * The order of the turns and the formula. In the course's order the
+ * lesson's words; in another, the axis letters; Unity's extrinsic z, x, y is said to be the
+ * same gimbal as intrinsic Y, X, Z.
+ */
+export function conventionLine(c: Convention = COURSE): HTMLParagraphElement {
+  const w = gimbalWords(c);
+  const line = el("p", { className: "gl-convention" });
+  if (w.course) {
+    line.append(
+      "Intrinsic turns, in this order: yaw ψ about Y, then pitch ϑ about the turned X, then roll φ about the new Z (the nose): ",
+      formula(w),
+      " (three.js order ",
+      el("code", { text: "'YXZ'" }),
+      ").",
+    );
+  } else if (isExtrinsic(c.euler)) {
+    line.append(
+      "Unity's Quaternion.Euler(x, y, z) turns z about the world's Z, then x about the world's X, then y about the world's Y: the same gimbal as intrinsic turns y about Y, then x about the turned X, then z about the new Z (y outer, x middle, z inner): ",
+      formula(w),
+      ".",
+    );
+  } else {
+    const [a, b, d] = intrinsicAxes(c.euler).map((i) => "XYZ".charAt(i));
+    line.append(
+      `Intrinsic turns, in this order: ${w.label.yaw} about ${a ?? ""}, then ${w.label.pitch} about the turned ${b ?? ""}, then ${w.label.roll} about the new ${d ?? ""}: `,
+      formula(w),
+      " (three.js order ",
+      el("code", { text: `'${c.euler}'` }),
+      ").",
+    );
+  }
+  // Where the lock is and what merges there is said by the readout and the summary, so that
+  // the line stays short on a phone (a widget of about two screens at most).
+  const note = axesNote(c);
+  if (note !== "") line.append(note);
+  return line;
 }
 
 export function modeGroup(widgetId: string, onChange: (m: Mode) => void): RadioGroup<Mode> {
@@ -80,11 +105,13 @@ export interface AngleHandlers {
  * Label, slider, typed degrees and the degree sign, with the error under them: the four
  * cells of one row of the .gl-angles grid, so that the three sliders start and end together.
  */
-function angleRow(widgetId: string, name: AngleName, h: AngleHandlers): AngleRow {
+function angleRow(widgetId: string, name: AngleName, h: AngleHandlers, w: GimbalWords): AngleRow {
   const id = `${widgetId}-${name}`;
+  // The course's rows say "Yaw"; another order's "x (outer)".
+  const title = w.course ? capital(name) : w.label[name];
   const slider = range({
     id,
-    label: capital(name),
+    label: title,
     className: "",
     min: RANGE[name].min,
     max: RANGE[name].max,
@@ -97,19 +124,22 @@ function angleRow(widgetId: string, name: AngleName, h: AngleHandlers): AngleRow
   // No inputmode="decimal": iOS's decimal keypad has no minus sign, and angles go negative.
   const typed = field<number>({
     id: `${id}-typed`,
-    label: capital(name),
+    label: title,
     className: "",
     errorClass: "gl-error",
-    parse: (text) => parseTypedAngle(name, text),
+    parse: (text) => parseTypedAngle(name, text, w),
     commit: (v) => {
       h.type(name, v);
     },
     // The angle stays as it was: a typo loses nothing.
-    refused: (why) => `Not a ${name}: ${why}. ${capital(name)} is still ${exactDegrees(h.current(name))}.`,
+    refused: (why) =>
+      w.course
+        ? `Not a ${name}: ${why}. ${capital(name)} is still ${exactDegrees(h.current(name))}.`
+        : `Not an angle ${w.label[name]}: ${why}. ${w.label[name]} is still ${exactDegrees(h.current(name))}.`,
     fallbackReason: "type a number of degrees",
   });
   typed.input.className = "gl-typed";
-  typed.input.setAttribute("aria-label", `${capital(name)} ${SYMBOL[name]} in degrees, typed`);
+  typed.input.setAttribute("aria-label", `${w.title[name]} in degrees, typed`);
   // The row's error is named after the angle, not the typed field: the lesson's links and tests know it.
   typed.error.id = `${id}-error`;
   typed.input.setAttribute("aria-describedby", typed.error.id);
@@ -124,8 +154,8 @@ function angleRow(widgetId: string, name: AngleName, h: AngleHandlers): AngleRow
     "label",
     { className: "gl-angle-label" },
     el("span", { className: "gl-swatch", attrs: { "aria-hidden": "true" } }),
-    `${capital(name)} ${SYMBOL[name]} `,
-    el("small", { text: `about ${AXIS_NAME[name]}` }),
+    `${w.title[name]} `,
+    el("small", { text: `about ${w.axis[name]}` }),
   );
   label.htmlFor = id;
   const unit = el("span", { className: "gl-unit", text: "°", attrs: { "aria-hidden": "true" } });
@@ -148,20 +178,26 @@ export interface AnglesPanel {
 }
 
 /** The three angle rows and the buttons that pitch straight into (or out of) the lock. */
-export function anglesPanel(widgetId: string, h: AngleHandlers, pitchTo: (deg: number) => void): AnglesPanel {
+export function anglesPanel(
+  widgetId: string,
+  h: AngleHandlers,
+  pitchTo: (deg: number) => void,
+  w: GimbalWords = gimbalWords(),
+): AnglesPanel {
   const rows = {
-    yaw: angleRow(widgetId, "yaw", h),
-    pitch: angleRow(widgetId, "pitch", h),
-    roll: angleRow(widgetId, "roll", h),
+    yaw: angleRow(widgetId, "yaw", h, w),
+    pitch: angleRow(widgetId, "pitch", h, w),
+    roll: angleRow(widgetId, "roll", h, w),
   };
+  const middle = w.course ? "Pitch" : w.label.pitch;
   const lockButtons = el(
     "div",
     { className: "gl-lock-buttons" },
     ...(
       [
-        [90, "Pitch to +90° (lock)"],
-        [-90, "Pitch to −90° (lock)"],
-        [0, "Pitch to 0°"],
+        [90, `${middle} to +90° (lock)`],
+        [-90, `${middle} to −90° (lock)`],
+        [0, `${middle} to 0°`],
       ] as const
     ).map(([pitch, text]) =>
       button(text, "", () => {
@@ -182,11 +218,11 @@ export function readoutItem(name: string, exact: string, text: string, className
 }
 
 /** The ring names floating at each ring's bead, placed by the widget inside a frame. */
-export function ringLabels(): Record<AngleName, HTMLSpanElement> {
+export function ringLabels(w: GimbalWords = gimbalWords()): Record<AngleName, HTMLSpanElement> {
   const label = (name: AngleName): HTMLSpanElement => {
     const l = el("span", {
       className: `gl-ring-label gl-ring-${name}`,
-      text: `${name} ${SYMBOL[name]}`,
+      text: w.label[name],
       attrs: { "aria-hidden": "true" },
     });
     l.style.setProperty("--ring", RING_CSS[name]);
@@ -203,6 +239,12 @@ export const MODE_NOTE: Readonly<Record<Mode, string>> = {
     "Quaternion mode: drag the plane (or use the arrow keys on the picture). q turns freely in every direction; the sliders and the rings show toEuler(q), and near pitch ±90° they jump.",
   euler: "Euler mode: each slider turns its ring. Drag the picture to look from elsewhere.",
 };
+
+/** The mode's note in the order's words: near the middle angle's ±90° the rings jump. */
+export function modeNote(mode: Mode, w: GimbalWords = gimbalWords()): string {
+  if (mode === "euler" || w.course) return MODE_NOTE[mode];
+  return `Quaternion mode: drag the plane (or use the arrow keys on the picture). q turns freely in every direction; the sliders and the rings show its angles in this order, and near ${w.label.pitch} ±90° they jump.`;
+}
 
 export interface ComparePanel {
   readonly details: HTMLDetailsElement;

@@ -3,6 +3,11 @@
  * roll inside that) each with its ring, a bead that shows the ring's own turn, and stubs
  * along its axis; the aeroplane in the innermost, the grey ghost at the reference
  * orientation outside them all. Positions come from ./layout, turns from ./gimbal.
+ *
+ * The rings nest in the order of the page's convention: the outer ring turns about the
+ * order's first axis, the middle about its second, the inner about its third, each axis the
+ * convention's own as it lies in the scene (ringLocalAxes). The course's is yaw about Y,
+ * pitch about X, roll about Z.
  */
 import {
   BufferGeometry,
@@ -17,26 +22,46 @@ import {
   MeshLambertMaterial,
   SphereGeometry,
   TorusGeometry,
+  Vector3,
 } from "three";
+import type { Convention } from "../../math/convention";
+import { COURSE } from "../../math/convention";
 import type { Vec3 } from "../../math/vec3";
 import { buildAeroplane } from "../../scene/aeroplane";
 import { toThree } from "../../scene/convert";
 import type { AngleName, Angles } from "./gimbal";
-import { ANGLE_NAMES, ringTurns } from "./gimbal";
+import { ANGLE_NAMES, ringLocalAxes, ringTurns } from "./gimbal";
 import { HALO_TUBE, RADIUS, RING_COLOUR, STUB, TUBE } from "./layout";
 
-/** Where each ring's bead (and its label) sits, in the ring's own frame, as a unit direction. */
-export const BEAD: Readonly<Record<AngleName, Vec3>> = {
-  // In the horizontal yaw ring, towards the front right: it swings round as yaw turns.
-  yaw: { x: Math.SQRT1_2, y: 0, z: Math.SQRT1_2 },
-  // At the top of the pitch ring: it tips forward and back with the pitch.
-  pitch: { x: 0, y: 1, z: 0 },
-  // Low on the left of the roll ring: it goes round the nose as the plane banks.
-  roll: { x: -Math.SQRT1_2, y: -Math.SQRT1_2, z: 0 },
+type Letter = "x" | "y" | "z";
+
+/** Where a ring's bead (and its label) sits, in the ring's own frame, by the scene axis it turns about. */
+const BEAD_ON: Readonly<Record<Letter, Vec3>> = {
+  // In a horizontal ring (the course's yaw), towards the front right: it swings round as the ring turns.
+  y: { x: Math.SQRT1_2, y: 0, z: Math.SQRT1_2 },
+  // At the top of a ring about X (the course's pitch): it tips forward and back.
+  x: { x: 0, y: 1, z: 0 },
+  // Low on the left of a ring about Z (the course's roll): it goes round the nose as the plane banks.
+  z: { x: -Math.SQRT1_2, y: -Math.SQRT1_2, z: 0 },
 };
 
-/** The unit axis each ring turns about, in its own frame. */
-const AXIS: Readonly<Record<AngleName, "x" | "y" | "z">> = { yaw: "y", pitch: "x", roll: "z" };
+/** The scene axis a unit coordinate vector lies along (ringLocalAxes gives only ±x, ±y, ±z). */
+function letterOf(v: Vec3): Letter {
+  return Math.abs(v.x) > 0.5 ? "x" : Math.abs(v.y) > 0.5 ? "y" : "z";
+}
+
+/** Each ring's bead direction, in its own frame, for the convention's gimbal. */
+export function beads(c: Convention = COURSE): Readonly<Record<AngleName, Vec3>> {
+  const axes = ringLocalAxes(c);
+  return {
+    yaw: BEAD_ON[letterOf(axes.yaw)],
+    pitch: BEAD_ON[letterOf(axes.pitch)],
+    roll: BEAD_ON[letterOf(axes.roll)],
+  };
+}
+
+/** The course's beads: the yaw ring's at the front right, the pitch ring's on top, the roll ring's low left. */
+export const BEAD: Readonly<Record<AngleName, Vec3>> = beads(COURSE);
 
 export interface RingAssembly {
   /** Holds the ghost and the rings; the view's turn is put on it. */
@@ -48,74 +73,94 @@ export interface RingAssembly {
   readonly sharedAxis: Line;
 }
 
+const BUILT_ALONG_Y = new Vector3(0, 1, 0);
+const BUILT_NORMAL_Z = new Vector3(0, 0, 1);
+
 /** Lays a mesh built along +Y (cylinders, cones) or in the XY plane (tori) onto `axis`. */
-function alongAxis(mesh: Mesh, axis: "x" | "y" | "z", builtAlong: "y" | "normal-z"): void {
-  if (builtAlong === "y") {
-    if (axis === "x") mesh.rotation.z = -Math.PI / 2;
-    if (axis === "z") mesh.rotation.x = Math.PI / 2;
-  } else {
-    if (axis === "x") mesh.rotation.y = Math.PI / 2;
-    if (axis === "y") mesh.rotation.x = Math.PI / 2;
-  }
+function alongAxis(mesh: Mesh, axis: Vec3, builtAlong: "y" | "normal-z"): void {
+  const from = builtAlong === "y" ? BUILT_ALONG_Y : BUILT_NORMAL_Z;
+  mesh.quaternion.setFromUnitVectors(from, new Vector3(axis.x, axis.y, axis.z));
 }
 
-function ring(name: AngleName, tube: number, material: MeshLambertMaterial | MeshBasicMaterial): Mesh {
+function ring(
+  name: AngleName,
+  axis: Vec3,
+  tube: number,
+  material: MeshLambertMaterial | MeshBasicMaterial,
+): Mesh {
   const mesh = new Mesh(new TorusGeometry(RADIUS[name], tube, 12, 120), material);
-  alongAxis(mesh, AXIS[name], "normal-z");
+  alongAxis(mesh, axis, "normal-z");
   return mesh;
 }
 
-function stubs(name: AngleName, colour: number): Group {
+function stubs(name: AngleName, axis: Vec3, colour: number): Group {
   const g = new Group();
   const { inner, outer } = STUB[name];
   const length = outer - inner;
   const material = new MeshLambertMaterial({ color: colour });
+  const at = (mesh: Mesh, d: number): void => {
+    mesh.position.set(axis.x * d, axis.y * d, axis.z * d);
+  };
   for (const sign of [1, -1]) {
     const rod = new Mesh(new CylinderGeometry(0.028, 0.028, length, 10), material);
-    alongAxis(rod, AXIS[name], "y");
-    rod.position[AXIS[name]] = sign * (inner + length / 2);
+    alongAxis(rod, axis, "y");
+    at(rod, sign * (inner + length / 2));
     g.add(rod);
   }
-  // An arrowhead on the + end: which way round a positive angle turns (right-handed).
+  // An arrowhead on the + end of the convention's axis: which way a positive angle turns about
+  // (right-handed, or left-handed in Unity's axes).
   const head = new Mesh(new ConeGeometry(0.075, 0.2, 14), material);
-  alongAxis(head, AXIS[name], "y");
-  head.position[AXIS[name]] = outer + 0.1;
+  alongAxis(head, axis, "y");
+  at(head, outer + 0.1);
   g.add(head);
   return g;
 }
 
-export function buildRings(): { assembly: RingAssembly; ghost: Group; plane: Group } {
+export function buildRings(c: Convention = COURSE): { assembly: RingAssembly; ghost: Group; plane: Group } {
   const root = new Group();
   const ghost = buildAeroplane({ ghost: true });
   const plane = buildAeroplane();
   const groups = {} as Record<AngleName, Group>;
   const rings = {} as Record<AngleName, Mesh>;
   const halos = {} as Record<AngleName, Mesh>;
+  const axes = ringLocalAxes(c);
+  const bead = beads(c);
   let parent: Group = root;
   for (const name of ANGLE_NAMES) {
     const g = new Group();
     g.name = `${name}-ring`;
     const colour = RING_COLOUR[name];
-    rings[name] = ring(name, TUBE, new MeshLambertMaterial({ color: colour, transparent: true, opacity: 1 }));
+    rings[name] = ring(
+      name,
+      axes[name],
+      TUBE,
+      new MeshLambertMaterial({ color: colour, transparent: true, opacity: 1 }),
+    );
     halos[name] = ring(
       name,
+      axes[name],
       HALO_TUBE,
       new MeshBasicMaterial({ color: colour, transparent: true, opacity: 0.4, depthWrite: false }),
     );
     halos[name].visible = false;
-    const bead = new Mesh(new SphereGeometry(0.085, 16, 12), new MeshLambertMaterial({ color: colour }));
-    const b = BEAD[name];
-    bead.position.set(b.x * RADIUS[name], b.y * RADIUS[name], b.z * RADIUS[name]);
-    g.add(rings[name], halos[name], bead, stubs(name, colour));
+    const ball = new Mesh(new SphereGeometry(0.085, 16, 12), new MeshLambertMaterial({ color: colour }));
+    const b = bead[name];
+    ball.position.set(b.x * RADIUS[name], b.y * RADIUS[name], b.z * RADIUS[name]);
+    g.add(rings[name], halos[name], ball, stubs(name, axes[name], colour));
     parent.add(g);
     groups[name] = g;
     parent = g;
   }
   parent.add(plane);
 
+  // The outer ring's axis, fixed in the world: at the lock the inner ring turns about it too.
   const axisGeometry = new BufferGeometry();
   const top = STUB.yaw.outer + 0.2;
-  axisGeometry.setAttribute("position", new Float32BufferAttribute([0, -top, 0, 0, top, 0], 3));
+  const u = axes.yaw;
+  axisGeometry.setAttribute(
+    "position",
+    new Float32BufferAttribute([-u.x * top, -u.y * top, -u.z * top, u.x * top, u.y * top, u.z * top], 3),
+  );
   const sharedAxis = new Line(axisGeometry, new LineBasicMaterial({ color: 0xd62828 }));
   sharedAxis.visible = false;
   root.add(ghost, sharedAxis);
@@ -123,16 +168,16 @@ export function buildRings(): { assembly: RingAssembly; ghost: Group; plane: Gro
 }
 
 /** Turns each ring group by its own angle: nested, they compose to fromEuler (./gimbal). */
-export function placeRings(a: RingAssembly, angles: Angles): void {
-  const t = ringTurns(angles);
+export function placeRings(a: RingAssembly, angles: Angles, c: Convention = COURSE): void {
+  const t = ringTurns(angles, c);
   for (const name of ANGLE_NAMES) toThree(t[name], a.groups[name].quaternion);
 }
 
 export type LockLook = "free" | "near" | "locked";
 
 /**
- * Near the lock the yaw and roll rings get a faint halo; at the lock a strong one, the
- * pitch ring fades, and the shared vertical axis is drawn.
+ * Near the lock the outer and inner rings (yaw and roll) get a faint halo; at the lock a
+ * strong one, the middle ring fades, and the axis they share is drawn.
  */
 export function showLock(a: RingAssembly, look: LockLook): void {
   for (const name of ["yaw", "roll"] as const) {
@@ -142,4 +187,16 @@ export function showLock(a: RingAssembly, look: LockLook): void {
   }
   (a.rings.pitch.material as MeshLambertMaterial).opacity = look === "locked" ? 0.45 : 1;
   a.sharedAxis.visible = look === "locked";
+}
+
+/** Frees what buildRings made: the assembly is rebuilt when the convention's order changes. */
+export function disposeRings(a: RingAssembly): void {
+  a.root.traverse((o) => {
+    if (!(o instanceof Mesh || o instanceof Line)) return;
+    const drawn = o as Mesh;
+    drawn.geometry.dispose();
+    const m = drawn.material;
+    for (const each of Array.isArray(m) ? m : [m]) each.dispose();
+  });
+  a.root.removeFromParent();
 }
