@@ -10,6 +10,7 @@ import { WIDGETS, isWidgetName } from "../core/schema";
 import { setupEmbed } from "./embed";
 import { notify } from "../core/notice";
 import { setupTheme } from "./theme";
+import { setupConvention } from "./convention";
 import { currentEntries, quoteForNotice, shellParam } from "../core/url-state";
 
 function start(): void {
@@ -26,6 +27,8 @@ function start(): void {
     return;
   }
   setupEmbed();
+  // A course that teaches with Unity embeds ?widget=…&convention=unity: no toolbar, the link says it.
+  setupConvention(shellParam(entries, "convention"), null);
   const host = document.getElementById("embed-root") ?? document.querySelector("main") ?? document.body;
   // The page's own text (its heading, the list of widgets) is for ?widget-less visits.
   for (const sibling of host.parentElement?.children ?? []) {

@@ -24,7 +24,9 @@ import {
 } from "../../math/convention";
 import type { AttrSpec, AttrValue } from "../../core/schema";
 import { formatNumber } from "../../core/url-state";
-import { parseQuat, parseQuatSyntax, parseVec3 } from "../../math/parse";
+import { parseQuat, parseQuatExact, parseQuatSyntax, parseVec3 } from "../../math/parse";
+import type { ExactQuat } from "../../math/exact";
+import { eQuat } from "../../math/exact";
 import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import type { Vec3 } from "../../math/vec3";
@@ -193,6 +195,16 @@ export function axisNameIn(letter: string, c: Convention = active): string {
   ];
   const [value, name] = parts.find(([n]) => n !== 0) ?? [1, letter];
   return value < 0 ? `\u2212${name}` : name;
+}
+
+/**
+ * The exact value of a quaternion of the algebra typed in the convention's component order
+ * (parseQuatExact reads four numbers w first); undefined where it has none. Throws its errors.
+ */
+export function parseQuatExactIn(text: string, c: Convention = active): ExactQuat | undefined {
+  const e = parseQuatExact(text);
+  if (!e || c.order === "wxyz" || parseQuatSyntax(text).length !== 4) return e;
+  return eQuat(e.z, e.w, e.x, e.y);
 }
 
 /** A vector typed in the convention's axes, as a course vector. Throws parseVec3's errors. */

@@ -10,7 +10,8 @@
  */
 import "./quat-calculator.css";
 import { eqToText } from "../../math/exact";
-import { errorSpan, parseQuat, parseQuatExact } from "../../math/parse";
+import { errorSpan } from "../../math/parse";
+import { activeConvention, parseQuatExactIn, parseQuatIn } from "../kit/convention";
 import { renderTex } from "../../core/katex-lazy";
 import type { KeyHelp } from "../base";
 import { WidgetElement, defineWidget } from "../base";
@@ -67,7 +68,8 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
       className: "qc-field",
       inputClass: "qc-input",
       errorClass: "qc-error",
-      parse: parseQuat,
+      // The algebra has no axes: only the component order of the convention applies.
+      parse: (text) => parseQuatIn(text, activeConvention(), false),
       onDraft: (value, text) => {
         this.invalid.delete(name);
         this.setValues({ [name]: value }, { [name]: text }, { draft: true });
@@ -120,7 +122,7 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
   /** A value as the results show it: exact when it was typed so. */
   private shownValue(name: "p" | "q"): string {
     try {
-      const e = parseQuatExact(this.text(name));
+      const e = parseQuatExactIn(this.text(name));
       if (e) return eqToText(e);
     } catch {
       // The state's text always parses; the double below is the fallback regardless.
@@ -230,6 +232,13 @@ class QuatCalculator extends WidgetElement<"quat-calculator"> {
     this.resetting = true;
     super.reset();
     this.resetting = false;
+  }
+
+  /** The fields are only written as the student types: after a switch they take the new text. */
+  protected override conventionChanged(): void {
+    this.stopTypingTimer();
+    this.invalid.clear();
+    for (const [name, f] of this.fields) f.reset(this.text(name));
   }
 
   protected update(): void {

@@ -20,7 +20,7 @@ import {
   eToText,
   sqrtOf,
 } from "../../math/exact";
-import { parseQuatExact } from "../../math/parse";
+import { parseQuatExactIn } from "../kit/convention";
 import type { Quat } from "../../math/quat";
 import { add, conj, inverse, mul, norm } from "../../math/quat";
 import type { Shown } from "../kit/format";
@@ -43,8 +43,8 @@ const DECIMAL = /\d\.|\.\d/u;
 export function exactOperands(pText: string, qText: string): ExactOperands | undefined {
   if (DECIMAL.test(pText) || DECIMAL.test(qText)) return undefined;
   try {
-    const p = parseQuatExact(pText);
-    const q = parseQuatExact(qText);
+    const p = parseQuatExactIn(pText);
+    const q = parseQuatExactIn(qText);
     return p && q ? { p, q } : undefined;
   } catch {
     // A text that does not parse has no exact form; the widget says why beside its field.
