@@ -4,10 +4,14 @@
  * which common mistake it is (the products swapped, −(q1q2), the cross product forgotten or
  * one of its terms with the wrong sign) or else the first wrong component and the terms it
  * is made of. The products come from src/math/quat.ts; the sixteen-term expansion below is
- * only a way of naming the terms, and a test checks that it sums to `mul`.
+ * only a way of naming the terms, and a test checks that it sums to `mul`. An answer is typed
+ * in the active component order (`order`: four listed numbers x, y, z, w where w comes last, a
+ * sum as written) and judged as (w, x, y, z): the algebra has no axes to convert.
  */
 import type { TypedNumber } from "../../math/answer";
-import { CEILING, compare, readQuat, roundsFrom, values } from "../../math/answer";
+import { CEILING, compare, roundsFrom, values } from "../../math/answer";
+import type { ComponentOrder } from "../../math/convention";
+import { readQuatIn } from "../exercise-convention";
 import { errorSpan } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import type { CommonVerdict } from "../exercise-kit";
@@ -189,11 +193,12 @@ export function checkOne(
   q1: Quat,
   q2: Quat,
   other?: readonly TypedNumber[],
+  order: ComponentOrder = "wxyz",
 ): Check {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
   let typed: TypedNumber[];
   try {
-    typed = readQuat(text);
+    typed = readQuatIn(text, order);
   } catch (e) {
     const span = errorSpan(e) ?? { start: 0, end: text.length };
     return {
@@ -255,16 +260,22 @@ export interface ExerciseCheck {
 }
 
 /** Both answers at once: the swap is a mistake of the pair as much as of either answer. */
-export function checkExercise(q1: Quat, q2: Quat, pqText: string, qpText: string): ExerciseCheck {
+export function checkExercise(
+  q1: Quat,
+  q2: Quat,
+  pqText: string,
+  qpText: string,
+  order: ComponentOrder = "wxyz",
+): ExerciseCheck {
   const parsed = (text: string): TypedNumber[] | undefined => {
     try {
-      return text.trim() === "" ? undefined : readQuat(text);
+      return text.trim() === "" ? undefined : readQuatIn(text, order);
     } catch {
       return undefined;
     }
   };
-  const pq = checkOne("pq", pqText, q1, q2, parsed(qpText));
-  const qp = checkOne("qp", qpText, q1, q2, parsed(pqText));
+  const pq = checkOne("pq", pqText, q1, q2, parsed(qpText), order);
+  const qp = checkOne("qp", qpText, q1, q2, parsed(pqText), order);
   const score = [pq, qp].filter((c) => c.verdict.kind === "correct").length;
   return { pq, qp, score, max: 2 };
 }

@@ -5,12 +5,20 @@
  * being the worked solution (KaTeX, loaded only then). "Try another" draws a seeded pair
  * (variants.ts), kept in the URL as `variant`; the answers go in the URL as `a1` and `a2`
  * once the student leaves a field or checks. Each check is recorded in the progress store.
+ *
+ * Of the toolbar's convention only the component order applies (the algebra has no axes): the
+ * pair, the answers and the worked solution are written and read in it, (x, y, z, w) where w
+ * comes last, and a switch writes the typed answers again in the new order.
  */
 import "../exercise.css";
 import "./exercise-product.css";
 import { renderTex } from "../../core/katex-lazy";
 import type { ExactQuat } from "../../math/exact";
 import { parseQuat, parseQuatExact } from "../../math/parse";
+import type { ComponentOrder } from "../../math/convention";
+import { eQuat } from "../../math/exact";
+import { activeConvention, attrTextIn, followOrderWords, parseQuatIn } from "../kit/convention";
+import { listsFour, toWxyz } from "../exercise-convention";
 import type { Quat } from "../../math/quat";
 import { norm, quat } from "../../math/quat";
 import type { CodeRotation } from "../kit/code";
@@ -23,7 +31,7 @@ import { WIDGETS } from "../../core/schema";
 import type { Check, Which } from "./checker";
 import { checkExercise } from "./checker";
 import { feedback } from "./feedback";
-import { productName, showTuple, solve, withExact } from "./solution";
+import { fourOf, productName, showTuple, solve, withExact } from "./solution";
 import type { Problem } from "./variants";
 import { MAX_VARIANT, nextSeed, variant } from "./variants";
 
@@ -58,6 +66,8 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   });
   /** The seed the view was built for; a change (try another, Reset, the URL) rebuilds it. */
   private shownSeed: number | undefined;
+  /** The component order the view is written in; a switch writes it again. */
+  private shownOrder: ComponentOrder = activeConvention().order;
   private problem: Problem = { q1: { w: 1, x: 0, y: 0, z: 0 }, q2: { w: 1, x: 0, y: 0, z: 0 } };
 
   constructor() {
@@ -75,8 +85,8 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     // The lesson's pair is exact when its text is ("√2/2"); a decimal such as 0.3 stays a double.
     let exact: { q1: ExactQuat; q2: ExactQuat } | undefined;
     try {
-      const e1 = parseQuatExact(this.text("q1"));
-      const e2 = parseQuatExact(this.text("q2"));
+      const e1 = exactIn(this.text("q1"), this.shownOrder);
+      const e2 = exactIn(this.text("q2"), this.shownOrder);
       exact = e1 && e2 ? { q1: e1, q2: e2 } : undefined;
     } catch {
       exact = undefined;
@@ -98,6 +108,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
       };
       f.label.textContent = `${productName(which).text} =`;
       f.input.placeholder = "w + xi + yj + zk, or (w, x, y, z)";
+      followOrderWords(f.input, "placeholder");
       this.fields.push(f);
     }
     this.layout({
@@ -123,7 +134,7 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
         continue;
       }
       try {
-        values[f.attr] = parseQuat(text);
+        values[f.attr] = parseQuatIn(text, activeConvention(), false);
         texts[f.attr] = text;
       } catch {
         // Said under the field when it is checked; the URL keeps the last answer that parsed.
@@ -136,7 +147,13 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
   protected check(record: boolean): void {
     const [pqField, qpField] = this.fields;
     if (!pqField || !qpField) return;
-    const result = checkExercise(this.problem.q1, this.problem.q2, pqField.input.value, qpField.input.value);
+    const result = checkExercise(
+      this.problem.q1,
+      this.problem.q2,
+      pqField.input.value,
+      qpField.input.value,
+      this.shownOrder,
+    );
     this.showVerdict(pqField, result.pq);
     this.showVerdict(qpField, result.qp);
     const readable = [result.pq, result.qp].every((c) => c.value !== undefined);
@@ -176,16 +193,39 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     this.setValues({ variant: seed, a1: NONE, a2: NONE }, { a1: NO_ANSWER, a2: NO_ANSWER });
   }
 
+  /**
+   * A switch of convention: each typed answer that parses in the order it was typed in is
+   * written again in the new one, the same quaternion; a text that does not parse stays.
+   */
+  protected override conventionChanged(): void {
+    const c = activeConvention();
+    for (const f of this.fields) {
+      const text = f.input.value.trim();
+      if (text === "") continue;
+      try {
+        const q = parseQuatIn(text, { ...c, order: this.shownOrder }, false);
+        f.input.value = attrTextIn(q, "algebra", c) ?? text;
+      } catch {
+        // Unreadable in either order: left for Check to say so.
+      }
+    }
+  }
+
   protected update(): void {
     const seed = this.seed;
-    if (seed === this.shownSeed && !this.resetting) return;
+    const order = activeConvention().order;
+    const switched = seed === this.shownSeed && order !== this.shownOrder && !this.resetting;
+    if (seed === this.shownSeed && !switched && !this.resetting) return;
+    this.shownOrder = order;
+    if (switched) {
+      this.rewrite();
+      return;
+    }
     const fresh = this.shownSeed !== undefined;
     this.shownSeed = seed;
     this.problem = this.problemFor(seed);
     this.newProblem(EXERCISE_PRODUCT_PURPOSE);
-    const q1 = showTuple(this.problem.q1, this.problem.exact?.q1).text;
-    const q2 = showTuple(this.problem.q2, this.problem.exact?.q2).text;
-    this.given.textContent = `Given q1 = ${q1} and q2 = ${q2}, compute q1q2 and q2q1.`;
+    this.writeGiven();
     this.variantLabel.textContent =
       seed !== 0
         ? `Variant ${seed}: a new pair of unit quaternions.`
@@ -202,12 +242,34 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
     if (!fresh && this.fields.every((f) => f.input.value !== "")) this.check(false);
   }
 
-  /** Whether q1 and q2 are the lesson's own, as its attributes give them, and not a link's. */
+  private writeGiven(): void {
+    const q1 = showTuple(this.problem.q1, this.problem.exact?.q1).text;
+    const q2 = showTuple(this.problem.q2, this.problem.exact?.q2).text;
+    this.given.textContent = `Given q1 = ${q1} and q2 = ${q2}, compute q1q2 and q2q1.`;
+  }
+
+  /** The same problem in the new order: the pair, the open hints, and a verdict judged again. */
+  private rewrite(): void {
+    this.writeGiven();
+    this.hintList.redraw();
+    const judged = this.fields.some((f) => f.message.textContent !== "");
+    if (judged) this.check(false);
+  }
+
+  /**
+   * Whether q1 and q2 are the lesson's own, as its attributes give them, and not a link's:
+   * compared as values, since a text in another component order is the same pair written anew.
+   */
   private pairFromLesson(): boolean {
     const spec = WIDGETS["exercise-product"].attributes;
-    return (["q1", "q2"] as const).every(
-      (name) => this.text(name) === (this.getAttribute(name) ?? spec[name].default),
-    );
+    return (["q1", "q2"] as const).every((name) => {
+      const own = ownQuat(this.getAttribute(name) ?? spec[name].default);
+      const q = this.state[name];
+      return (
+        own !== undefined &&
+        [q.w - own.w, q.x - own.x, q.y - own.y, q.z - own.z].every((d) => Math.abs(d) < 1e-12)
+      );
+    });
   }
 
   protected override summary(): readonly string[] {
@@ -233,6 +295,23 @@ class ExerciseProduct extends ExerciseElement<"exercise-product"> {
       { name: "q2q1", q: q2, product: { by: q1 } },
     ];
   }
+}
+
+/** The lesson's attribute, written in the course's order; undefined if it does not parse. */
+function ownQuat(text: string): Quat | undefined {
+  try {
+    return parseQuat(text);
+  } catch {
+    return undefined;
+  }
+}
+
+/** An exact quaternion from a text listed in `order` (a sum is read as written); undefined if not exact. */
+function exactIn(text: string, order: ComponentOrder): ExactQuat | undefined {
+  const e = parseQuatExact(text);
+  if (!e || order === "wxyz" || !listsFour(text)) return e;
+  const [w, x, y, z] = toWxyz(fourOf(e), order);
+  return w && x && y && z ? eQuat(w, x, y, z) : undefined;
 }
 
 /** A factor typed to 15 digits is still a rotation; an algebra exercise's (1, 2, 0, 0) is not. */

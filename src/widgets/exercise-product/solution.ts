@@ -23,7 +23,7 @@ import { eqToTex, eqToText } from "../../math/exact";
 import type { Quat } from "../../math/quat";
 import { quat } from "../../math/quat";
 import type { Shown } from "../kit/format";
-import { showQuatSum, showSurd } from "../kit/format";
+import { inOrder, showQuatSum, showSurd } from "../kit/format";
 import type { Which } from "./checker";
 import { components } from "./checker";
 import type { Problem } from "./variants";
@@ -101,9 +101,17 @@ function tupleOf<T>(f: Field<T>, c: readonly T[]): Shown {
   };
 }
 
-/** A quaternion as (w, x, y, z), exact where possible: "(√2/2, 0, 0, √2/2)". */
+/**
+ * Four components (w, x, y, z) as a tuple in the active component order: this is algebra, so
+ * of a convention only the order applies; the scalar–vector pairs (w, v) are named and stay.
+ */
+function quadOf<T>(f: Field<T>, c: Four<T>): Shown {
+  return tupleOf(f, inOrder({ w: c[0], x: c[1], y: c[2], z: c[3] }));
+}
+
+/** A quaternion as (w, x, y, z), or (x, y, z, w) where w comes last, exact where possible: "(√2/2, 0, 0, √2/2)". */
 export function showTuple(q: Quat, exact?: ExactQuat): Shown {
-  return exact ? tupleOf(EXACT, fourOf(exact)) : tupleOf(FLOAT, fourOf(q));
+  return exact ? quadOf(EXACT, fourOf(exact)) : quadOf(FLOAT, fourOf(q));
 }
 
 /** A quaternion as w + xi + yj + zk, exact where possible. */
@@ -185,8 +193,8 @@ function steps<T>(f: Field<T>, a: Four<T>, b: Four<T>): { steps: Step[]; pq: Fou
     f,
     s.crossed.map((c) => f.neg(c)),
   );
-  const pq = tupleOf(f, s.pq);
-  const qp = tupleOf(f, s.qp);
+  const pq = quadOf(f, s.pq);
+  const qp = quadOf(f, s.qp);
   return {
     pq: s.pq,
     qp: s.qp,
@@ -225,7 +233,7 @@ export interface Solution {
   /** The products as the worked solution computes them (a test checks them against mul). */
   readonly pq: Quat;
   readonly qp: Quat;
-  /** The products in (w, x, y, z) form, for the feedback on a right answer. */
+  /** The products as tuples in the active order, for the feedback on a right answer. */
   readonly shownPq: Shown;
   readonly shownQp: Shown;
 }
@@ -247,8 +255,8 @@ function solveIn<T>(f: Field<T>, q1: Four<T>, q2: Four<T>): Solution {
     steps: r.steps,
     pq: toQuat(f, r.pq),
     qp: toQuat(f, r.qp),
-    shownPq: tupleOf(f, r.pq),
-    shownQp: tupleOf(f, r.qp),
+    shownPq: quadOf(f, r.pq),
+    shownQp: quadOf(f, r.qp),
   };
 }
 
