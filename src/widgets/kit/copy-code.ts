@@ -73,6 +73,13 @@ export class CopyCode {
       this.snippet,
       el("div", { className: "kit-code-actions" }, copy, this.status),
     );
+    // Escape closes it, as a disclosure's panel, and gives the focus back to its button.
+    this.panel.addEventListener("keydown", (e) => {
+      if (e.key !== "Escape") return;
+      e.stopPropagation();
+      this.open(false);
+      this.toggle.focus();
+    });
   }
 
   /** The widget has (or has no longer) a rotation to export: the control shows or hides. */

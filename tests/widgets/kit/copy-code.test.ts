@@ -75,6 +75,13 @@ describe("Copy as code on a widget", () => {
     toggle.click();
     expect(panel.hidden).toBe(true);
     expect(toggle.getAttribute("aria-expanded")).toBe("false");
+
+    // Escape in the panel closes it and gives the focus back to the button.
+    toggle.click();
+    snippet.focus();
+    snippet.dispatchEvent(new KeyboardEvent("keydown", { key: "Escape", bubbles: true }));
+    expect(panel.hidden).toBe(true);
+    expect(document.activeElement).toBe(toggle);
   });
 
   it("copies the snippet to the clipboard and says so", async () => {
