@@ -12,16 +12,17 @@ import {
   compare,
   readNumber,
   precisionOf,
-  readQuat,
   roundsFrom,
   trigInDegrees,
   values,
 } from "../../math/answer";
+import type { ComponentOrder } from "../../math/convention";
 import type { Expr } from "../../math/parse";
 import { errorSpan, evaluate, parseList } from "../../math/parse";
 import type { Quat } from "../../math/quat";
 import { dot, neg, norm, quat } from "../../math/quat";
 import type { GimbalProblem, Problem, QuatMistake } from "./problems";
+import { listedIn, readQuatIn } from "../exercise-convention";
 import { alignedMean, candidates, gimbalAnswer, proportional, shortWayAnswer, unitPair } from "./problems";
 
 export type GimbalMistake =
@@ -85,10 +86,10 @@ function exactFor(p: Exclude<Problem, GimbalProblem>): ExactTolerance {
   return p.kind === "shortest-arc" ? EXACT_TOLERANCE : FLOOR;
 }
 
-function read(text: string, exact: ExactTolerance): Typed | { verdict: Verdict } {
+function read(text: string, exact: ExactTolerance, order: ComponentOrder): Typed | { verdict: Verdict } {
   if (text.trim() === "") return { verdict: { kind: "empty" } };
   try {
-    const typed = readQuat(text);
+    const typed = readQuatIn(text, order);
     const [w, x, y, z] = values(typed) as [number, number, number, number];
     return { typed, value: quat(w, x, y, z), exact };
   } catch (e) {
@@ -178,10 +179,17 @@ function judge(t: Typed, list: ReturnType<typeof candidates>, also: readonly Qua
  * A wrong answer that is right with every cos(45) read as cos(45°): a calculator, or the
  * text, in radians where the angle is in degrees. Anything else keeps its verdict.
  */
-function radians(t: Typed, text: string, verdict: Verdict, p: Exclude<Problem, GimbalProblem>): Verdict {
+function radians(
+  t: Typed,
+  text: string,
+  verdict: Verdict,
+  p: Exclude<Problem, GimbalProblem>,
+  order: ComponentOrder,
+): Verdict {
   if (verdict.kind !== "wrong" && verdict.kind !== "not-normalized") return verdict;
-  const inDegrees = trigInDegrees(text, "quaternion");
-  if (!inDegrees) return verdict;
+  const found = trigInDegrees(text, "quaternion");
+  if (!found) return verdict;
+  const inDegrees = listedIn(found, text, order);
   const [w, x, y, z] = inDegrees as [number, number, number, number];
   const right = candidates(p)[0]!.value;
   const asDegrees: Typed = {
@@ -192,16 +200,20 @@ function radians(t: Typed, text: string, verdict: Verdict, p: Exclude<Problem, G
   return isSignFree(asDegrees, right) ? { kind: "mistake", id: "radians" } : verdict;
 }
 
-/** The typed answers of a quaternion kind: `a1` (and `a2` for short-way). */
+/**
+ * The typed answers of a quaternion kind: `a1` (and `a2` for short-way), listed in `order`
+ * (a sum as written); `p` is posed in the convention's axes (problemIn).
+ */
 export function checkQuatAnswers(
   p: Exclude<Problem, GimbalProblem>,
   texts: { a1: string; a2?: string },
+  order: ComponentOrder = "wxyz",
 ): Result {
   if (p.kind !== "short-way") {
-    const one = read(texts.a1, exactFor(p));
+    const one = read(texts.a1, exactFor(p), order);
     const also = p.kind === "average" ? [alignedMean(p)] : [];
     const verdict =
-      "verdict" in one ? one.verdict : radians(one, texts.a1, judge(one, candidates(p), also), p);
+      "verdict" in one ? one.verdict : radians(one, texts.a1, judge(one, candidates(p), also), p, order);
     return {
       fields: { a1: verdict },
       score: verdict.kind === "right" ? 1 : 0,
@@ -209,8 +221,8 @@ export function checkQuatAnswers(
       readable: !("verdict" in one),
     };
   }
-  const end = read(texts.a1, exactFor(p));
-  const at = read(texts.a2 ?? "", exactFor(p));
+  const end = read(texts.a1, exactFor(p), order);
+  const at = read(texts.a2 ?? "", exactFor(p), order);
   const atVerdict = "verdict" in at ? at.verdict : judge(at, candidates(p, "at"));
   let endVerdict: Verdict;
   if ("verdict" in end) endVerdict = end.verdict;

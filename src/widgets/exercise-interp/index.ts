@@ -6,10 +6,20 @@
  * numbers" draws a seeded variant, kept in the URL as `variant`, and the answers go in the
  * URL once the student leaves a field or checks. Each check goes to the progress store,
  * best score kept.
+ *
+ * The quaternion kinds follow the toolbar's convention (problems.ts, problemIn): a, b and the
+ * quaternions are written in its axes and component order, the answers read in them and kept
+ * in the course's. The gimbal keeps the course's yaw, pitch and roll and says so under any
+ * other Euler order.
  */
 import "../exercise.css";
 import "./exercise-interp.css";
-import { parseQuat } from "../../math/parse";
+import type { AttrSpec, AttrValue } from "../../core/schema";
+import type { Convention } from "../../math/convention";
+import { sameConvention } from "../../math/convention";
+import type { Space } from "../kit/convention";
+import { activeConvention, attrTextIn, parseQuatIn } from "../kit/convention";
+import { orderWords } from "../kit/format";
 import type { Quat } from "../../math/quat";
 import { normalize, quat } from "../../math/quat";
 import { defineWidget } from "../base";
@@ -29,6 +39,7 @@ import {
   averageAnswer,
   nextSeed,
   problemFor,
+  problemIn,
   shortestArcAnswer,
   unitPair,
 } from "./problems";
@@ -45,7 +56,13 @@ const P = "ei";
 
 interface Field extends AnswerField {
   readonly attr: "a1" | "a2" | "deg";
+  /** The placeholder as written, "(w, x, y, z)" standing for the active order. */
+  readonly placeholder: string;
 }
+
+/** Said under the gimbal's question when the toolbar's Euler order is not the course's. */
+const GIMBAL_ORDER_NOTE =
+  "These are the course's yaw, pitch and roll (intrinsic Y, then X, then Z), whatever Euler order the toolbar is set to.";
 
 interface Choice {
   readonly attr: "locked" | "combination";
@@ -60,12 +77,17 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   private choices: Choice[] = [];
   private readonly hintList = this.hintsFor({
     solutionLabel: "Show the solution",
-    steps: () => hints(this.problem),
+    steps: () => hints(this.posed),
     item: texStep,
   });
   private shownKey: string | undefined;
+  /** The convention the problem is shown in; a switch poses it again. */
+  private shownConvention: Convention = activeConvention();
   private builtKind: Kind | undefined;
+  /** The problem in the course's convention, as drawn. */
   private problem: Problem = problemFor("shortest-arc", 0);
+  /** The problem as the convention shown poses it: what the question, the checker and the hints use. */
+  private posed: Problem = this.problem;
 
   constructor() {
     super("exercise-interp", P);
@@ -78,6 +100,34 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   /** 0 is the lesson's case. */
   private get seed(): number {
     return this.seedBelow(this.state.variant, MAX_VARIANT);
+  }
+
+  /** a1 and a2 are rotations, written in the convention; the gimbal has none. */
+  protected override attrSpace(
+    values: Readonly<Record<string, AttrValue>>,
+    name: string,
+    spec: AttrSpec,
+  ): Space {
+    if ((name === "a1" || name === "a2") && values.kind === "gimbal") return "none";
+    return super.attrSpace(values, name, spec);
+  }
+
+  /**
+   * A switch of convention: each typed quaternion that parses in the convention it was typed
+   * in is written again in the new one, the same rotation; a text that does not parse stays.
+   */
+  protected override conventionChanged(): void {
+    const c = activeConvention();
+    for (const f of this.fields) {
+      const text = f.input.value.trim();
+      if (f.attr === "deg" || text === "") continue;
+      try {
+        const q = parseQuatIn(text, this.shownConvention);
+        f.input.value = attrTextIn(q, "full", c) ?? text;
+      } catch {
+        // Unreadable in either convention: left for Check to say so.
+      }
+    }
   }
 
   protected setup(): void {
@@ -159,8 +209,9 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
         this.storeAnswers();
       }),
       attr,
+      placeholder,
     };
-    f.input.placeholder = placeholder;
+    f.input.placeholder = placeholder.replace("(w, x, y, z)", orderWords());
     // No inputmode="decimal" for the angle: iOS's decimal pad has no minus sign, and the
     // angles asked for go negative (yaw − roll); a Spanish one offers only ",", which
     // parse.ts reads as a decimal comma anyway. The stylesheet lays the field out as a sentence.
@@ -173,7 +224,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     const labels = fieldLabels(this.kind, this.lockedAnswer());
     for (const f of this.fields) {
       let text = labels[f.attr] ?? f.attr;
-      if (this.problem.kind === "short-way" && f.attr === "a2") text = `${text} ${showT(this.problem.t)} =`;
+      if (this.posed.kind === "short-way" && f.attr === "a2") text = `${text} ${showT(this.posed.t)} =`;
       f.label.textContent = text;
     }
   }
@@ -222,7 +273,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
           values.deg = read.value;
           texts.deg = String(read.value);
         } else {
-          values[f.attr] = parseQuat(text);
+          values[f.attr] = parseQuatIn(text, this.shownConvention);
           texts[f.attr] = text;
         }
       } catch {
@@ -236,14 +287,14 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
 
   private result(): Result {
     const text = (attr: string): string => this.fields.find((f) => f.attr === attr)?.input.value ?? "";
-    if (this.problem.kind === "gimbal") {
-      return checkGimbal(this.problem, {
+    if (this.posed.kind === "gimbal") {
+      return checkGimbal(this.posed, {
         locked: this.lockedAnswer(),
         combination: this.combinationAnswer(),
         value: text("deg"),
       });
     }
-    return checkQuatAnswers(this.problem, { a1: text("a1"), a2: text("a2") });
+    return checkQuatAnswers(this.posed, { a1: text("a1"), a2: text("a2") }, this.shownConvention.order);
   }
 
   /** Checks the answers; `record` (a press of Check) stores the score, a URL restore does not. */
@@ -251,7 +302,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     const result = this.result();
     let firstBad: HTMLElement | undefined;
     // A wrong toggle answers another question than the angle: the angle is not judged then.
-    const toggleWrong = this.problem.kind === "gimbal" && result.fields.locked?.kind === "mistake";
+    const toggleWrong = this.posed.kind === "gimbal" && result.fields.locked?.kind === "mistake";
     for (const f of this.fields) {
       const v = result.fields[f.attr];
       if (!v) continue;
@@ -266,7 +317,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
       if (c.group.hidden) continue;
       // An unanswered combination shows under the angle field; the toggle speaks for itself.
       const v = c.attr === "locked" ? result.fields.locked : undefined;
-      c.message.textContent = v && v.kind !== "right" ? message(v, this.problem, c.attr) : "";
+      c.message.textContent = v && v.kind !== "right" ? message(v, this.posed, c.attr) : "";
       c.message.className = messageClass(P, v?.kind === "right" ? "none" : "wrong");
       if (v?.kind === "empty" && !firstBad) firstBad = c.radios[0];
     }
@@ -294,7 +345,7 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
   }
 
   private showVerdict(f: Field, v: Verdict): void {
-    this.verdict(f, message(v, this.problem, f.attr), v.kind === "right", v);
+    this.verdict(f, message(v, this.posed, f.attr), v.kind === "right", v);
   }
 
   /* ---------------------------------------------------------------- state */
@@ -303,13 +354,21 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     const kind = this.kind;
     const seed = this.seed;
     const key = `${kind}/${seed}`;
-    if (key === this.shownKey && !this.resetting) return;
+    const convention = activeConvention();
+    const sameProblem = key === this.shownKey && !this.resetting;
+    if (sameProblem && sameConvention(convention, this.shownConvention)) return;
+    this.shownConvention = convention;
+    if (sameProblem) {
+      this.pose();
+      return;
+    }
     const fresh = this.shownKey !== undefined;
     this.shownKey = key;
     this.problem = problemFor(kind, seed);
     this.newProblem(exerciseInterpPurpose(kind));
     if (kind !== this.builtKind) this.buildForm(kind);
-    this.given.textContent = question(this.problem);
+    this.posed = problemIn(this.problem, convention.axes);
+    this.writeQuestion();
     this.variantLabel.textContent = this.variantWords(seed);
     this.hintList.clear();
     this.clearVerdicts();
@@ -322,10 +381,30 @@ class ExerciseInterp extends ExerciseElement<"exercise-interp"> {
     this.syncGimbal();
     // Answers restored from a link are checked again, so the page shows what its sender saw.
     const answered =
-      this.problem.kind === "gimbal"
+      this.posed.kind === "gimbal"
         ? this.lockedAnswer() !== ""
         : this.fields.every((f) => f.input.value !== "");
     if (!fresh && answered) this.check(false);
+  }
+
+  private writeQuestion(): void {
+    const c = this.shownConvention;
+    const note = this.posed.kind === "gimbal" && c.euler !== "YXZ" ? ` ${GIMBAL_ORDER_NOTE}` : "";
+    this.given.textContent = `${question(this.posed)}${note}`;
+    for (const f of this.fields) f.input.placeholder = f.placeholder.replace("(w, x, y, z)", orderWords());
+  }
+
+  /**
+   * The same problem in a new convention: its numbers, the open hints and the verdicts written
+   * again (conventionChanged wrote the typed answers anew).
+   */
+  private pose(): void {
+    this.posed = problemIn(this.problem, this.shownConvention.axes);
+    this.writeQuestion();
+    this.hintList.redraw();
+    const judged = this.scoreText.textContent !== "";
+    this.clearVerdicts();
+    if (judged) this.check(false);
   }
 
   protected override summary(): readonly string[] {

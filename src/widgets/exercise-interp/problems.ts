@@ -5,6 +5,8 @@
  * checker uses: drawn quaternions are rounded to the four decimals on screen first.
  */
 import { CEILING } from "../../math/answer";
+import type { Axes } from "../../math/convention";
+import { quatToAxes, vecToAxes } from "../../math/convention";
 import { markleyMean, naiveMean } from "../../math/average";
 import { fromEuler, toEuler } from "../../math/euler";
 import { lerp, nlerp, slerp } from "../../math/interpolate";
@@ -351,4 +353,40 @@ export function nextSeed(current: number, next: () => number = Math.random): num
   let seed = current;
   while (seed === current) seed = 1 + Math.floor(next() * MAX_VARIANT);
   return seed;
+}
+
+/**
+ * The problem as a tool with other axes poses it: a and b are directions (vecToAxes), the
+ * quaternions rotations (quatToAxes), so the tool's student computes with the same formulas
+ * and gets the course's answer written in its axes. Each conversion is a signed permutation,
+ * so a rounded quaternion stays exactly the four decimals shown, and every mistake stays as far
+ * from the answer as in the course.
+ *
+ * The gimbal's yaw, pitch and roll stay the course's intrinsic Y, X, Z in every convention: the
+ * exercise says so when the toolbar's Euler order is another (its lock, its merged pair and its
+ * hints are about these three angles; the gimbal-lock widget shows the lock in every order).
+ */
+export function problemIn(p: Problem, axes: Axes): Problem {
+  if (axes === "course") return p;
+  const q = (r: Quat): Quat => clean(quatToAxes(r, axes));
+  switch (p.kind) {
+    case "gimbal":
+      return p;
+    case "shortest-arc": {
+      const v = (a: Vec3): Vec3 => {
+        const w = vecToAxes(a, axes);
+        return vec3(w.x + 0, w.y + 0, w.z + 0);
+      };
+      return { ...p, a: v(p.a), b: v(p.b) };
+    }
+    case "short-way":
+      return { ...p, p: q(p.p), q: q(p.q) };
+    case "average":
+      return { ...p, qs: [q(p.qs[0]), q(p.qs[1]), q(p.qs[2])] };
+  }
+}
+
+/** −0 would show as "−0". */
+function clean(r: Quat): Quat {
+  return quat(r.w + 0, r.x + 0, r.y + 0, r.z + 0);
 }
