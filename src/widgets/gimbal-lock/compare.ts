@@ -60,6 +60,11 @@ export class Comparison {
   readonly panel: ComparePanel;
   private scene: CompareScene | undefined;
   private summary: { id: PresetId; convention: Convention; paths: PathSummary } | undefined;
+  /**
+   * The paths the picture holds. The readout (update) may make the new ones before a frame
+   * draws: the picture compares with what it drew, not with what was last computed.
+   */
+  private drawn: PathSummary | undefined;
   /** Set when a play reaches B: it stops at t = 1 exactly, not at t rounded to the slider. */
   private reachedEnd = false;
 
@@ -183,7 +188,7 @@ export class Comparison {
       },
       (view) => {
         this.scene = buildCompare();
-        setPaths(this.scene, this.framedPaths());
+        this.drawPaths(this.scene);
         view.scene.add(this.scene.root);
       },
     );
@@ -193,7 +198,7 @@ export class Comparison {
   private place(): void {
     const c = this.scene;
     if (!c) return;
-    if (this.summary && !this.fresh()) setPaths(c, this.framedPaths());
+    if (this.drawn !== this.paths()) this.drawPaths(c);
     const preset = this.preset();
     const t = this.host.t();
     const convention = this.host.convention();
@@ -205,6 +210,11 @@ export class Comparison {
   }
 
   /** The paths as drawn: turned by compareFrame, so that they run where the camera looks. */
+  private drawPaths(scene: CompareScene): void {
+    setPaths(scene, this.framedPaths());
+    this.drawn = this.paths();
+  }
+
   private framedPaths(): PathSummary {
     const s = this.paths();
     const f = compareFrame(this.host.convention());
