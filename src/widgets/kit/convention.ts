@@ -207,6 +207,19 @@ export function parseQuatExactIn(text: string, c: Convention = active): ExactQua
   return eQuat(e.z, e.w, e.x, e.y);
 }
 
+/** The course's axis direction named by its letter ("z"), as the convention names that direction: "−z" in Unity. */
+export function pointAxisNameIn(letter: "x" | "y" | "z", c: Convention = active): string {
+  const v = vecToAxes(vec3(letter === "x" ? 1 : 0, letter === "y" ? 1 : 0, letter === "z" ? 1 : 0), c.axes);
+  const [value, name] = (
+    [
+      [v.x, "x"],
+      [v.y, "y"],
+      [v.z, "z"],
+    ] as const
+  ).find(([n]) => n !== 0) ?? [1, letter];
+  return value < 0 ? `\u2212${name}` : name;
+}
+
 /** A vector typed in the convention's axes, as a course vector. Throws parseVec3's errors. */
 export function parseVecIn(text: string, c: Convention = active): Vec3 {
   return vecFromAxes(parseVec3(text), c.axes);

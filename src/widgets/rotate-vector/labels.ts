@@ -13,6 +13,7 @@ import { rotated, rotatedByConjugate } from "./readout";
 import type { Shown } from "./scene";
 import { AXIS_REACH } from "./scene";
 import { vectorPart } from "../../math/quat";
+import { pointAxisNameIn } from "../kit/convention";
 
 /** Labels keep this far (px) from the tip they name, and from the stage's edge. */
 const LABEL_OFFSET = 16;
@@ -45,6 +46,12 @@ export class Labels {
 
   /** The texts that depend on q: for a non-unit q, q p q* is no longer the same as p′. */
   name(unit: boolean, scale: string): void {
+    // The drawn axes are the course's; each is named as the active convention names it ("−z" in Unity).
+    for (const letter of ["x", "y", "z"] as const) {
+      const label = this.labels.get(letter);
+      const text = pointAxisNameIn(letter);
+      if (label && label.textContent !== text) label.textContent = text;
+    }
     const result = this.labels.get("result");
     if (result) result.textContent = unit ? "p′ = q p q⁻¹ = q p q*" : "p′ = q p q⁻¹";
     const conj = this.labels.get("conj");
