@@ -9,7 +9,7 @@ import "./convention-table.css";
 import { PRESETS } from "../../math/convention";
 import type { Quat } from "../../math/quat";
 import { arcballTurn, dragView } from "../../scene/arcball";
-import type { KeyHelp } from "../base";
+import type { KeyHelp, StepPosition } from "../base";
 import { defineWidget } from "../base";
 import type { Range } from "../kit/controls";
 import { range } from "../kit/controls";
@@ -55,6 +55,11 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
   private readonly items = el("ol", { className: "ct-mistake-list" });
   protected override viewQuat: Quat = START_VIEW;
   private grid: GridParts | undefined;
+  /**
+   * The clicker's part of the widget on a slide, where the table and the aeroplanes do not fit
+   * together at 24 px: 0 the table, 1 the aeroplanes. Not state: the reading view shows both.
+   */
+  private slidePart: 0 | 1 = 0;
 
   constructor() {
     super("convention-table");
@@ -105,15 +110,27 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
       this.sliders.set(name, slider);
       controls.append(slider.row);
     }
-    const cells = [CONVENTION_TABLE.meantTitle, ...MISTAKE_IDS.map(mistakeLabel)].map((name) =>
-      el(
+    const meantCell = el(
+      "span",
+      { className: "ct-label" },
+      el("span", { className: "ct-label-name", text: CONVENTION_TABLE.meantTitle }),
+    );
+    // A slide shows only "1." and "off by 91°": the names are on the next slide, at 24 px.
+    const cells = MISTAKE_IDS.map((id) => {
+      const [number, title] = mistakeLabel(id);
+      return el(
         "span",
         { className: "ct-label" },
-        el("span", { className: "ct-label-name", text: name }),
+        el(
+          "span",
+          { className: "ct-label-name" },
+          number,
+          el("span", { className: "ct-label-title", text: title }),
+        ),
         el("span", { className: "ct-label-off" }),
-      ),
-    );
-    this.labels.append(...cells);
+      );
+    });
+    this.labels.append(meantCell, ...cells);
     const mistakesPanel = titledFold(CONVENTION_TABLE.mistakesTitle, "ct-mistakes", this.items);
     this.body.append(
       el("div", { className: "ct-table-wrap" }, this.table.table),
@@ -153,6 +170,7 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
   }
 
   protected update(): void {
+    this.dataset.slidePart = this.slidePart === 0 ? "table" : "mistakes";
     const a = this.angles();
     for (const name of ANGLES) this.sliders.get(name)?.set(a[name]);
     const q = meant(a);
@@ -181,7 +199,7 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
   protected describe(): string {
     const a = this.angles();
     const q = meant(a);
-    const off = mistakes(a).map((m) => `${mistakeLabel(m.id)}: ${offLabel(m.off)}`);
+    const off = mistakes(a).map((m) => `${mistakeLabel(m.id).join("")}: ${offLabel(m.off)}`);
     return `Yaw ${showAngle(a.yaw)}, pitch ${showAngle(a.pitch)}, roll ${showAngle(a.roll)}: q = ${showQuat(q)} (w, x, y, z). ${off.join("; ")}.`;
   }
 
@@ -195,6 +213,18 @@ class ConventionTableWidget extends SceneWidget<"convention-table", Drag> {
       view: this.viewQuat,
     };
     return summarizeConventionTable(facts);
+  }
+
+  override stepPosition(): StepPosition {
+    return { at: this.slidePart, of: 1 };
+  }
+
+  override step(direction: 1 | -1): boolean {
+    const next = this.slidePart + direction;
+    if (next !== 0 && next !== 1) return false;
+    this.slidePart = next;
+    this.update();
+    return true;
   }
 
   /** The rotation meant: "Copy as code" writes it for each tool, converted as the table does. */

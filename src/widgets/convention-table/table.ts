@@ -46,10 +46,9 @@ function rowOf(r: ConventionRow): HTMLTableRowElement {
       ]),
     ),
     " ",
-    el("span", {
-      className: "ct-order",
-      text: isExtrinsic(r.convention.euler) ? CONVENTION_TABLE.extrinsic : CONVENTION_TABLE.intrinsic,
-    }),
+    isExtrinsic(r.convention.euler)
+      ? el("span", { className: "ct-order ct-order-extrinsic", text: CONVENTION_TABLE.extrinsic })
+      : el("span", { className: "ct-order", text: CONVENTION_TABLE.intrinsic }),
   );
   if (r.locked) euler.append(" ", el("span", { className: "ct-lock", text: CONVENTION_TABLE.locked }));
   const tr = el("tr", { attrs: { "data-convention": r.id } }, name, quat, euler);
@@ -69,7 +68,13 @@ export function conventionTable(): ConventionTable {
     el(
       "tr",
       {},
-      ...[c.convention, c.quaternion, c.euler].map((text) => el("th", { text, attrs: { scope: "col" } })),
+      el(
+        "th",
+        { attrs: { scope: "col" } },
+        c.convention,
+        el("span", { className: "ct-axes-head", text: CONVENTION_TABLE.andAxes }),
+      ),
+      ...[c.quaternion, c.euler].map((text) => el("th", { text, attrs: { scope: "col" } })),
     ),
   );
   const body = el("tbody");

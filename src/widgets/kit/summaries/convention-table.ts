@@ -19,9 +19,9 @@ type MistakeId = "w-first" | "unity" | "order";
 /** The mistakes' numbers, as the lesson lists them. */
 const NUMBER: Readonly<Record<MistakeId, number>> = { "w-first": 1, unity: 2, order: 3 };
 
-/** The name over a mistake's aeroplane: "1. w last read as w first". */
-export function mistakeLabel(id: MistakeId): string {
-  return `${NUMBER[id]}. ${CONVENTION_TABLE.short[id]}`;
+/** The name over a mistake's aeroplane, its number and its words: ["1.", " w last read as w first"]. */
+export function mistakeLabel(id: MistakeId): readonly [string, string] {
+  return [`${NUMBER[id]}.`, ` ${CONVENTION_TABLE.short[id]}`];
 }
 
 /** The course's angles, in degrees, as the widget's sliders set them. */
@@ -35,7 +35,9 @@ const deg = (d: number): string => `${showRounded(d, 1).text}°`;
 const whole = (d: number): string => `${String(Math.round(d)).replace("-", MINUS)}°`;
 
 export const CONVENTION_TABLE = {
-  columns: { convention: "Convention and axes", quaternion: "Quaternion", euler: "Euler angles" },
+  columns: { convention: "Convention", quaternion: "Quaternion", euler: "Euler angles" },
+  /** After "Convention" in the reading view, whose rows also name their axes. */
+  andAxes: " and axes",
   /** Under the Euler angles, listed in the order they are applied: about which axes they turn. */
   intrinsic: "in this order, about the moving axes",
   extrinsic: "in this order, about the fixed world axes",

@@ -72,7 +72,7 @@ describe("the widget's other words", () => {
       "The rotation yaw −12.5°, pitch 0°, roll 90° of this course (turns about Y, then X, then Z), written in each convention",
     );
     expect(offLabel(29.74)).toBe("off by 30°");
-    expect(MISTAKE_IDS.map(mistakeLabel)).toEqual([
+    expect(MISTAKE_IDS.map((id) => mistakeLabel(id).join(""))).toEqual([
       "1. w last read as w first",
       "2. Unity, not converted",
       "3. three.js's 'XYZ'",
