@@ -366,7 +366,11 @@ export function nextSeed(current: number, next: () => number = Math.random): num
  * exercise says so when the toolbar's Euler order is another (its lock, its merged pair and its
  * hints are about these three angles; the gimbal-lock widget shows the lock in every order).
  */
-export function problemIn(p: Problem, axes: Axes): Problem {
+export function problemIn<P extends Problem>(p: P, axes: Axes): P {
+  return poseIn(p, axes) as P;
+}
+
+function poseIn(p: Problem, axes: Axes): Problem {
   if (axes === "course") return p;
   const q = (r: Quat): Quat => clean(quatToAxes(r, axes));
   switch (p.kind) {

@@ -47,7 +47,7 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   private answer!: AnswerField;
   private readonly hintList = this.hintsFor({
     solutionLabel: "Show the worked solution",
-    steps: () => steps(this.problem),
+    steps: () => steps(this.posed),
     item: texStep,
   });
   private shown: { kind: Kind; seed: number; convention: Convention } | undefined;
@@ -184,7 +184,13 @@ class ExerciseRotation extends ExerciseElement<"exercise-rotation"> {
   }
 
   private showVerdict(v: Verdict): void {
-    this.verdict(this.answer, feedback(this.posed, v), v.kind === "correct" || v.kind === "negated", v);
+    const leftHanded = this.shown?.convention.axes === "unity";
+    this.verdict(
+      this.answer,
+      feedback(this.posed, v, leftHanded),
+      v.kind === "correct" || v.kind === "negated",
+      v,
+    );
   }
 
   private newNumbers(): void {

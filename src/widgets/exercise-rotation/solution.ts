@@ -153,7 +153,11 @@ function fixed(v: number): string {
 }
 
 /** The feedback on one answer, in words: right, or which mistake it looks like and what to do. */
-export function feedback(p: Problem, v: Verdict): string {
+/**
+ * `leftHanded`: the problem is posed in a left-handed frame (Unity's axes), where the same
+ * formula turns a positive angle clockwise seen from the axis's tip, by the left hand's rule.
+ */
+export function feedback(p: Problem, v: Verdict, leftHanded = false): string {
   switch (v.kind) {
     case "empty":
       return "Type your answer first.";
@@ -174,7 +178,7 @@ export function feedback(p: Problem, v: Verdict): string {
     case "wrong":
       return `The ${PART_NAMES[p.kind][v.component] ?? "answer"} is wrong. The hints below go through it step by step.`;
     case "mistake":
-      return mistakeFeedback(p, v.mistake);
+      return mistakeFeedback(p, v.mistake, leftHanded);
   }
 }
 
@@ -191,7 +195,7 @@ function lengthFeedback(p: Problem, got: number, expected: number): string {
   }
 }
 
-function mistakeFeedback(p: Problem, m: Mistake): string {
+function mistakeFeedback(p: Problem, m: Mistake, leftHanded: boolean): string {
   switch (m) {
     case "wrong-way":
       return "This turns z the wrong way: by −θ, clockwise. A positive angle turns anticlockwise, so multiply by e^(iθ) = cos θ + i sin θ, not by its conjugate cos θ − i sin θ.";
@@ -215,7 +219,7 @@ function mistakeFeedback(p: Problem, m: Mistake): string {
         ? "The components are in the order (w, x, y, z): in this convention w comes last, (x, y, z, w) = (sin(θ/2) · r̂, cos(θ/2)). Write w first only as a sum, w + xi + yj + zk."
         : "The components are in the order (x, y, z, w): here w comes first, as on the slides, (w, x, y, z) = (cos(θ/2), sin(θ/2) · r̂).";
     case "conjugate":
-      return "This is the conjugate q*: the rotation by −θ, the opposite way. The vector part is +sin(θ/2) · r̂ for a rotation by +θ (right hand: thumb along r, fingers curl the positive way).";
+      return `This is the conjugate q*: the rotation by −θ, the opposite way. The vector part is +sin(θ/2) · r̂ for a rotation by +θ (${leftHanded ? "left hand, in these left-handed axes" : "right hand"}: thumb along r, fingers curl the positive way).`;
     case "order":
       return "This is where q1q2 sends p: the wrong order. q2q1 applies q1 first, then q2 — read the product from right to left.";
     case "no-inverse":
@@ -227,7 +231,7 @@ function mistakeFeedback(p: Problem, m: Mistake): string {
     case "componentwise":
       return "This multiplies the components pair by pair, (a₁b₁, a₂b₂, a₃b₃): those are the terms of the dot product a·b, which sums them to one number. The cross product pairs each component with the other two: (a₂b₃ − a₃b₂, a₃b₁ − a₁b₃, a₁b₂ − a₂b₁).";
     case "angle-sign":
-      return "An angle has the wrong sign: this turns at least one of the two rotations the other way. A rotation by +θ about an axis is (cos(θ/2), +sin(θ/2) · axis), counterclockwise seen from the tip of the axis.";
+      return `An angle has the wrong sign: this turns at least one of the two rotations the other way. A rotation by +θ about an axis is ${pair("cos(θ/2)", "+sin(θ/2) · axis")}, ${leftHanded ? "clockwise seen from the tip of the axis in these left-handed axes" : "counterclockwise seen from the tip of the axis"}.`;
   }
 }
 

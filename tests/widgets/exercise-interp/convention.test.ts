@@ -30,7 +30,7 @@ describe("the lesson's cases in Unity's convention", () => {
   it("shortest-arc: a and b in Unity's axes, the arc typed x, y, z, w", () => {
     const course = LESSON_CASES["shortest-arc"];
     const posed = problemIn(course, UNITY.axes);
-    expect(posed.kind === "shortest-arc" && [posed.a, posed.b]).toEqual([
+    expect([posed.a, posed.b]).toEqual([
       { x: 1, y: 0, z: 0 },
       { x: 0, y: 2, z: 0 },
     ]);
@@ -43,7 +43,7 @@ describe("the lesson's cases in Unity's convention", () => {
   it("average: the members in Unity's axes, the mean typed in its order", () => {
     const course = LESSON_CASES.average;
     const posed = problemIn(course, UNITY.axes);
-    expect(posed.kind === "average" && posed.qs[0]).toEqual({ w: 0.9659, x: -0.2588, y: 0, z: 0 });
+    expect(posed.qs[0]).toEqual({ w: 0.9659, x: -0.2588, y: 0, z: 0 });
     const mean = averageAnswer(course);
     expect(checkQuatAnswers(posed, { a1: inUnity(mean) }, "xyzw").fields.a1?.kind).toBe("right");
     expect(checkQuatAnswers(posed, { a1: wFirst(mean) }, "xyzw").fields.a1?.kind).not.toBe("right");
@@ -70,7 +70,7 @@ it("every variant's right answer, converted, is right posed in each convention",
     for (let seed = 1; seed <= MAX_VARIANT; seed += 97) {
       const p = problemFor(kind, seed) as Exclude<Problem, { kind: "gimbal" }>;
       for (const c of [PRESETS.unity, PRESETS.ros, PRESETS.blender]) {
-        const posed = problemIn(p, c.axes) as typeof p;
+        const posed = problemIn(p, c.axes);
         const answer =
           p.kind === "shortest-arc"
             ? { a1: shortestArcAnswer(p) }

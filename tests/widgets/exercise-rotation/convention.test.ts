@@ -125,6 +125,16 @@ describe("compose in other axes", () => {
     },
   );
 
+  test("in Unity's left-handed axes a positive angle turns clockwise, and the hint says so", () => {
+    const posed = problemIn(course, "unity");
+    const v = { kind: "mistake", mistake: "angle-sign" } as const;
+    expect(feedback(posed, v, true)).toContain(
+      "clockwise seen from the tip of the axis in these left-handed axes",
+    );
+    expect(feedback(course, v)).toContain("counterclockwise seen from the tip of the axis");
+    expect(feedback(posed, { kind: "mistake", mistake: "conjugate" }, true)).toContain("left hand");
+  });
+
   test("Unity's turn about the course's x axis is the opposite angle about its own x", () => {
     const posed = problemIn(course, "unity");
     expect(posed.kind === "compose" && [posed.q1, posed.q2]).toEqual([
