@@ -127,6 +127,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
     this.buildChrome();
     this.setup();
     this.update();
+    this.showConvention();
     this.live.heard();
   }
 
@@ -357,7 +358,8 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
    */
   protected conventionSpace(): Space {
     const spaces = Object.keys(this.spec.attributes).map((name) => this.space(name));
-    if (spaces.includes("full") || spaces.includes("axial")) return "full";
+    // A widget whose state is angles (gimbal-lock's) still shows a rotation: it has code to copy.
+    if (spaces.includes("full") || spaces.includes("axial") || this.codeRotations().length > 0) return "full";
     return spaces.includes("algebra") ? "algebra" : "none";
   }
 
@@ -406,7 +408,7 @@ export abstract class WidgetElement<N extends WidgetName = WidgetName> extends H
       this.reset();
     });
     this.conventionNote.className = "widget-convention";
-    this.showConvention();
+    this.conventionNote.hidden = true;
     this.bar.append(this.hint, this.conventionNote, reset);
     this.append(this.body, this.bar, status);
   }

@@ -15,6 +15,7 @@ const SECONDS: Readonly<Record<string, number>> = {
   "tests/e2e/widgets/kit/scene-widget-1.e2e.ts": 120,
   "tests/e2e/widgets/slerp-sphere.e2e.ts": 110,
   "tests/e2e/offline.e2e.ts": 108,
+  "tests/e2e/conventions.e2e.ts": 95,
   "tests/e2e/widgets/gimbal-lock.e2e.ts": 102,
   "tests/e2e/scorm.e2e.ts": 91,
   "tests/e2e/deep-links.e2e.ts": 89,
