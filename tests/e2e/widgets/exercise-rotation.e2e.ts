@@ -11,8 +11,10 @@ import type { Page } from "playwright-core";
 import { afterAll, beforeAll, describe, expect, it } from "vitest";
 import { candidates, distinct, rightAnswer } from "../../../src/widgets/exercise-rotation/checker";
 import type { Kind, Problem } from "../../../src/widgets/exercise-rotation/problems";
-import { LESSON_PROBLEMS, variant } from "../../../src/widgets/exercise-rotation/problems";
-import { answerText, feedback } from "../../../src/widgets/exercise-rotation/solution";
+import { LESSON_PROBLEMS, problemIn, variant } from "../../../src/widgets/exercise-rotation/problems";
+import { answerText, feedback, question } from "../../../src/widgets/exercise-rotation/solution";
+import { fromWxyz } from "../../../src/widgets/exercise-convention";
+import { setComponentOrder } from "../../../src/widgets/kit/format";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
 import { SCREENSHOTS as SHOTS, takingScreenshots } from "../support/screenshots";
 import { requirePage, withQuery } from "../support/site";
@@ -196,6 +198,35 @@ describe("the rotation exercises of lessons 1, 3 and 4, and lesson 2's cross pro
       expect(await widget(page, l).locator(".er-given").textContent()).toBe(given);
       expect(await input(page, l).inputValue()).toBe(vRight);
       // Restored answers are checked again, so the page shows what its sender saw.
+      expect(await message(page, l).textContent()).toBe(feedback(v, { kind: "correct" }));
+
+      // Unity's convention from the toolbar: the same problem posed in its axes and order, the
+      // answer typed kept as the same value (and still right), an answer typed in Unity's
+      // numbers right and in the URL, w first the order mistake; back to the course's, the
+      // course's answer again. The complex plane and the cross product are the same in both.
+      await page.selectOption("select[name=convention]", "unity");
+      setComponentOrder("xyzw");
+      try {
+        const posed = problemIn(v, "unity");
+        const rightThere = feedback(posed, { kind: "correct" }, true);
+        expect(await widget(page, l).locator(".er-given").textContent()).toBe(question(posed));
+        expect(await message(page, l).textContent()).toBe(rightThere);
+        const there = rightAnswer(posed);
+        const inUnity = typed(posed, l.kind === "axis-angle" ? fromWxyz(there, "xyzw") : there);
+        expect(await answer(page, l, inUnity)).toBe(rightThere);
+        await expect.poll(() => param(page, `${l.id}.${l.attr}`), { timeout: 5000 }).toBe(inUnity);
+        expect(await param(page, "convention")).toBe("unity");
+        if (l.kind === "axis-angle") {
+          expect(await answer(page, l, typed(posed, there))).toBe(
+            feedback(posed, { kind: "mistake", mistake: "xyzw" }, true),
+          );
+          expect(await answer(page, l, inUnity)).toBe(rightThere);
+        }
+      } finally {
+        setComponentOrder("wxyz");
+      }
+      await page.selectOption("select[name=convention]", "course");
+      expect(await widget(page, l).locator(".er-given").textContent()).toBe(given);
       expect(await message(page, l).textContent()).toBe(feedback(v, { kind: "correct" }));
 
       // Reset: the lesson's numbers, no answer, no keys of this widget in the URL.
