@@ -186,6 +186,31 @@ describe(`Exercise 1 on ${ALGEBRA_LESSON}`, () => {
     expect(await message(page, "q1q2")).toMatch(/^Right: q1q2 = /u);
     expect(await message(page, "q2q1")).toMatch(/^The .* is wrong/u);
 
+    // three.js's convention from the toolbar: only the order applies to the algebra. The pair
+    // and the typed answers written w last, still judged the same; q1q2 typed w last is right
+    // and goes in the URL so; back to the course's, the answers are w first again.
+    await page.selectOption("select[name=convention]", "three");
+    const wLast = (q: { w: number; x: number; y: number; z: number }): string =>
+      [q.x, q.y, q.z, q.w].map((c) => c.toFixed(4)).join(",");
+    expect(await widget(page).locator(".ep-given").textContent()).not.toBe(given);
+    // The same numbers, w moved last (written as a link writes them: 0.6830 as 0.683).
+    expect(parseQuat(await answer(page, "q1q2").inputValue())).toEqual(parseQuat(wLast(parseQuat(typed))));
+    expect(await message(page, "q1q2")).toMatch(/^Right: q1q2 = /u);
+    expect(await message(page, "q2q1")).toMatch(/^The .* is wrong/u);
+    const typedLast = [pq.x, pq.y, pq.z, pq.w].map((c) => c.toFixed(4)).join(", ");
+    await answer(page, "q1q2").fill(typedLast);
+    await widget(page).getByRole("button", { name: "Check" }).click();
+    expect(await message(page, "q1q2")).toMatch(/^Right: q1q2 = /u);
+    await expect
+      .poll(() => page.evaluate((k) => new URLSearchParams(location.search).get(k), `${ID}.a1`), {
+        timeout: 5000,
+      })
+      .toBe(typedLast);
+    await page.selectOption("select[name=convention]", "course");
+    expect(await widget(page).locator(".ep-given").textContent()).toBe(given);
+    expect(parseQuat(await answer(page, "q1q2").inputValue())).toEqual(parseQuat(typed));
+    expect(await message(page, "q1q2")).toMatch(/^Right: q1q2 = /u);
+
     await widget(page).getByRole("button", { name: "Reset" }).click();
     expect(await widget(page).locator(".ep-given").textContent()).toBe(
       "Given q1 = (√2/2, 0, 0, √2/2) and q2 = (√2/2, 0, √2/2, 0), compute q1q2 and q2q1.",
