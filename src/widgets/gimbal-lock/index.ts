@@ -61,7 +61,7 @@ import type { PresetId } from "./interp";
 import { PRESETS, eulerLerp, isPresetId, presetIn, slerpAt } from "./interp";
 import { ARCBALL_RADIUS, HALF_HEIGHT, RADIUS, START_VIEW } from "./layout";
 import type { RingAssembly } from "./rings";
-import { beads, buildRings, disposeRings, placeRings, showLock } from "./rings";
+import { beads, buildRings, orientRings, placeRings, showLock } from "./rings";
 
 /** One arrow key turns the plane (or the view) by 5°: 18 presses make a quarter turn. */
 const KEY_STEP = 5 * RAD_PER_DEG;
@@ -280,13 +280,7 @@ class GimbalLock extends SceneWidget<"gimbal-lock", Drag> {
     this.labels = labels;
     this.measureLabels();
     this.stage.querySelector("canvas")?.setAttribute("aria-label", this.sceneLabel());
-    const view = this.view;
-    if (view && this.rings) {
-      disposeRings(this.rings);
-      const { assembly } = buildRings(this.convention);
-      this.rings = assembly;
-      view.scene.add(assembly.root);
-    }
+    if (this.rings) orientRings(this.rings, this.convention);
   }
 
   private sceneLabel(): string {

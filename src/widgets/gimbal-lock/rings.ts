@@ -10,6 +10,7 @@
  * pitch about X, roll about Z.
  */
 import {
+  BufferAttribute,
   BufferGeometry,
   ConeGeometry,
   CylinderGeometry,
@@ -67,51 +68,43 @@ export interface RingAssembly {
   /** Holds the ghost and the rings; the view's turn is put on it. */
   readonly root: Group;
   readonly groups: Readonly<Record<AngleName, Group>>;
+  /** Inside each group: the ring, its halo and stubs, built about +z and turned onto the ring's axis. */
+  readonly frames: Readonly<Record<AngleName, Group>>;
   readonly rings: Readonly<Record<AngleName, Mesh>>;
   readonly halos: Readonly<Record<AngleName, Mesh>>;
+  readonly beads: Readonly<Record<AngleName, Mesh>>;
   /** The world vertical, drawn at the lock: the one axis that yaw and roll both turn about. */
   readonly sharedAxis: Line;
 }
 
-const BUILT_ALONG_Y = new Vector3(0, 1, 0);
-const BUILT_NORMAL_Z = new Vector3(0, 0, 1);
+const ALONG_Y = new Vector3(0, 1, 0);
+/** Every ring's parts are built about +z; its frame turns that onto the convention's axis. */
+const ALONG_Z = new Vector3(0, 0, 1);
 
-/** Lays a mesh built along +Y (cylinders, cones) or in the XY plane (tori) onto `axis`. */
-function alongAxis(mesh: Mesh, axis: Vec3, builtAlong: "y" | "normal-z"): void {
-  const from = builtAlong === "y" ? BUILT_ALONG_Y : BUILT_NORMAL_Z;
-  mesh.quaternion.setFromUnitVectors(from, new Vector3(axis.x, axis.y, axis.z));
+function ring(name: AngleName, tube: number, material: MeshLambertMaterial | MeshBasicMaterial): Mesh {
+  // A torus lies in the XY plane, about +z already.
+  return new Mesh(new TorusGeometry(RADIUS[name], tube, 12, 120), material);
 }
 
-function ring(
-  name: AngleName,
-  axis: Vec3,
-  tube: number,
-  material: MeshLambertMaterial | MeshBasicMaterial,
-): Mesh {
-  const mesh = new Mesh(new TorusGeometry(RADIUS[name], tube, 12, 120), material);
-  alongAxis(mesh, axis, "normal-z");
-  return mesh;
-}
-
-function stubs(name: AngleName, axis: Vec3, colour: number): Group {
+function stubs(name: AngleName, colour: number): Group {
   const g = new Group();
   const { inner, outer } = STUB[name];
   const length = outer - inner;
   const material = new MeshLambertMaterial({ color: colour });
-  const at = (mesh: Mesh, d: number): void => {
-    mesh.position.set(axis.x * d, axis.y * d, axis.z * d);
+  // Cylinders and cones are built along +y: laid onto +z.
+  const alongZ = (mesh: Mesh, d: number): void => {
+    mesh.quaternion.setFromUnitVectors(ALONG_Y, ALONG_Z);
+    mesh.position.set(0, 0, d);
   };
   for (const sign of [1, -1]) {
     const rod = new Mesh(new CylinderGeometry(0.028, 0.028, length, 10), material);
-    alongAxis(rod, axis, "y");
-    at(rod, sign * (inner + length / 2));
+    alongZ(rod, sign * (inner + length / 2));
     g.add(rod);
   }
   // An arrowhead on the + end of the convention's axis: which way a positive angle turns about
   // (right-handed, or left-handed in Unity's axes).
   const head = new Mesh(new ConeGeometry(0.075, 0.2, 14), material);
-  alongAxis(head, axis, "y");
-  at(head, outer + 0.1);
+  alongZ(head, outer + 0.1);
   g.add(head);
   return g;
 }
@@ -121,32 +114,26 @@ export function buildRings(c: Convention = COURSE): { assembly: RingAssembly; gh
   const ghost = buildAeroplane({ ghost: true });
   const plane = buildAeroplane();
   const groups = {} as Record<AngleName, Group>;
+  const frames = {} as Record<AngleName, Group>;
   const rings = {} as Record<AngleName, Mesh>;
   const halos = {} as Record<AngleName, Mesh>;
-  const axes = ringLocalAxes(c);
-  const bead = beads(c);
+  const balls = {} as Record<AngleName, Mesh>;
   let parent: Group = root;
   for (const name of ANGLE_NAMES) {
     const g = new Group();
     g.name = `${name}-ring`;
     const colour = RING_COLOUR[name];
-    rings[name] = ring(
-      name,
-      axes[name],
-      TUBE,
-      new MeshLambertMaterial({ color: colour, transparent: true, opacity: 1 }),
-    );
+    rings[name] = ring(name, TUBE, new MeshLambertMaterial({ color: colour, transparent: true, opacity: 1 }));
     halos[name] = ring(
       name,
-      axes[name],
       HALO_TUBE,
       new MeshBasicMaterial({ color: colour, transparent: true, opacity: 0.4, depthWrite: false }),
     );
     halos[name].visible = false;
-    const ball = new Mesh(new SphereGeometry(0.085, 16, 12), new MeshLambertMaterial({ color: colour }));
-    const b = bead[name];
-    ball.position.set(b.x * RADIUS[name], b.y * RADIUS[name], b.z * RADIUS[name]);
-    g.add(rings[name], halos[name], ball, stubs(name, axes[name], colour));
+    balls[name] = new Mesh(new SphereGeometry(0.085, 16, 12), new MeshLambertMaterial({ color: colour }));
+    frames[name] = new Group();
+    frames[name].add(rings[name], halos[name], stubs(name, colour));
+    g.add(frames[name], balls[name]);
     parent.add(g);
     groups[name] = g;
     parent = g;
@@ -155,16 +142,36 @@ export function buildRings(c: Convention = COURSE): { assembly: RingAssembly; gh
 
   // The outer ring's axis, fixed in the world: at the lock the inner ring turns about it too.
   const axisGeometry = new BufferGeometry();
-  const top = STUB.yaw.outer + 0.2;
-  const u = axes.yaw;
-  axisGeometry.setAttribute(
-    "position",
-    new Float32BufferAttribute([-u.x * top, -u.y * top, -u.z * top, u.x * top, u.y * top, u.z * top], 3),
-  );
+  axisGeometry.setAttribute("position", new Float32BufferAttribute([0, 0, 0, 0, 0, 0], 3));
   const sharedAxis = new Line(axisGeometry, new LineBasicMaterial({ color: 0xd62828 }));
   sharedAxis.visible = false;
   root.add(ghost, sharedAxis);
-  return { assembly: { root, groups, rings, halos, sharedAxis }, ghost, plane };
+  const assembly = { root, groups, frames, rings, halos, beads: balls, sharedAxis };
+  orientRings(assembly, c);
+  return { assembly, ghost, plane };
+}
+
+/**
+ * Lays each ring onto the convention's axis, its bead in its plane, and the shared axis along
+ * the outer ring's. A switch of convention only turns these: nothing is built again (on a
+ * software renderer a new shader program costs a second).
+ */
+export function orientRings(a: RingAssembly, c: Convention = COURSE): void {
+  const axes = ringLocalAxes(c);
+  const bead = beads(c);
+  for (const name of ANGLE_NAMES) {
+    const u = axes[name];
+    a.frames[name].quaternion.setFromUnitVectors(ALONG_Z, new Vector3(u.x, u.y, u.z));
+    const b = bead[name];
+    a.beads[name].position.set(b.x * RADIUS[name], b.y * RADIUS[name], b.z * RADIUS[name]);
+  }
+  const top = STUB.yaw.outer + 0.2;
+  const u = axes.yaw;
+  const position = a.sharedAxis.geometry.getAttribute("position") as BufferAttribute;
+  position.setXYZ(0, -u.x * top, -u.y * top, -u.z * top);
+  position.setXYZ(1, u.x * top, u.y * top, u.z * top);
+  position.needsUpdate = true;
+  a.sharedAxis.geometry.computeBoundingSphere();
 }
 
 /** Turns each ring group by its own angle: nested, they compose to fromEuler (./gimbal). */
@@ -187,16 +194,4 @@ export function showLock(a: RingAssembly, look: LockLook): void {
   }
   (a.rings.pitch.material as MeshLambertMaterial).opacity = look === "locked" ? 0.45 : 1;
   a.sharedAxis.visible = look === "locked";
-}
-
-/** Frees what buildRings made: the assembly is rebuilt when the convention's order changes. */
-export function disposeRings(a: RingAssembly): void {
-  a.root.traverse((o) => {
-    if (!(o instanceof Mesh || o instanceof Line)) return;
-    const drawn = o as Mesh;
-    drawn.geometry.dispose();
-    const m = drawn.material;
-    for (const each of Array.isArray(m) ? m : [m]) each.dispose();
-  });
-  a.root.removeFromParent();
 }
