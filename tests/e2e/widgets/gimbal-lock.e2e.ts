@@ -19,6 +19,7 @@ import { X_AXIS } from "../../../src/math/vec3";
 import { arcballTurn } from "../../../src/scene/arcball";
 import type { Angles } from "../../../src/widgets/gimbal-lock/gimbal";
 import { orientation, turnSeenThrough } from "../../../src/widgets/gimbal-lock/gimbal";
+import { PRESETS as PRESETS_OF } from "../../../src/math/convention";
 import { RAD_PER_DEG as DEG } from "../../../src/widgets/kit/format";
 import { PRESETS } from "../../../src/widgets/gimbal-lock/interp";
 import { ARCBALL_RADIUS, HALF_HEIGHT, START_VIEW } from "../../../src/widgets/gimbal-lock/layout";
@@ -82,6 +83,12 @@ function expectQ(actual: Quat, expected: Quat, tolerance = SHOWN): void {
 }
 
 /** In Euler mode, the q shown is fromEuler of the angles shown, and the text is the exact value rounded. */
+/** An angle in degrees in (−180°, 180°], as the lock's combination is read out. */
+function wrap(deg: number): number {
+  const r = deg - 360 * Math.floor((deg + 180) / 360);
+  return r === -180 ? 180 : r;
+}
+
 function expectConsistent(r: Readout): void {
   expectQ(r.q, r.exact);
   expectQ(r.exact, orientation(r.angles), EXACT);
@@ -240,6 +247,43 @@ describe(`<gimbal-lock> on ${LESSON}`, () => {
     const yawMore = orientation({ ...at89.angles, yaw: at89.angles.yaw + 1 });
     const rollLess = orientation({ ...at89.angles, roll: at89.angles.roll - 1 });
     expect(angleBetween(yawMore, rollLess) / DEG).toBeGreaterThan(0.01);
+
+    // In every Euler order of the toolbar's switch (issue 16), on this page: the rotation is
+    // kept, the rings are named by the order, and the lock is its middle angle at ±90°, where
+    // the first and the last angle merge: their sum (XYZ) or their difference (Unity, ZYX).
+    const orders = [
+      ["three", PRESETS_OF.three, "x (outer)", "x + z", 1],
+      ["unity", PRESETS_OF.unity, "y (outer)", "y − z", -1],
+      ["ros", PRESETS_OF.ros, "z (outer)", "z − x", -1],
+    ] as const;
+    for (const [preset, c, outer, combination, sign] of orders) {
+      const before = await readout(page, LOCKED);
+      await page.locator("select[name=convention]").selectOption(preset);
+      await expect
+        .poll(() => page.locator(`[id="${LOCKED}"] .gl-angle-yaw label`).innerText())
+        .toMatch(outer);
+      const after = await readout(page, LOCKED);
+      expect(sameRotation(after.exact, before.exact, 1e-6), `${preset}: the same rotation`).toBe(true);
+      expectQ(after.exact, orientation(after.angles, c), SHOWN);
+      await page.locator(`[id="${LOCKED}"] .gl-lock-buttons button`).first().click();
+      const locked = await readout(page, LOCKED);
+      expect(locked.angles.pitch).toBe(90);
+      expect(locked.dataLocked, `${preset}: locked at the middle angle's 90°`).toBe("true");
+      const { yaw, roll } = locked.angles;
+      expect(locked.lockedText).toMatch(new RegExp(`only ${combination.replace("+", "\\+")} = `, "u"));
+      expect(numbers(locked.lockedText.split("=")[1] ?? "")[0]).toBeCloseTo(wrap(yaw + sign * roll), 3);
+      // Five degrees more of the first angle and the last turned so the sum (or difference) stays: the same rotation.
+      const merged = orientation({ yaw: yaw + 5, pitch: 90, roll: roll - sign * 5 }, c);
+      expect(sameRotation(locked.exact, merged, 1e-5), `${preset}: one degree of freedom is gone`).toBe(true);
+    }
+    const last = await readout(page, LOCKED);
+    await page.locator("select[name=convention]").selectOption("course");
+    await expect
+      .poll(() => page.locator(`[id="${LOCKED}"] .gl-angle-yaw label`).innerText())
+      .toMatch("Yaw ψ");
+    const back = await readout(page, LOCKED);
+    expect(sameRotation(back.exact, last.exact, 1e-6)).toBe(true);
+    expectConsistent(back);
     expect(open.errors()).toEqual([]);
   });
 
