@@ -17,10 +17,15 @@ import type { GimbalProblem, Problem } from "../../../src/widgets/exercise-inter
 import {
   candidates,
   problemFor,
+  problemIn,
   shortWayAnswer,
   shortestArcAnswer,
   unitPair,
 } from "../../../src/widgets/exercise-interp/problems";
+import { question } from "../../../src/widgets/exercise-interp/feedback";
+import { quatToConvention } from "../../../src/math/convention";
+import { PRESETS } from "../../../src/math/convention";
+import { setComponentOrder } from "../../../src/widgets/kit/format";
 import { gotoSettled, openContext, type Watched } from "../support/browser";
 import { SCREENSHOTS as SHOTS } from "../support/screenshots";
 import { requirePage, withQuery } from "../support/site";
@@ -138,6 +143,28 @@ describe("lesson 5: the shortest-arc quaternion", () => {
     expect(await widget(ID).locator(".ei-given").textContent()).toBe(given);
     expect(await q().inputValue()).toBe(answer);
     expect(await messageOf(q())).toBe("Right.");
+
+    // Unity's convention from the toolbar: a and b posed in its axes, the typed answer kept as
+    // the same rotation (still right), Unity's x, y, z, w right and in the URL; then back.
+    await page.selectOption("select[name=convention]", "unity");
+    setComponentOrder("xyzw");
+    try {
+      expect(await widget(ID).locator(".ei-given").textContent()).toBe(question(problemIn(p, "unity")));
+    } finally {
+      setComponentOrder("wxyz");
+    }
+    expect(await messageOf(q())).toBe("Right.");
+    const inUnity = quatToConvention(shortestArcAnswer(p), PRESETS.unity)
+      .map((c) => c.toFixed(4))
+      .join(", ");
+    await q().fill(inUnity);
+    await check(ID);
+    expect(await messageOf(q())).toBe("Right.");
+    await expect.poll(() => param(`${ID}.a1`), { timeout: 5000 }).toBe(inUnity);
+    expect(await param("convention")).toBe("unity");
+    await page.selectOption("select[name=convention]", "course");
+    expect(await widget(ID).locator(".ei-given").textContent()).toBe(given);
+    expect(await messageOf(q())).toBe("Right.");
     await widget(ID).getByRole("button", { name: "Reset" }).click();
     expect(await q().inputValue()).toBe("");
     await expect.poll(() => page.evaluate(() => location.search), { timeout: 5000 }).not.toContain(`${ID}.`);
@@ -209,6 +236,18 @@ describe("lesson 6: gimbal lock", () => {
     expect(await widget(ID).locator(".ei-summary").textContent()).toBe("All right.");
     expect(await stored("06-gimbal-lock/lock")).toEqual(expect.objectContaining({ score: 2, max: 2 }));
     await widget(ID).screenshot({ path: resolve(SHOTS, "exercise-interp-gimbal.png") });
+
+    // three.js's Euler order is 'XYZ': the exercise keeps the course's yaw, pitch and roll, says
+    // so, and still judges the same answers right.
+    await page.selectOption("select[name=convention]", "three");
+    expect(await widget(ID).locator(".ei-given").textContent()).toBe(
+      "Yaw 30°, pitch 90°, roll 10°. Is this configuration in gimbal lock? These are the course's yaw, pitch and roll (intrinsic Y, then X, then Z), whatever Euler order the toolbar is set to.",
+    );
+    expect(await messageOf(deg())).toBe("Right.");
+    await page.selectOption("select[name=convention]", "course");
+    expect(await widget(ID).locator(".ei-given").textContent()).toBe(
+      "Yaw 30°, pitch 90°, roll 10°. Is this configuration in gimbal lock?",
+    );
     expect(open.errors()).toEqual([]);
   });
 
