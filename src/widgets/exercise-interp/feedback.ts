@@ -69,14 +69,28 @@ export function fieldLabels(kind: Kind, locked: "" | "yes" | "no"): Record<strin
   }
 }
 
+/** Whether the active component order writes w last: then a formula's pair is (vector, scalar) too. */
+function wLast(): boolean {
+  return inOrder({ w: 0, x: 1, y: 1, z: 1 })[0] !== 0;
+}
+
+/** (scalar, vector) in the active component order, as its tuples are written. */
+function pair(scalar: string, vector: string): string {
+  return wLast() ? `(${vector}, ${scalar})` : `(${scalar}, ${vector})`;
+}
+
+function pairTex(scalar: string, vector: string): string {
+  return wLast() ? `\\left(${vector},\\ ${scalar}\\right)` : `\\left(${scalar},\\ ${vector}\\right)`;
+}
+
 const MISTAKES: Record<string, (p: Problem) => string> = {
   "melax-slide": () =>
     "This is the slide's (2s, r/s): its scalar part 2s is four times too large. With s = √(2(1 + â·b̂)) = 2 cos(θ/2), the scalar part is s/2 (see the erratum on Melax's trick).",
   "axis-not-normalized": () =>
-    "The angle is right, but the axis a × b was not normalized: |a × b| = |a| |b| sin θ, not 1. Divide it by its length before (cos θ/2, sin θ/2 · r̂).",
+    `The angle is right, but the axis a × b was not normalized: |a × b| = |a| |b| sin θ, not 1. Divide it by its length before ${pair("cos θ/2", "sin θ/2 · r̂")}.`,
   reverse: () => "This turns b onto a: the axis must be a × b (a first), not b × a.",
   "full-angle": () =>
-    "This uses the full angle θ. A rotation quaternion holds half of it: (cos θ/2, sin θ/2 · r̂).",
+    `This uses the full angle θ. A rotation quaternion holds half of it: ${pair("cos θ/2", "sin θ/2 · r̂")}.`,
   "long-way": () =>
     "This goes the long way round: p·q < 0, so slerp should head for −q, which is the same rotation as q but closer to p on the sphere.",
   "needless-negation": () =>
@@ -190,13 +204,13 @@ export function hints(p: Problem): Step[] {
         },
         {
           title: "Axis and angle",
-          text: `The axis is â × b̂ = ${showVec(c)}, normalized; cos θ = â·b̂ = ${showRounded(d).text}, so θ = ${deg(thetaDeg)}. Or Melax: s = √(2(1 + â·b̂)), q = (s/2, (â × b̂)/s).`,
-          tex: `The axis is $\\hat a \\times \\hat b = ${vecTex(c)}$, normalized; $\\cos\\theta = \\hat a\\cdot\\hat b = ${texNumber(d)}$, so $\\theta = ${degTex(thetaDeg)}$. Or Melax: $s = \\sqrt{2(1 + \\hat a\\cdot\\hat b)}$, $q = \\left(\\tfrac{s}{2},\\ \\tfrac{\\hat a \\times \\hat b}{s}\\right)$.`,
+          text: `The axis is â × b̂ = ${showVec(c)}, normalized; cos θ = â·b̂ = ${showRounded(d).text}, so θ = ${deg(thetaDeg)}. Or Melax: s = √(2(1 + â·b̂)), q = ${pair("s/2", "(â × b̂)/s")}.`,
+          tex: `The axis is $\\hat a \\times \\hat b = ${vecTex(c)}$, normalized; $\\cos\\theta = \\hat a\\cdot\\hat b = ${texNumber(d)}$, so $\\theta = ${degTex(thetaDeg)}$. Or Melax: $s = \\sqrt{2(1 + \\hat a\\cdot\\hat b)}$, $q = ${pairTex("\\tfrac{s}{2}", "\\tfrac{\\hat a \\times \\hat b}{s}")}$.`,
         },
         {
           title: "Solution",
-          text: `q = (cos θ/2, sin θ/2 · r̂) = ${showQuat(q)}. −q is the same rotation.`,
-          tex: `$q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat r\\right) = ${quatTex(q)}$. $-q$ is the same rotation.`,
+          text: `q = ${pair("cos θ/2", "sin θ/2 · r̂")} = ${showQuat(q)}. −q is the same rotation.`,
+          tex: `$q = ${pairTex("\\cos\\tfrac{\\theta}{2}", "\\sin\\tfrac{\\theta}{2}\\,\\hat r")} = ${quatTex(q)}$. $-q$ is the same rotation.`,
         },
       ];
     }

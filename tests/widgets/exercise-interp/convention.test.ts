@@ -6,6 +6,8 @@ import { describe, expect, it } from "vitest";
 import { PRESETS, quatToAxes, quatToConvention } from "../../../src/math/convention";
 import type { Quat } from "../../../src/math/quat";
 import { checkQuatAnswers } from "../../../src/widgets/exercise-interp/checker";
+import { hints, question } from "../../../src/widgets/exercise-interp/feedback";
+import { setComponentOrder } from "../../../src/widgets/kit/format";
 import {
   KINDS,
   LESSON_CASES,
@@ -38,6 +40,20 @@ describe("the lesson's cases in Unity's convention", () => {
     // (0, 0, √2/2, √2/2) in the course is (0, 0, √2/2, √2/2) in Unity too: the turn about z keeps its sign.
     expect(checkQuatAnswers(posed, { a1: inUnity(q) }, "xyzw").fields.a1?.kind).toBe("right");
     expect(checkQuatAnswers(posed, { a1: wFirst(q) }, "xyzw").fields.a1?.kind).not.toBe("right");
+  });
+
+  it("shortest-arc: the question and the solution written w last, its formula too", () => {
+    setComponentOrder("xyzw");
+    try {
+      const posed = problemIn(LESSON_CASES["short-way"], UNITY.axes);
+      expect(question(posed)).toContain("p = (0, 0, 0, 1)");
+      const arc = problemIn(LESSON_CASES["shortest-arc"], UNITY.axes);
+      expect(hints(arc).at(-1)?.text).toBe(
+        "q = (sin θ/2 · r̂, cos θ/2) = (0, 0, 0.7071, 0.7071). −q is the same rotation.",
+      );
+    } finally {
+      setComponentOrder("wxyz");
+    }
   });
 
   it("average: the members in Unity's axes, the mean typed in its order", () => {
