@@ -52,7 +52,7 @@ export function conventionLine(c: Convention = COURSE): HTMLParagraphElement {
     );
   } else if (isExtrinsic(c.euler)) {
     line.append(
-      "Unity's Quaternion.Euler(x, y, z) turns z about the world's Z, then x about the world's X, then y about the world's Y: the same gimbal as intrinsic turns y about Y, then x about the turned X, then z about the new Z (y outer, x middle, z inner): ",
+      "Unity's Quaternion.Euler(x, y, z) turns z, then x, then y about the world's axes: the same gimbal as intrinsic turns y about Y, then x about the turned X, then z about the new Z (y outer, x middle, z inner): ",
       formula(w),
       ".",
     );
@@ -189,7 +189,8 @@ export function anglesPanel(
     pitch: angleRow(widgetId, "pitch", h, w),
     roll: angleRow(widgetId, "roll", h, w),
   };
-  const middle = w.course ? "Pitch" : w.label.pitch;
+  // The letter alone, so that two buttons fit a phone's row; the slider above names its ring.
+  const middle = w.course ? "Pitch" : w.name.pitch;
   const lockButtons = el(
     "div",
     { className: "gl-lock-buttons" },

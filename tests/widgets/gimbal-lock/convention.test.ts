@@ -82,7 +82,7 @@ describe("<gimbal-lock> and the convention switch", () => {
     const w = place("gimbal-lock", { yaw: "30", pitch: "20", roll: "10" });
     setActiveConvention(PRESETS.three);
     expect(w.dataset.locked).toBe("false");
-    expect(lockButton(w, 0).textContent).toBe("y (middle) to +90° (lock)");
+    expect(lockButton(w, 0).textContent).toBe("y to +90° (lock)");
     lockButton(w, 0).click();
     expect(angle(w, "pitch")).toBe(90);
     expect(w.dataset.locked).toBe("true");
