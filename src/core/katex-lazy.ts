@@ -77,11 +77,15 @@ export async function renderProse(
     return;
   }
   if (el.dataset.texTicket !== ticket) return;
-  const nodes = splitProse(prose).map((part) => {
-    if (!part.math) return document.createTextNode(part.text);
-    const span = document.createElement("span");
-    render(part.text, span, { displayMode: false, throwOnError: false, output: "htmlAndMathml" });
-    return span;
-  });
-  el.replaceChildren(...nodes);
+  try {
+    const nodes = splitProse(prose).map((part) => {
+      if (!part.math) return document.createTextNode(part.text);
+      const span = document.createElement("span");
+      render(part.text, span, { displayMode: false, throwOnError: false, output: "htmlAndMathml" });
+      return span;
+    });
+    el.replaceChildren(...nodes);
+  } catch {
+    // KaTeX refuses some documents outright (quirks mode): the fallback's plain words stay, as renderTex's do.
+  }
 }
