@@ -177,12 +177,14 @@ describe("the convention switch changes every readout and typed field, and the U
 
     await choose(page, "unity");
     const unity = await seen(page);
+    let converted = 0;
     course.forEach((c, n) => {
       const u = unity[n];
       if (!u || ALL_CONVENTIONS.has(c.tag)) return;
       for (const [id, text] of c.fields) {
         const before = numbers(text);
         if (!before) continue;
+        converted += 1;
         const after = numbers(u.fields.find(([i]) => i === id)?.[1] ?? "");
         const what = `${c.id} field ${id}`;
         if (PLANE.has(c.tag)) expectNumbers(after, before, what);
@@ -203,6 +205,10 @@ describe("the convention switch changes every readout and typed field, and the U
     const back = await seen(page);
     expect(back.map((b) => [b.id, b.fields, b.quats, b.vecs])).toEqual(
       unity.map((u) => [u.id, u.fields, u.quats, u.vecs]),
+    );
+    const quats = course.reduce((n, c) => n + c.quats.length, 0);
+    console.log(
+      `conventions: ${path}: ${course.length} widgets, ${quats} quaternions written (${moved} of them moved by w last), ${converted} typed fields taken into Unity's axes, the Unity link read back`,
     );
     expect(open.errors()).toEqual([]);
   });

@@ -15,8 +15,10 @@ const TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa"];
 // preference, and a dark one is the likelier to leak through if it does not.
 // The dark theme sets colours and nothing else (custom properties in base.css and the widgets'
 // CSS), so there only the rules that read colours can find anything the light theme's full
-// audit did not, and it is switched to on the light audit's page, as a reader switches. The
-// projector theme also changes sizes, and gets the full audit on a page of its own.
+// audit did not. The projector theme also changes sizes, and gets the full audit. Both are
+// switched to on the light audit's page with the toolbar's theme control, as a lecturer
+// switches in the hall, once the page has laid itself out again: a ?theme=projector link
+// loaded afresh is audited by a11y-deck.e2e.ts (the deck and the presenter view).
 const COLOUR_RULES = ["color-contrast", "link-in-text-block"];
 const THEMES = [
   { theme: "light", colorScheme: "light", only: undefined },
@@ -43,15 +45,16 @@ export function auditPages(which: (path: string) => boolean): void {
         const { page } = open;
         await page.emulateMedia({ colorScheme });
         const switchable =
-          theme === "dark" &&
-          (await page.evaluate(() => document.documentElement.dataset.theme)) === "light" &&
+          theme !== "light" &&
+          (await page.evaluate(() => document.documentElement.dataset.theme)) !== undefined &&
           (await page.locator('select[name="theme"]').count()) > 0;
         if (switchable) {
-          // The dark theme changes colours only: on the light audit's page, the reader's own
-          // switch to it (the toolbar's theme control) is what a visit in it shows, without
-          // loading and laying out the whole lesson again.
-          await page.selectOption('select[name="theme"]', "dark");
-          await page.waitForFunction(() => document.documentElement.dataset.theme === "dark");
+          // On the last audit's page, the reader's own switch (the toolbar's theme control) is
+          // what a visit in the theme shows, without loading the whole lesson again.
+          await page.selectOption('select[name="theme"]', theme);
+          await page.waitForFunction((t) => document.documentElement.dataset.theme === t, theme);
+          // The projector's larger type may bring fonts of its own, and moves every box.
+          await page.evaluate(() => document.fonts.ready.then(() => undefined));
           await nextFrames(page);
         } else {
           await gotoReady(page, withQuery(path, `theme=${theme}`));
