@@ -16,7 +16,8 @@ import { conj, mul, quat } from "./quat";
 import type { Vec3 } from "./vec3";
 import { vec3 } from "./vec3";
 import { toMat3 } from "./mat3";
-import { LOCK_TOLERANCE } from "./euler";
+// The course's own reading (yaw, pitch, roll) keeps its angles in the same ranges.
+import { angle, LOCK_TOLERANCE, wrap } from "./euler";
 
 export type ComponentOrder = "wxyz" | "xyzw";
 export type Axes = "course" | "unity" | "zup";
@@ -270,19 +271,6 @@ export function eulerToConvention(q: Quat, c: Convention, tolerance?: number): E
 /** The course rotation of Euler angles written in a convention. */
 export function eulerFromConvention(angles: AxisAngles, c: Convention): Quat {
   return quatFromAxes(fromEulerOrder(angles, c.euler), c.axes);
-}
-
-/** An angle in (−π, π]. */
-function wrap(a: number): number {
-  if (a > Math.PI) return a - 2 * Math.PI;
-  if (a <= -Math.PI) return a + 2 * Math.PI;
-  return a;
-}
-
-/** atan2 in (−π, π]: Math.atan2 gives −π for a −0 sine, the same direction as π. */
-function angle(sin: number, cos: number): number {
-  const a = Math.atan2(sin, cos);
-  return a === -Math.PI ? Math.PI : a;
 }
 
 /* ------------------------------------------------------------------ as text (URL, storage) */

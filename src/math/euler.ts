@@ -68,14 +68,14 @@ export function toEuler(q: Quat, tolerance: number = LOCK_TOLERANCE): EulerReadi
 }
 
 /** An angle in (−π, π]. */
-function wrap(a: number): number {
+export function wrap(a: number): number {
   if (a > Math.PI) return a - 2 * Math.PI;
   if (a <= -Math.PI) return a + 2 * Math.PI;
   return a;
 }
 
 /** atan2 in (−π, π]: Math.atan2 gives −π for a −0 sine, the same direction as π. */
-function angle(sin: number, cos: number): number {
+export function angle(sin: number, cos: number): number {
   const a = Math.atan2(sin, cos);
   return a === -Math.PI ? Math.PI : a;
 }
